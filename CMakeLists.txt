@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(polyview VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(POLYVIEW_BUILD_TESTS "Build unit and golden tests" ON)
+option(POLYVIEW_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Every dependency through find_package or pkg-config (all from Debian 12).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_path(GLCOREARB_INCLUDE_DIR GL/glcorearb.h REQUIRED)  # header only; functions are loaded at run time
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(OpenImageIO REQUIRED)
+find_package(OpenEXR REQUIRED)
+find_package(assimp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings as an interface target, not global flags.
+add_library(polyview_warnings INTERFACE)
+target_compile_options(polyview_warnings INTERFACE -Wall -Wextra -Wshadow -Wno-missing-field-initializers)
+
+add_subdirectory(shaders)
+add_subdirectory(lib)
+add_subdirectory(cli)
+
+set(POLYVIEW_DATA_DIR "$ENV{HOME}/.cache/polyview-data" CACHE PATH "Third-party test data cache (scripts/fetch-data.sh)")
+if(POLYVIEW_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests/unit)
+  add_subdirectory(tests/golden)
+endif()
+if(POLYVIEW_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tests/bench)
+endif()

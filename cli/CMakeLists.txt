@@ -1,0 +1,4 @@
+add_executable(polyview main.cpp render_command.cpp validate_command.cpp project_command.cpp
+                        compare_command.cpp info_command.cpp)
+target_include_directories(polyview PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(polyview PRIVATE pv_render CLI11::CLI11 polyview_warnings)

@@ -1,0 +1,24 @@
+// polyview CLI: each subcommand registers its options on the app and returns the function that
+// runs it; main() only dispatches and maps errors to exit codes.
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace pv::cli {
+
+// The exit codes schedulers and CI rely on.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;   // retryable: no GL, disk full
+inline constexpr int kExitBadInput = 2;  // permanent: scene, mesh, image, options
+
+using Runner = std::function<int()>;
+
+Runner add_render_command(CLI::App& app);
+Runner add_validate_command(CLI::App& app);
+Runner add_project_command(CLI::App& app);
+Runner add_compare_command(CLI::App& app);
+Runner add_info_command(CLI::App& app);
+
+}  // namespace pv::cli

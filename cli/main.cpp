@@ -1,0 +1,53 @@
+// polyview: command-line entry point. Dispatches to one subcommand; maps the library's errors to
+// one-line messages and exit codes (0 ok, 1 retryable failure, 2 bad input).
+#include <malloc.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+
+#include "cli/commands.h"
+#include "core/error.h"
+#include "core/version.h"
+
+namespace {
+
+// llvmpipe allocates large per-frame buffers; glibc would return them to the kernel and fault them
+// in again every frame, which is very slow in VMs (docs/BENCHMARKS.md). Keep them mapped instead.
+void keep_large_allocations() {
+  if (std::getenv("POLYVIEW_NO_MALLOC_TUNING")) return;
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 64 << 20);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  keep_large_allocations();
+  using namespace pv::cli;
+  CLI::App app{"polyview: headless batch renderer for non-linear perspectives and augmented panoramas"};
+  app.set_version_flag("--version", std::string("polyview ") + pv::kPolyviewVersion);
+  app.require_subcommand(1);
+  std::map<const CLI::App*, Runner> runners;
+  for (auto add : {add_render_command, add_validate_command, add_project_command, add_compare_command,
+                   add_info_command}) {
+    Runner run = add(app);
+    runners[app.get_subcommands({}).back()] = std::move(run);
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitBadInput;
+  }
+  try {
+    return runners.at(app.get_subcommands().front())();
+  } catch (const pv::InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "polyview: %s\n", e.what());
+    return kExitFailure;
+  }
+}

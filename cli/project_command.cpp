@@ -1,0 +1,54 @@
+// polyview project SCENE -o FILE.csv: the projected vertices (canonical screen space) by the CPU twin.
+#include <cstdio>
+#include <fstream>
+
+#include "cli/commands.h"
+#include "core/error.h"
+#include "render/project_vertices.h"
+#include "render/scene_renderer.h"
+
+namespace pv::cli {
+namespace {
+
+struct ProjectParams {
+  std::string scene;
+  std::string output;
+  int frame = 0;
+};
+
+int run_project(const ProjectParams& p) {
+  const Scene scene = load_scene(p.scene);
+  const std::vector<Mesh> meshes = load_scene_meshes(scene);
+  if (p.output == "-") {
+    write_projected_vertices_csv(scene, meshes, std::cout);
+    return kExitOk;
+  }
+  const std::filesystem::path out(p.output);
+  if (out.extension() != ".csv") throw InputError("-o", "", "\"" + p.output + "\" is not a .csv file");
+  const std::filesystem::path tmp = out.string() + ".tmp";
+  {
+    std::ofstream file(tmp, std::ios::binary);
+    write_projected_vertices_csv(scene, meshes, file);
+    file.close();
+    if (!file) {
+      std::filesystem::remove(tmp);
+      throw RuntimeFailure(p.output + ": cannot write");
+    }
+  }
+  std::filesystem::rename(tmp, out);
+  std::printf("%s\n", p.output.c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner add_project_command(CLI::App& app) {
+  auto params = std::make_shared<ProjectParams>();
+  CLI::App* cmd = app.add_subcommand("project", "Write every vertex's projected position (CSV: mesh,vertex,x,y,z)");
+  cmd->add_option("scene", params->scene, "Scene file (JSON)")->required();
+  cmd->add_option("-o,--output", params->output, "Output .csv file, or - for standard output")->required();
+  cmd->add_option("--frame", params->frame, "Frame number")->check(CLI::NonNegativeNumber);
+  return [params] { return run_project(*params); };
+}
+
+}  // namespace pv::cli

@@ -1,0 +1,51 @@
+// polyview gpu: the offscreen OpenGL 4.5 core context, through EGL (device platform or
+// surfaceless) or OSMesa. One context per process, reused for every frame.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gpu/gl_api.h"
+
+namespace pv {
+
+enum class Backend { Auto, Egl, OSMesa };
+
+// The one name table for backends, shared by the CLI, the scene and messages.
+std::string_view backend_name(Backend backend);
+bool parse_backend(std::string_view name, Backend& backend);  // "auto" | "egl" | "osmesa"
+
+struct ContextInfo {
+  std::string backend;   // "egl-device", "egl-surfaceless" or "osmesa"
+  std::string device;    // EGL device description, when there is one
+  std::string vendor, renderer, version, glsl_version;
+  int max_samples = 0;
+  int max_texture_size = 0;
+  int max_renderbuffer_size = 0;
+  int max_uniform_block_size = 0;
+};
+
+class GlContext {
+ public:
+  virtual ~GlContext() = default;
+  const GlApi& gl() const { return gl_; }
+  const ContextInfo& info() const { return info_; }
+
+ protected:
+  GlApi gl_;
+  ContextInfo info_;
+  // Loads the GL table and fills info_; returns an error message or "".
+  std::string finish_setup(GlProcLoader loader);
+};
+
+// Tries, for Auto: EGL hardware devices, EGL surfaceless, EGL software device, OSMesa.
+// Throws RuntimeFailure listing every attempt and why it failed when none gives GL 4.5 core.
+std::unique_ptr<GlContext> create_gl_context(Backend backend);
+
+// Attempts of one backend family; each appends "name: reason" to `tried` on failure.
+std::unique_ptr<GlContext> try_egl_contexts(std::vector<std::string>& tried);
+std::unique_ptr<GlContext> try_osmesa_context(std::vector<std::string>& tried);
+
+}  // namespace pv

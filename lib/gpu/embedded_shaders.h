@@ -1,0 +1,9 @@
+// polyview gpu: the GLSL sources of shaders/, embedded at build time by shaders/embed_shaders.cmake.
+// Each is the file's text without a #version line; program.cpp prepends it and the shared header.
+#pragma once
+
+namespace pv::shaders {
+extern const char* const projection_glsl;  // shared projection math (also compiled as C++)
+extern const char* const mesh_vert;
+extern const char* const mesh_frag;
+}  // namespace pv::shaders

@@ -1,0 +1,151 @@
+#include "gpu/mesh_renderer.h"
+
+#include <string>
+
+#include "core/error.h"
+#include "gpu/embedded_shaders.h"
+#include "gpu/program.h"
+
+namespace pv {
+namespace {
+
+// Mirrors the std140 block "Frame" of shaders/mesh.vert and mesh.frag.
+struct FrameUniforms {
+  PvCamera camera;
+  glm::vec4 light_direction[kMaxLights];
+  glm::vec4 light_radiance[kMaxLights];
+  glm::vec4 ambient;
+  glm::ivec4 counts;
+};
+
+void check_gl(const GlApi& gl, const char* stage) {
+  const GLenum error = gl.GetError();
+  if (error != GL_NO_ERROR) throw RuntimeFailure(std::string("GL error ") + std::to_string(error) + " in " + stage);
+}
+
+}  // namespace
+
+MeshRenderer::MeshRenderer(GlContext& context) : gl_(context.gl()), target_(context.gl()) {
+  program_ = build_program(gl_, shaders::mesh_vert, shaders::mesh_frag);
+  feedback_program_ = build_program(gl_, shaders::mesh_vert, nullptr, {"gl_Position"});
+  gl_.CreateBuffers(1, &frame_ubo_);
+  gl_.NamedBufferData(frame_ubo_, sizeof(FrameUniforms), nullptr, GL_DYNAMIC_DRAW);
+  check_gl(gl_, "renderer set-up");
+}
+
+MeshRenderer::~MeshRenderer() {
+  for (GpuMesh& m : meshes_) {
+    const GLuint buffers[] = {m.positions, m.normals, m.indices};
+    gl_.DeleteBuffers(3, buffers);
+    gl_.DeleteVertexArrays(1, &m.vao);
+  }
+  gl_.DeleteBuffers(1, &frame_ubo_);
+  gl_.DeleteProgram(program_);
+  gl_.DeleteProgram(feedback_program_);
+}
+
+int MeshRenderer::upload(const Mesh& mesh) {
+  GpuMesh m;
+  m.vertex_count = static_cast<GLsizei>(mesh.positions.size());
+  m.index_count = static_cast<GLsizei>(mesh.indices.size());
+  GLuint buffers[3];
+  gl_.CreateBuffers(3, buffers);
+  m.positions = buffers[0];
+  m.normals = buffers[1];
+  m.indices = buffers[2];
+  gl_.NamedBufferData(m.positions, mesh.positions.size() * sizeof(glm::vec3), mesh.positions.data(), GL_STATIC_DRAW);
+  gl_.NamedBufferData(m.normals, mesh.normals.size() * sizeof(glm::vec3), mesh.normals.data(), GL_STATIC_DRAW);
+  gl_.NamedBufferData(m.indices, mesh.indices.size() * sizeof(uint32_t), mesh.indices.data(), GL_STATIC_DRAW);
+  gl_.CreateVertexArrays(1, &m.vao);
+  const GLuint sources[] = {m.positions, m.normals};
+  for (GLuint attrib = 0; attrib < 2; ++attrib) {
+    gl_.VertexArrayVertexBuffer(m.vao, attrib, sources[attrib], 0, sizeof(glm::vec3));
+    gl_.VertexArrayAttribFormat(m.vao, attrib, 3, GL_FLOAT, GL_FALSE, 0);
+    gl_.VertexArrayAttribBinding(m.vao, attrib, attrib);
+    gl_.EnableVertexArrayAttrib(m.vao, attrib);
+  }
+  gl_.VertexArrayElementBuffer(m.vao, m.indices);
+  check_gl(gl_, "mesh upload");
+  meshes_.push_back(m);
+  return static_cast<int>(meshes_.size()) - 1;
+}
+
+void MeshRenderer::set_frame_uniforms(const PvCamera& camera, const FrameLighting& lighting) {
+  FrameUniforms u{};
+  u.camera = camera;
+  const int n = static_cast<int>(std::min<size_t>(lighting.lights.size(), kMaxLights));
+  for (int i = 0; i < n; ++i) {
+    u.light_direction[i] = glm::vec4(glm::normalize(lighting.lights[i].direction), 0.0f);
+    u.light_radiance[i] = glm::vec4(lighting.lights[i].radiance, 0.0f);
+  }
+  u.ambient = glm::vec4(lighting.ambient, 0.0f);
+  u.counts = glm::ivec4(n, 0, 0, 0);
+  gl_.NamedBufferSubData(frame_ubo_, 0, sizeof(u), &u);
+  gl_.BindBufferBase(GL_UNIFORM_BUFFER, 0, frame_ubo_);
+}
+
+void MeshRenderer::set_draw_uniforms(GLuint program, const glm::mat4& model, const glm::vec3& color) {
+  const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(model)));
+  gl_.ProgramUniformMatrix4fv(program, gl_.GetUniformLocation(program, "model"), 1, GL_FALSE, &model[0][0]);
+  gl_.ProgramUniformMatrix3fv(program, gl_.GetUniformLocation(program, "normal_matrix"), 1, GL_FALSE,
+                              &normal_matrix[0][0]);
+  const GLint color_location = gl_.GetUniformLocation(program, "base_color");
+  if (color_location >= 0) {
+    const glm::vec4 c(color, 1.0f);
+    gl_.ProgramUniform4fv(program, color_location, 1, &c[0]);
+  }
+}
+
+Image MeshRenderer::render(const PvCamera& camera, const FrameLighting& lighting,
+                           const std::vector<DrawItem>& items, const FrameRequest& request) {
+  target_.begin(request.target, &request.background[0]);
+  set_frame_uniforms(camera, lighting);
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.DepthFunc(GL_LESS);
+  gl_.Enable(GL_MULTISAMPLE);
+  gl_.UseProgram(program_);
+  for (const DrawItem& item : items) {
+    const GpuMesh& m = meshes_.at(static_cast<size_t>(item.mesh));
+    set_draw_uniforms(program_, item.model, item.color);
+    gl_.BindVertexArray(m.vao);
+    gl_.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
+  }
+  check_gl(gl_, "drawing");
+  Image image;
+  std::vector<float> screen_depth;
+  target_.read(image, request.read_depth ? &screen_depth : nullptr);
+  if (request.read_depth) {
+    image.depth.resize(screen_depth.size());
+    const float far = camera.lens.w;
+    for (size_t i = 0; i < screen_depth.size(); ++i) {
+      // Background (z_s = 1 after the clear) reports the far distance.
+      image.depth[i] = screen_depth[i] >= 1.0f ? far : glsl::pv_view_depth_from_screen(camera, screen_depth[i]);
+    }
+  }
+  return image;
+}
+
+std::vector<glm::vec4> MeshRenderer::capture_clip_positions(int mesh, const glm::mat4& model,
+                                                            const PvCamera& camera) {
+  const GpuMesh& m = meshes_.at(static_cast<size_t>(mesh));
+  GLuint buffer = 0;
+  gl_.CreateBuffers(1, &buffer);
+  gl_.NamedBufferData(buffer, m.vertex_count * sizeof(glm::vec4), nullptr, GL_STATIC_READ);
+  set_frame_uniforms(camera, FrameLighting{});
+  set_draw_uniforms(feedback_program_, model, glm::vec3(1.0f));
+  gl_.UseProgram(feedback_program_);
+  gl_.BindVertexArray(m.vao);
+  gl_.BindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, buffer);
+  gl_.Enable(GL_RASTERIZER_DISCARD);
+  gl_.BeginTransformFeedback(GL_POINTS);
+  gl_.DrawArrays(GL_POINTS, 0, m.vertex_count);
+  gl_.EndTransformFeedback();
+  gl_.Disable(GL_RASTERIZER_DISCARD);
+  std::vector<glm::vec4> clip(static_cast<size_t>(m.vertex_count));
+  gl_.GetNamedBufferSubData(buffer, 0, clip.size() * sizeof(glm::vec4), clip.data());
+  gl_.DeleteBuffers(1, &buffer);
+  check_gl(gl_, "transform feedback");
+  return clip;
+}
+
+}  // namespace pv

@@ -1,0 +1,67 @@
+// polyview gpu: uploads meshes once and draws frames of them with the embedded vertex program;
+// also captures the vertex program's clip positions (transform feedback) to check the CPU twin.
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "camera/projection.h"
+#include "gpu/context.h"
+#include "gpu/render_target.h"
+#include "image/image.h"
+#include "mesh/mesh.h"
+
+namespace pv {
+
+inline constexpr int kMaxLights = 8;
+
+struct DirectionalLight {
+  glm::vec3 direction{0.0f, 0.0f, 1.0f};  // world unit vector towards the light
+  glm::vec3 radiance{1.0f};               // linear RGB color * intensity
+};
+
+struct FrameLighting {
+  std::vector<DirectionalLight> lights;  // at most kMaxLights
+  glm::vec3 ambient{0.1f};               // linear RGB
+};
+
+struct DrawItem {
+  int mesh = -1;                   // id from MeshRenderer::upload
+  glm::mat4 model{1.0f};           // object -> world
+  glm::vec3 color{0.8f};           // linear RGB base color
+};
+
+struct FrameRequest {
+  TargetFormat target;
+  glm::vec4 background{0.0f};  // linear RGBA, premultiplied; alpha 0 = transparent
+  bool read_depth = false;     // fill Image::depth with view depth
+};
+
+class MeshRenderer {
+ public:
+  explicit MeshRenderer(GlContext& context);
+  ~MeshRenderer();
+  MeshRenderer(const MeshRenderer&) = delete;
+  MeshRenderer& operator=(const MeshRenderer&) = delete;
+
+  int upload(const Mesh& mesh);  // returns the mesh id
+  Image render(const PvCamera& camera, const FrameLighting& lighting,
+               const std::vector<DrawItem>& items, const FrameRequest& request);
+  // gl_Position of every vertex of a mesh, as the vertex program computes it.
+  std::vector<glm::vec4> capture_clip_positions(int mesh, const glm::mat4& model, const PvCamera& camera);
+
+ private:
+  struct GpuMesh {
+    GLuint vao = 0, positions = 0, normals = 0, indices = 0;
+    GLsizei vertex_count = 0, index_count = 0;
+  };
+  void set_frame_uniforms(const PvCamera& camera, const FrameLighting& lighting);
+  void set_draw_uniforms(GLuint program, const glm::mat4& model, const glm::vec3& color);
+  const GlApi& gl_;
+  GLuint program_ = 0, feedback_program_ = 0, frame_ubo_ = 0;
+  std::vector<GpuMesh> meshes_;
+  RenderTarget target_;
+};
+
+}  // namespace pv

@@ -1,0 +1,48 @@
+#include "gpu/program.h"
+
+#include "core/error.h"
+#include "gpu/embedded_shaders.h"
+
+namespace pv {
+namespace {
+
+GLuint compile_stage(const GlApi& gl, GLenum stage, const char* body, const char* stage_name) {
+  const char* parts[] = {"#version 450 core\n#define PV_FN\n", shaders::projection_glsl, "\n#line 1 1\n", body};
+  const GLuint shader = gl.CreateShader(stage);
+  gl.ShaderSource(shader, 4, parts, nullptr);
+  gl.CompileShader(shader);
+  GLint ok = GL_FALSE;
+  gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (ok == GL_TRUE) return shader;
+  char log[4096] = {0};
+  gl.GetShaderInfoLog(shader, sizeof(log), nullptr, log);
+  gl.DeleteShader(shader);
+  throw RuntimeFailure(std::string("compiling the ") + stage_name + " shader failed: " + log);
+}
+
+}  // namespace
+
+GLuint build_program(const GlApi& gl, const char* vertex_source, const char* fragment_source,
+                     const std::vector<const char*>& feedback_varyings) {
+  const GLuint vs = compile_stage(gl, GL_VERTEX_SHADER, vertex_source, "vertex");
+  const GLuint fs = fragment_source ? compile_stage(gl, GL_FRAGMENT_SHADER, fragment_source, "fragment") : 0;
+  const GLuint program = gl.CreateProgram();
+  gl.AttachShader(program, vs);
+  if (fs) gl.AttachShader(program, fs);
+  if (!feedback_varyings.empty()) {
+    gl.TransformFeedbackVaryings(program, static_cast<GLsizei>(feedback_varyings.size()),
+                                 feedback_varyings.data(), GL_INTERLEAVED_ATTRIBS);
+  }
+  gl.LinkProgram(program);
+  gl.DeleteShader(vs);
+  if (fs) gl.DeleteShader(fs);
+  GLint ok = GL_FALSE;
+  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (ok == GL_TRUE) return program;
+  char log[4096] = {0};
+  gl.GetProgramInfoLog(program, sizeof(log), nullptr, log);
+  gl.DeleteProgram(program);
+  throw RuntimeFailure(std::string("linking a shader program failed: ") + log);
+}
+
+}  // namespace pv

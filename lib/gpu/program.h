@@ -1,0 +1,18 @@
+// polyview gpu: compiling and linking the embedded shader programs, with the shared projection
+// header prepended so the vertex program and the CPU twin use the same functions.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gpu/gl_api.h"
+
+namespace pv {
+
+// Builds "#version 450 core" + projection.glsl + the stage source for each stage; throws
+// RuntimeFailure with the driver's log on a compile or link error. `feedback_varyings`, when
+// given, are captured by transform feedback (interleaved) and set before linking.
+GLuint build_program(const GlApi& gl, const char* vertex_source, const char* fragment_source,
+                     const std::vector<const char*>& feedback_varyings = {});
+
+}  // namespace pv

@@ -1,0 +1,99 @@
+#include "image/image_io.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <system_error>
+
+#include <OpenImageIO/imageio.h>
+
+#include "core/error.h"
+#include "core/version.h"
+
+namespace pv {
+namespace {
+
+// PNG pixels: un-premultiply in linear light, then encode sRGB (alpha stays linear).
+std::vector<float> png_pixels(const Image& image) {
+  std::vector<float> out(image.rgba.size());
+  for (size_t i = 0; i < image.rgba.size(); i += 4) {
+    const float a = std::clamp(image.rgba[i + 3], 0.0f, 1.0f);
+    for (int c = 0; c < 3; ++c) {
+      const float straight = a > 0.0f ? image.rgba[i + c] / a : 0.0f;
+      out[i + c] = linear_to_srgb(std::clamp(straight, 0.0f, 1.0f));
+    }
+    out[i + 3] = a;
+  }
+  return out;
+}
+
+// EXR pixels: R G B A (+ Z) interleaved.
+std::vector<float> exr_pixels(const Image& image, int channels) {
+  if (channels == 4) return image.rgba;
+  std::vector<float> out(static_cast<size_t>(image.width) * image.height * 5);
+  for (size_t p = 0, n = out.size() / 5; p < n; ++p) {
+    std::copy_n(&image.rgba[p * 4], 4, &out[p * 5]);
+    out[p * 5 + 4] = image.depth[p];
+  }
+  return out;
+}
+
+OIIO::ImageSpec make_spec(const Image& image, ImageFormat format, int bit_depth, const ImageMetadata& m) {
+  const bool exr = format == ImageFormat::Exr;
+  const int channels = exr && !image.depth.empty() ? 5 : 4;
+  const OIIO::TypeDesc type = !exr ? (bit_depth == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8)
+                                   : (bit_depth == 32 ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF);
+  OIIO::ImageSpec spec(image.width, image.height, channels, type);
+  spec.channelnames = {"R", "G", "B", "A"};
+  if (channels == 5) {
+    spec.channelnames.push_back("Z");
+    spec.z_channel = 4;
+  }
+  spec.alpha_channel = 3;
+  spec.attribute("Software", std::string("polyview ") + kPolyviewVersion);
+  spec.attribute("polyview:version", kPolyviewVersion);
+  spec.attribute("polyview:scene_hash", m.scene_hash);
+  for (const auto& [key, value] : m.extra) spec.attribute("polyview:" + key, value);
+  spec.attribute("worldtocamera", OIIO::TypeMatrix, &m.world_to_camera[0][0]);
+  spec.attribute("worldtoscreen", OIIO::TypeMatrix, &m.world_to_ndc[0][0]);
+  spec.attribute("worldToNDC", OIIO::TypeMatrix, &m.world_to_ndc[0][0]);
+  if (exr) {
+    spec.attribute("compression", "zip");
+    spec.attribute("oiio:ColorSpace", "Linear");
+  } else {
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    spec.attribute("oiio:UnassociatedAlpha", 1);  // we un-premultiplied already
+    spec.attribute("png:compressionLevel", 4);
+  }
+  return spec;
+}
+
+}  // namespace
+
+float linear_to_srgb(float v) {
+  return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+}
+
+void write_image(const Image& image, const std::filesystem::path& path, ImageFormat format,
+                 int bit_depth, const ImageMetadata& metadata) {
+  const OIIO::ImageSpec spec = make_spec(image, format, bit_depth, metadata);
+  const std::vector<float> pixels = format == ImageFormat::Exr ? exr_pixels(image, spec.nchannels) : png_pixels(image);
+  std::error_code ec;
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
+  if (ec) throw RuntimeFailure(path.string() + ": cannot create the output folder: " + ec.message());
+  const std::filesystem::path tmp =
+      path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
+  auto out = OIIO::ImageOutput::create(format == ImageFormat::Exr ? "openexr" : "png");
+  if (!out) throw RuntimeFailure(path.string() + ": no OpenImageIO writer: " + OIIO::geterror());
+  bool ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixels.data());
+  ok = out->close() && ok;
+  if (ok) std::filesystem::rename(tmp, path, ec);
+  if (!ok || ec) {
+    const std::string reason = ok ? ec.message() : out->geterror();
+    std::filesystem::remove(tmp, ec);
+    throw RuntimeFailure(path.string() + ": cannot write the image: " + reason);
+  }
+}
+
+}  // namespace pv

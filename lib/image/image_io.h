@@ -1,0 +1,32 @@
+// polyview image: writing frames with OpenImageIO (PNG 8/16-bit sRGB, EXR half/float linear with
+// R G B A Z) atomically: a temporary file in the same folder, renamed when complete.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "image/image.h"
+
+namespace pv {
+
+struct ImageMetadata {
+  std::string scene_hash;
+  glm::mat4 world_to_camera{1.0f};  // OpenEXR worldToCamera (camera looks down -z)
+  glm::mat4 world_to_ndc{1.0f};     // OpenEXR worldToNDC: world -> canonical screen after the divide
+  std::vector<std::pair<std::string, std::string>> extra;  // more "polyview:key" = value strings
+};
+
+// Writes `image` to `path`. PNG: un-premultiplied, sRGB-encoded, 8 or 16 bits. EXR: linear
+// premultiplied RGBA (+ Z when the image has depth), 16 = half, 32 = float. Creates the folder.
+// Throws RuntimeFailure (naming the file and OIIO's reason) and leaves no file behind on failure.
+void write_image(const Image& image, const std::filesystem::path& path, ImageFormat format,
+                 int bit_depth, const ImageMetadata& metadata);
+
+// Linear -> sRGB transfer (IEC 61966-2-1), for values in [0, 1].
+float linear_to_srgb(float linear);
+
+}  // namespace pv

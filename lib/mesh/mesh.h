@@ -1,0 +1,42 @@
+// polyview mesh: the triangle mesh every renderer path consumes, and the functions that make one.
+// Loaders read files (glTF via tinygltf; PLY/OBJ/OFF/STL via Assimp; .gz for any); generators build the papers' shapes.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace pv {
+
+// An indexed triangle mesh in its own (object) space.
+struct Mesh {
+  std::vector<glm::vec3> positions;  // object space
+  std::vector<glm::vec3> normals;    // object space, unit length, one per position
+  std::vector<uint32_t> indices;     // three per triangle, each < positions.size()
+};
+
+// Reads a mesh file; the format comes from the extension (.gltf .glb .ply .obj .off .stl, each
+// optionally followed by .gz). glTF node transforms are applied. Missing normals are computed.
+// Throws InputError naming the file and what failed for a missing, corrupt or truncated file.
+Mesh load_mesh_file(const std::filesystem::path& path);
+
+// Area-weighted vertex normals (sum of unnormalised face normals), replacing any present.
+void compute_normals(Mesh& mesh);
+
+// Axis-aligned bounds of the positions; both zero for an empty mesh.
+struct Bounds {
+  glm::vec3 min{0.0f};
+  glm::vec3 max{0.0f};
+};
+Bounds mesh_bounds(const Mesh& mesh);
+
+// Built-in procedural meshes, centred at the origin.
+Mesh make_sphere(int segments = 64, int rings = 32);  // radius 1
+Mesh make_box();                                      // the cube [-1, 1]^3, flat normals per face
+Mesh make_helix();        // the widgets paper's helix: a tube wound round the y axis (about 13k vertices)
+Mesh make_knotted_mug();  // the widgets paper's mug: a knotted tube inside, a knotted handle
+
+}  // namespace pv

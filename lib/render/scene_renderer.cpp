@@ -1,0 +1,87 @@
+#include "render/scene_renderer.h"
+
+#include "core/error.h"
+#include "image/image_io.h"
+
+namespace pv {
+
+std::vector<Mesh> load_scene_meshes(const Scene& scene) {
+  std::vector<Mesh> meshes;
+  for (size_t i = 0; i < scene.meshes.size(); ++i) {
+    const MeshItem& item = scene.meshes[i];
+    if (item.procedural == "sphere") meshes.push_back(make_sphere());
+    else if (item.procedural == "box") meshes.push_back(make_box());
+    else if (item.procedural == "helix") meshes.push_back(make_helix());
+    else if (item.procedural == "knotted_mug") meshes.push_back(make_knotted_mug());
+    else {
+      try {
+        meshes.push_back(load_mesh_file(item.file));
+      } catch (const InputError& e) {
+        // Say which scene entry pulled the file in, as well as what is wrong with the file.
+        throw InputError(e.file(), e.where(), e.message() + " (mesh /meshes/" + std::to_string(i) + " of " + scene.file + ")");
+      }
+    }
+  }
+  return meshes;
+}
+
+PvCamera scene_gpu_camera(const Scene& scene) {
+  const float aspect = static_cast<float>(scene.output.width) / static_cast<float>(scene.output.height);
+  return make_gpu_camera(scene.camera, aspect);
+}
+
+FrameLighting scene_lighting(const Scene& scene) {
+  FrameLighting lighting;
+  lighting.ambient = scene.ambient;
+  const glm::vec3 to_eye = glm::normalize(scene.camera.eye - scene.camera.center);
+  for (const Light& light : scene.lights) {
+    DirectionalLight l;
+    l.direction = light.type == LightType::Headlight ? to_eye : glm::normalize(light.direction);
+    l.radiance = light.color * light.intensity;
+    lighting.lights.push_back(l);
+  }
+  return lighting;
+}
+
+std::string frame_output_path(const std::string& pattern, int frame) {
+  const size_t start = pattern.find('#');
+  if (start == std::string::npos) return pattern;
+  const size_t end = pattern.find_first_not_of('#', start);
+  const size_t width = (end == std::string::npos ? pattern.size() : end) - start;
+  std::string number = std::to_string(frame);
+  if (number.size() < width) number.insert(0, width - number.size(), '0');
+  return pattern.substr(0, start) + number + (end == std::string::npos ? "" : pattern.substr(end));
+}
+
+SceneRenderer::SceneRenderer(const Scene& scene, const std::vector<Mesh>& meshes, Backend backend)
+    : scene_(scene), context_(create_gl_context(backend)) {
+  renderer_ = std::make_unique<MeshRenderer>(*context_);
+  for (const Mesh& mesh : meshes) mesh_ids_.push_back(renderer_->upload(mesh));
+}
+
+Image SceneRenderer::render(int /*frame*/) {
+  // Frames do not change the scene yet (animation tracks come with the batch issue).
+  const OutputSettings& o = scene_.output;
+  FrameRequest request;
+  request.target = {o.width, o.height, std::min(o.samples, std::max(1, context_->info().max_samples)),
+                    o.format == ImageFormat::Exr && o.bit_depth == 32};
+  request.background = glm::vec4(glm::vec3(o.background) * o.background.a, o.background.a);  // premultiplied
+  request.read_depth = o.format == ImageFormat::Exr;
+  std::vector<DrawItem> items;
+  for (size_t i = 0; i < scene_.meshes.size(); ++i)
+    items.push_back({mesh_ids_[i], scene_.meshes[i].transform, scene_.meshes[i].color});
+  return renderer_->render(scene_gpu_camera(scene_), scene_lighting(scene_), items, request);
+}
+
+void SceneRenderer::render_to_file(int frame, const std::filesystem::path& path) {
+  const Image image = render(frame);
+  ImageMetadata metadata;
+  metadata.scene_hash = scene_.hash;
+  metadata.world_to_camera = world_to_camera_matrix(scene_.camera);
+  metadata.world_to_ndc = world_to_ndc_matrix(scene_gpu_camera(scene_));
+  metadata.extra = {{"frame", std::to_string(frame)}, {"backend", context_->info().backend},
+                    {"renderer", context_->info().renderer}};
+  write_image(image, path, scene_.output.format, scene_.output.bit_depth, metadata);
+}
+
+}  // namespace pv

@@ -1,0 +1,49 @@
+// polyview render: a scene's meshes loaded once, one GL context and renderer, and a frame rendered
+// and written on request. The pieces the CLI's render, project and the benchmarks share.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "camera/camera.h"
+#include "gpu/context.h"
+#include "gpu/mesh_renderer.h"
+#include "image/image.h"
+#include "mesh/mesh.h"
+#include "scene/scene.h"
+
+namespace pv {
+
+// Every mesh of the scene (file or procedural), in scene order. Throws InputError naming the
+// mesh's JSON pointer when its file is bad.
+std::vector<Mesh> load_scene_meshes(const Scene& scene);
+
+// The GPU camera of the scene (for its output's aspect).
+PvCamera scene_gpu_camera(const Scene& scene);
+
+// The lights of the scene in world space (a headlight points from the scene towards the eye).
+FrameLighting scene_lighting(const Scene& scene);
+
+// Output pattern -> file name: the first run of '#' becomes the zero-padded frame number.
+std::string frame_output_path(const std::string& pattern, int frame);
+
+class SceneRenderer {
+ public:
+  SceneRenderer(const Scene& scene, const std::vector<Mesh>& meshes, Backend backend);
+  Image render(int frame);
+  // Renders `frame` and writes it to `path`, atomically.
+  void render_to_file(int frame, const std::filesystem::path& path);
+  const ContextInfo& context_info() const { return context_->info(); }
+  MeshRenderer& mesh_renderer() { return *renderer_; }
+  const std::vector<int>& mesh_ids() const { return mesh_ids_; }
+
+ private:
+  const Scene& scene_;
+  std::unique_ptr<GlContext> context_;
+  std::unique_ptr<MeshRenderer> renderer_;
+  std::vector<int> mesh_ids_;
+};
+
+}  // namespace pv

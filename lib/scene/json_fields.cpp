@@ -1,0 +1,172 @@
+#include "scene/json_fields.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+
+namespace pv {
+namespace {
+
+size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string type_name(const Json& v) {
+  if (v.is_array()) return "an array";
+  if (v.is_object()) return "an object";
+  if (v.is_string()) return "a string";
+  if (v.is_boolean()) return "a boolean";
+  if (v.is_number()) return "a number";
+  return "null";
+}
+
+}  // namespace
+
+std::string json_pointer_append(const std::string& pointer, std::string_view key) {
+  std::string out = pointer + "/";
+  for (char c : key) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+
+std::string nearest_name(std::string_view name, const std::vector<std::string>& valid) {
+  std::string best;
+  size_t best_distance = std::max<size_t>(2, name.size() / 3) + 1;
+  for (const std::string& v : valid) {
+    const size_t d = edit_distance(name, v);
+    if (d < best_distance) {
+      best_distance = d;
+      best = v;
+    }
+  }
+  return best;
+}
+
+void require_finite(double value, const std::string& file, const std::string& pointer) {
+  if (!std::isfinite(value)) throw InputError(file, pointer, "must be a finite number");
+}
+
+JsonFields::JsonFields(const Json& value, std::string pointer, std::string file)
+    : value_(value), pointer_(std::move(pointer)), file_(std::move(file)) {
+  if (!value_.is_object())
+    throw InputError(file_, pointer_.empty() ? "/" : pointer_, "is " + type_name(value_) + "; expected an object");
+}
+
+bool JsonFields::has(std::string_view key) { return get(key) != nullptr; }
+
+const Json* JsonFields::get(std::string_view key) {
+  known_.emplace(key);
+  auto it = value_.find(std::string(key));
+  return it == value_.end() ? nullptr : &*it;
+}
+
+void JsonFields::fail(std::string_view key, const std::string& message) const {
+  throw InputError(file_, pointer(key), message);
+}
+
+double JsonFields::number(std::string_view key, double fallback) {
+  const Json* v = get(key);
+  if (!v) return fallback;
+  if (!v->is_number()) fail(key, "is " + type_name(*v) + "; expected a number");
+  const double d = v->get<double>();
+  require_finite(d, file_, pointer(key));
+  return d;
+}
+
+int JsonFields::integer(std::string_view key, int fallback, int min, int max) {
+  const Json* v = get(key);
+  if (!v) return fallback;
+  const double d = v->is_number() ? v->get<double>() : std::numeric_limits<double>::quiet_NaN();
+  if (!v->is_number() || d != std::floor(d))
+    fail(key, "is " + (v->is_number() ? v->dump() : type_name(*v)) + "; expected an integer");
+  if (d < min || d > max)
+    fail(key, "is " + v->dump() + "; expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  return static_cast<int>(d);
+}
+
+bool JsonFields::boolean(std::string_view key, bool fallback) {
+  const Json* v = get(key);
+  if (!v) return fallback;
+  if (!v->is_boolean()) fail(key, "is " + type_name(*v) + "; expected true or false");
+  return v->get<bool>();
+}
+
+std::string JsonFields::string(std::string_view key, const std::string& fallback) {
+  const Json* v = get(key);
+  if (!v) return fallback;
+  if (!v->is_string()) fail(key, "is " + type_name(*v) + "; expected a string");
+  return v->get<std::string>();
+}
+
+std::string JsonFields::choice(std::string_view key, const std::string& fallback,
+                               const std::vector<std::string>& names) {
+  const std::string s = string(key, fallback);
+  if (std::find(names.begin(), names.end(), s) != names.end()) return s;
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : " | ") + n;
+  const std::string near = nearest_name(s, names);
+  fail(key, "is \"" + s + "\"; expected one of " + list + (near.empty() ? "" : " (did you mean \"" + near + "\"?)"));
+}
+
+std::vector<double> JsonFields::numbers(std::string_view key, size_t count) {
+  const Json& v = *get(key);
+  if (!v.is_array() || v.size() != count)
+    fail(key, "is " + (v.is_array() ? "an array of " + std::to_string(v.size()) : type_name(v)) +
+                  "; expected an array of " + std::to_string(count) + " numbers");
+  std::vector<double> out;
+  for (size_t i = 0; i < count; ++i) {
+    const std::string at = json_pointer_append(pointer(key), std::to_string(i));
+    if (!v[i].is_number()) throw InputError(file_, at, "is " + type_name(v[i]) + "; expected a number");
+    out.push_back(v[i].get<double>());
+    require_finite(out.back(), file_, at);
+  }
+  return out;
+}
+
+glm::vec2 JsonFields::vec2(std::string_view key, glm::vec2 fallback) {
+  if (!has(key)) return fallback;
+  const auto n = numbers(key, 2);
+  return {n[0], n[1]};
+}
+
+glm::vec3 JsonFields::vec3(std::string_view key, glm::vec3 fallback) {
+  if (!has(key)) return fallback;
+  const auto n = numbers(key, 3);
+  return {n[0], n[1], n[2]};
+}
+
+glm::vec4 JsonFields::vec4(std::string_view key, glm::vec4 fallback) {
+  if (!has(key)) return fallback;
+  const auto n = numbers(key, 4);
+  return {n[0], n[1], n[2], n[3]};
+}
+
+void JsonFields::finish() const {
+  for (auto it = value_.begin(); it != value_.end(); ++it) {
+    if (known_.count(it.key())) continue;
+    const std::vector<std::string> valid(known_.begin(), known_.end());
+    const std::string near = nearest_name(it.key(), valid);
+    std::string list;
+    for (const std::string& k : valid) list += (list.empty() ? "" : ", ") + k;
+    throw InputError(file_, pointer(it.key()),
+                     "unknown key" + (near.empty() ? "; expected one of " + list : "; did you mean \"" + near + "\"?"));
+  }
+}
+
+}  // namespace pv

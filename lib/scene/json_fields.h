@@ -1,0 +1,58 @@
+// polyview scene: typed, located access to the fields of one JSON object. Every getter records
+// its key; finish() rejects keys nobody asked for and suggests the nearest valid one.
+#pragma once
+
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
+namespace pv {
+
+using Json = nlohmann::json;
+
+// "/a/b" + key, escaping '~' and '/' as RFC 6901 asks.
+std::string json_pointer_append(const std::string& pointer, std::string_view key);
+// The valid name closest to `name` by edit distance, or "" when none is close.
+std::string nearest_name(std::string_view name, const std::vector<std::string>& valid);
+
+class JsonFields {
+ public:
+  // Throws InputError unless `value` is an object.
+  JsonFields(const Json& value, std::string pointer, std::string file);
+
+  bool has(std::string_view key);
+  const Json* get(std::string_view key);  // nullptr when absent
+  std::string pointer(std::string_view key) const { return json_pointer_append(pointer_, key); }
+  const std::string& file() const { return file_; }
+  const std::string& pointer() const { return pointer_; }
+
+  // Typed getters: absent -> fallback; present with a wrong type or value -> InputError.
+  double number(std::string_view key, double fallback);
+  int integer(std::string_view key, int fallback, int min, int max);
+  bool boolean(std::string_view key, bool fallback);
+  std::string string(std::string_view key, const std::string& fallback);
+  // One of `names`; the error lists them.
+  std::string choice(std::string_view key, const std::string& fallback, const std::vector<std::string>& names);
+  glm::vec2 vec2(std::string_view key, glm::vec2 fallback);
+  glm::vec3 vec3(std::string_view key, glm::vec3 fallback);
+  glm::vec4 vec4(std::string_view key, glm::vec4 fallback);
+
+  [[noreturn]] void fail(std::string_view key, const std::string& message) const;
+  // Rejects the first key no getter asked for.
+  void finish() const;
+
+ private:
+  std::vector<double> numbers(std::string_view key, size_t count);
+  const Json& value_;
+  std::string pointer_, file_;
+  std::set<std::string, std::less<>> known_;
+};
+
+// Checks a number read from JSON is finite (JSON cannot say NaN, but overrides and big exponents can).
+void require_finite(double value, const std::string& file, const std::string& pointer);
+
+}  // namespace pv

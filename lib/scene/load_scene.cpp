@@ -1,0 +1,224 @@
+// Scene loading: JSON text -> validated Scene. One function per scene section.
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/error.h"
+#include "scene/json_fields.h"
+#include "scene/scene.h"
+#include "scene/scene_hash.h"
+
+namespace pv {
+namespace {
+
+const std::vector<std::string> kProcedurals = {"sphere", "box", "helix", "knotted_mug"};
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+OutputSettings read_output(JsonFields& f) {
+  OutputSettings o;
+  o.width = f.integer("width", o.width, 1, kMaxImageSize);
+  o.height = f.integer("height", o.height, 1, kMaxImageSize);
+  o.samples = f.integer("samples", o.samples, 1, 64);
+  o.background = f.vec4("background", o.background);
+  o.path = f.string("path", o.path);
+  const bool format_given = f.has("format");
+  o.format = f.choice("format", "png", {"png", "exr"}) == "exr" ? ImageFormat::Exr : ImageFormat::Png;
+  const bool depth_given = f.has("bit_depth");
+  o.bit_depth = f.integer("bit_depth", 0, 8, 32);
+  check_output_path(o, format_given, f.file(), f.pointer());
+  if (!depth_given) o.bit_depth = o.format == ImageFormat::Png ? 8 : 16;
+  const bool ok = o.format == ImageFormat::Png ? (o.bit_depth == 8 || o.bit_depth == 16)
+                                               : (o.bit_depth == 16 || o.bit_depth == 32);
+  if (!ok)
+    f.fail("bit_depth", "is " + std::to_string(o.bit_depth) +
+                            (o.format == ImageFormat::Png ? "; expected 8 or 16 for PNG" : "; expected 16 (half) or 32 (float) for EXR"));
+  f.finish();
+  return o;
+}
+
+LinearCamera read_camera(JsonFields& f) {
+  LinearCamera c;
+  c.eye = f.vec3("eye", c.eye);
+  c.center = f.vec3("center", c.center);
+  c.up = f.vec3("up", c.up);
+  c.fov_y = static_cast<float>(f.number("fov_y", c.fov_y));
+  c.near = static_cast<float>(f.number("near", c.near));
+  c.far = static_cast<float>(f.number("far", c.far));
+  c.cop = f.vec2("cop", c.cop);
+  f.finish();
+  if (!(c.fov_y > 0.0f && c.fov_y < 180.0f))
+    f.fail("fov_y", "is " + std::to_string(c.fov_y) + "; expected degrees in (0, 180)");
+  if (!(c.near > 0.0f)) f.fail("near", "is " + std::to_string(c.near) + "; expected a distance > 0");
+  if (!(c.far > c.near)) f.fail("far", "is " + std::to_string(c.far) + "; expected a distance > near (" + std::to_string(c.near) + ")");
+  const glm::vec3 view = c.center - c.eye;
+  if (glm::length(view) < 1e-12f) f.fail("center", "equals eye; expected a point the camera looks at");
+  if (glm::length(c.up) < 1e-12f) f.fail("up", "is the zero vector; expected a direction");
+  if (glm::length(glm::cross(glm::normalize(view), glm::normalize(c.up))) < 1e-6f)
+    f.fail("up", "is parallel to the view direction (center - eye); expected a direction across it");
+  return c;
+}
+
+// ${NAME} in a path is replaced by the environment variable NAME (an unset one is an error).
+std::string expand_environment(const std::string& text, JsonFields& f, std::string_view key) {
+  std::string out;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text.compare(i, 2, "${") != 0) {
+      out += text[i];
+      continue;
+    }
+    const size_t end = text.find('}', i);
+    if (end == std::string::npos) f.fail(key, "has an unterminated ${ in \"" + text + "\"");
+    const std::string name = text.substr(i + 2, end - i - 2);
+    const char* value = std::getenv(name.c_str());
+    if (!value) f.fail(key, "uses ${" + name + "}, which is not set in the environment");
+    out += value;
+    i = end;
+  }
+  return out;
+}
+
+glm::mat4 read_transform(JsonFields& f) {
+  if (f.has("matrix")) {
+    const Json& m = *f.get("matrix");
+    if (!m.is_array() || m.size() != 16) f.fail("matrix", "expected 16 numbers (column-major, as glTF)");
+    glm::mat4 out;
+    for (int i = 0; i < 16; ++i) {
+      const std::string at = json_pointer_append(f.pointer("matrix"), std::to_string(i));
+      if (!m[i].is_number()) throw InputError(f.file(), at, "expected a number");
+      require_finite(m[i].get<double>(), f.file(), at);
+      out[i / 4][i % 4] = m[i].get<float>();
+    }
+    if (f.has("translate") || f.has("rotate") || f.has("scale"))
+      f.fail("matrix", "cannot be combined with translate/rotate/scale");
+    return out;
+  }
+  const glm::vec3 translate = f.vec3("translate", glm::vec3(0.0f));
+  glm::vec3 scale(1.0f);
+  if (const Json* s = f.get("scale"); s && s->is_number()) scale = glm::vec3(static_cast<float>(f.number("scale", 1.0)));
+  else scale = f.vec3("scale", scale);
+  if (scale.x == 0.0f || scale.y == 0.0f || scale.z == 0.0f) f.fail("scale", "has a zero factor; expected non-zero scales");
+  glm::mat4 rotate(1.0f);
+  if (const Json* r = f.get("rotate")) {
+    JsonFields rf(*r, f.pointer("rotate"), f.file());
+    const glm::vec3 axis = rf.vec3("axis", glm::vec3(0.0f, 1.0f, 0.0f));
+    const float degrees = static_cast<float>(rf.number("degrees", 0.0));
+    rf.finish();
+    if (glm::length(axis) < 1e-12f) rf.fail("axis", "is the zero vector; expected a direction");
+    rotate = glm::rotate(glm::mat4(1.0f), glm::radians(degrees), glm::normalize(axis));
+  }
+  return glm::translate(glm::mat4(1.0f), translate) * rotate * glm::scale(glm::mat4(1.0f), scale);
+}
+
+MeshItem read_mesh(JsonFields& f, const std::filesystem::path& base_dir) {
+  MeshItem m;
+  const bool has_file = f.has("file"), has_procedural = f.has("procedural");
+  if (has_file == has_procedural) f.fail(has_file ? "procedural" : "file", "expected exactly one of \"file\" or \"procedural\"");
+  if (has_file) {
+    std::filesystem::path p = expand_environment(f.string("file", ""), f, "file");
+    if (p.is_relative()) p = base_dir / p;
+    if (!std::filesystem::is_regular_file(p)) f.fail("file", "file not found: " + p.string());
+    m.file = p.lexically_normal().string();
+  } else {
+    m.procedural = f.choice("procedural", "", kProcedurals);
+  }
+  m.color = f.vec3("color", m.color);
+  if (const Json* t = f.get("transform")) {
+    JsonFields tf(*t, f.pointer("transform"), f.file());
+    m.transform = read_transform(tf);
+    tf.finish();
+  }
+  f.finish();
+  return m;
+}
+
+Light read_light(JsonFields& f) {
+  Light l;
+  l.type = f.choice("type", "directional", {"directional", "headlight"}) == "headlight" ? LightType::Headlight
+                                                                                       : LightType::Directional;
+  l.direction = f.vec3("direction", l.direction);
+  l.color = f.vec3("color", l.color);
+  l.intensity = static_cast<float>(f.number("intensity", l.intensity));
+  f.finish();
+  if (l.type == LightType::Directional && glm::length(l.direction) < 1e-12f)
+    f.fail("direction", "is the zero vector; expected a direction towards the light");
+  if (l.intensity < 0.0f) f.fail("intensity", "is negative; expected >= 0");
+  return l;
+}
+
+// Calls read(fields) for every element of the array at `key`.
+template <typename T, typename Read>
+std::vector<T> read_list(JsonFields& f, std::string_view key, Read read) {
+  std::vector<T> out;
+  const Json* list = f.get(key);
+  if (!list) return out;
+  if (!list->is_array()) f.fail(key, "expected an array");
+  for (size_t i = 0; i < list->size(); ++i) {
+    JsonFields item((*list)[i], json_pointer_append(f.pointer(key), std::to_string(i)), f.file());
+    out.push_back(read(item));
+  }
+  return out;
+}
+
+}  // namespace
+
+void check_output_path(OutputSettings& o, bool format_given, const std::string& file, const std::string& pointer) {
+  const std::string ext = lower_extension(o.path);
+  if (ext != ".png" && ext != ".exr")
+    throw InputError(file, pointer + "/path", "\"" + o.path + "\" has no .png or .exr extension");
+  const ImageFormat from_ext = ext == ".exr" ? ImageFormat::Exr : ImageFormat::Png;
+  if (format_given && from_ext != o.format)
+    throw InputError(file, pointer + "/format", "disagrees with the extension of \"" + o.path + "\"");
+  o.format = from_ext;
+}
+
+Scene parse_scene(const Json& document, const std::string& file, const std::filesystem::path& base_dir) {
+  Scene scene;
+  scene.file = file;
+  JsonFields root(document, "", file);
+  if (const Json* o = root.get("output")) {
+    JsonFields f(*o, "/output", file);
+    scene.output = read_output(f);
+  }
+  if (const Json* c = root.get("camera")) {
+    JsonFields f(*c, "/camera", file);
+    scene.camera = read_camera(f);
+  }
+  scene.meshes = read_list<MeshItem>(root, "meshes", [&](JsonFields& f) { return read_mesh(f, base_dir); });
+  if (scene.meshes.empty()) root.fail("meshes", "expected an array of at least one mesh");
+  if (root.has("lights")) scene.lights = read_list<Light>(root, "lights", read_light);
+  else scene.lights = {Light{LightType::Headlight}};
+  if (scene.lights.size() > 8) root.fail("lights", "has " + std::to_string(scene.lights.size()) + " lights; expected at most 8");
+  scene.ambient = root.vec3("ambient", scene.ambient);
+  root.string("$schema", "");  // editors' schema reference, ignored
+  root.finish();
+  scene.hash = scene_hash(document);
+  return scene;
+}
+
+Scene load_scene(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  if (!std::filesystem::is_regular_file(path)) throw InputError(file, "", "scene file not found");
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in.good() && !in.eof()) throw InputError(file, "", "cannot read the scene file");
+  Json document;
+  try {
+    document = Json::parse(text.str());
+  } catch (const Json::parse_error& e) {
+    throw InputError(file, json_error_location(text.str(), e.byte), std::string("invalid JSON: ") + e.what());
+  } catch (const Json::exception& e) {  // e.g. a number that overflows a double
+    throw InputError(file, "", std::string("invalid JSON: ") + e.what());
+  }
+  return parse_scene(document, file, path.parent_path());
+}
+
+}  // namespace pv

@@ -1,0 +1,65 @@
+// polyview scene: the plain structs a JSON scene file loads into (keys = field names), and the
+// loader that validates it. Every rule is checked before any GL work starts.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
+#include "camera/camera.h"
+#include "image/image.h"
+
+namespace pv {
+
+inline constexpr int kMaxImageSize = 16384;  // pixels per side
+
+struct OutputSettings {
+  int width = 640;                          // pixels, 1..16384
+  int height = 480;                         // pixels, 1..16384
+  int samples = 4;                          // multisamples per pixel, 1..64
+  glm::vec4 background{0.0f};               // linear RGBA; alpha 0 = transparent (alpha = coverage)
+  ImageFormat format = ImageFormat::Png;    // from "format", else from the path's extension
+  int bit_depth = 8;                        // PNG: 8 | 16; EXR: 16 (half) | 32 (float)
+  std::string path = "out/frame_####.png";  // relative to the working directory; '#' run = frame number
+};
+
+struct MeshItem {
+  std::string file;        // resolved path (relative paths are taken from the scene file's folder)
+  std::string procedural;  // "sphere" | "box" | "helix" | "knotted_mug" when there is no file
+  glm::mat4 transform{1.0f};   // object -> world: translate * rotate * scale, or "matrix"
+  glm::vec3 color{0.8f};       // linear RGB base color
+};
+
+enum class LightType { Directional, Headlight };
+
+struct Light {
+  LightType type = LightType::Directional;
+  glm::vec3 direction{0.0f, 1.0f, 0.0f};  // world, towards the light (directional only)
+  glm::vec3 color{1.0f};                  // linear RGB
+  float intensity = 1.0f;
+};
+
+struct Scene {
+  std::string file;            // the scene file as given, for messages
+  OutputSettings output;
+  LinearCamera camera;
+  std::vector<MeshItem> meshes;
+  std::vector<Light> lights;   // absent in the file: one headlight
+  glm::vec3 ambient{0.08f};    // linear RGB
+  std::string hash;            // 16 hex digits of the scene's JSON text, for metadata and records
+};
+
+// Reads and validates a scene file. Throws InputError "FILE: /json/pointer: what; expected".
+Scene load_scene(const std::filesystem::path& path);
+// Validates an already parsed document; `file` names it in messages, `base_dir` resolves paths.
+Scene parse_scene(const nlohmann::json& document, const std::string& file,
+                  const std::filesystem::path& base_dir);
+
+// Checks the output settings' path and format agree; used again after a -o override.
+void check_output_path(OutputSettings& output, bool format_given, const std::string& file,
+                       const std::string& pointer);
+
+}  // namespace pv

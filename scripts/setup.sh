@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs polyview's build dependencies from Debian (non-interactive, idempotent: only what is
+# missing), then configures and builds Release into build/. Usage: scripts/setup.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  cmake ninja-build g++ pkg-config git ca-certificates
+  libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev libosmesa6-dev   # EGL + OSMesa (Mesa llvmpipe)
+  libglm-dev nlohmann-json3-dev libtinygltf-dev libcli11-dev zlib1g-dev
+  libopenimageio-dev openimageio-tools libopenexr-dev libopencv-dev   # OIIO's CMake config names OpenCV's headers
+  libassimp-dev libgtest-dev libgmock-dev libbenchmark-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -q
+  "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$(nproc)"

@@ -1,0 +1,211 @@
+// Scene loading and validation: every rule of the foundation issue rejects its bad input with a
+// located message ("FILE: /json/pointer: what; expected"), and good scenes load with defaults.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.h"
+#include "scene/scene.h"
+
+namespace pv {
+namespace {
+
+const char* kMinimal = R"({"meshes": [{"procedural": "sphere"}]})";
+
+Scene parse(const std::string& text) {
+  return parse_scene(nlohmann::json::parse(text), "scene.json", POLYVIEW_SOURCE_DIR);
+}
+
+// Parses `text` expecting an InputError whose message starts with "scene.json: POINTER: " and
+// contains `words`.
+void expect_rejected(const std::string& text, const std::string& pointer, const std::string& words) {
+  try {
+    parse(text);
+    ADD_FAILURE() << "accepted: " << text;
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.where(), pointer) << what;
+    EXPECT_EQ(what.rfind("scene.json: " + pointer + ": ", 0), 0u) << what;
+    EXPECT_NE(what.find(words), std::string::npos) << what;
+  }
+}
+
+// The minimal scene with `field` (a JSON member text) added to the object at `section`.
+std::string with(const std::string& section, const std::string& field) {
+  return R"({"meshes": [{"procedural": "sphere"}], ")" + section + R"(": {)" + field + "}}";
+}
+
+TEST(Scene, MinimalSceneGetsDefaults) {
+  const Scene s = parse(kMinimal);
+  EXPECT_EQ(s.output.width, 640);
+  EXPECT_EQ(s.output.height, 480);
+  EXPECT_EQ(s.output.format, ImageFormat::Png);
+  EXPECT_EQ(s.output.bit_depth, 8);
+  EXPECT_FLOAT_EQ(s.camera.fov_y, 45.0f);
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_EQ(s.lights[0].type, LightType::Headlight);
+  EXPECT_EQ(s.hash.size(), 16u);
+}
+
+TEST(Scene, HashIgnoresFormattingAndKeyOrder) {
+  const Scene a = parse(R"({"meshes": [{"procedural": "sphere"}], "ambient": [0.1, 0.1, 0.1]})");
+  const Scene b = parse(R"({ "ambient":[0.1,0.1,0.1],
+                             "meshes":[ {"procedural":"sphere"} ] })");
+  const Scene c = parse(R"({"meshes": [{"procedural": "sphere"}], "ambient": [0.2, 0.1, 0.1]})");
+  EXPECT_EQ(a.hash, b.hash);
+  EXPECT_NE(a.hash, c.hash);
+}
+
+TEST(Scene, ExrFormatFromExtension) {
+  const Scene s = parse(with("output", R"("path": "out/f_####.exr", "bit_depth": 32)"));
+  EXPECT_EQ(s.output.format, ImageFormat::Exr);
+  EXPECT_EQ(s.output.bit_depth, 32);
+  EXPECT_EQ(parse(with("output", R"("path": "a.exr")")).output.bit_depth, 16);
+}
+
+TEST(Scene, TransformComposesTranslateRotateScale) {
+  const Scene s = parse(R"({"meshes": [{"procedural": "box", "transform":
+      {"translate": [1, 2, 3], "rotate": {"axis": [0, 0, 1], "degrees": 90}, "scale": 2}}]})");
+  const glm::vec4 p = s.meshes[0].transform * glm::vec4(1, 0, 0, 1);
+  EXPECT_NEAR(p.x, 1.0f, 1e-5f);
+  EXPECT_NEAR(p.y, 4.0f, 1e-5f);
+  EXPECT_NEAR(p.z, 3.0f, 1e-5f);
+}
+
+TEST(SceneRules, FovOutsideOpenInterval) {
+  expect_rejected(with("camera", R"("fov_y": 0)"), "/camera/fov_y", "(0, 180)");
+  expect_rejected(with("camera", R"("fov_y": 180)"), "/camera/fov_y", "(0, 180)");
+  expect_rejected(with("camera", R"("fov_y": -5)"), "/camera/fov_y", "(0, 180)");
+}
+
+TEST(SceneRules, NearAndFar) {
+  expect_rejected(with("camera", R"("near": 0)"), "/camera/near", "> 0");
+  expect_rejected(with("camera", R"("near": -1)"), "/camera/near", "> 0");
+  expect_rejected(with("camera", R"("near": 2, "far": 2)"), "/camera/far", "> near");
+  expect_rejected(with("camera", R"("near": 2, "far": 1)"), "/camera/far", "> near");
+}
+
+TEST(SceneRules, UpVector) {
+  expect_rejected(with("camera", R"("up": [0, 0, 0])"), "/camera/up", "zero vector");
+  expect_rejected(with("camera", R"("eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 0, -2])"), "/camera/up",
+                  "parallel to the view direction");
+  expect_rejected(with("camera", R"("eye": [1, 1, 1], "center": [1, 1, 1])"), "/camera/center", "equals eye");
+}
+
+TEST(SceneRules, ImageSize) {
+  expect_rejected(with("output", R"("width": 0)"), "/output/width", "[1, 16384]");
+  expect_rejected(with("output", R"("height": 16385)"), "/output/height", "[1, 16384]");
+  expect_rejected(with("output", R"("width": 100.5)"), "/output/width", "expected an integer");
+  EXPECT_EQ(parse(with("output", R"("width": 16384, "height": 1)")).output.width, 16384);
+}
+
+TEST(SceneRules, NonFiniteNumbers) {
+  // JSON text cannot say NaN, but documents built in code (overrides, sweeps) can hold one.
+  for (double bad : {std::nan(""), double(INFINITY), -double(INFINITY)}) {
+    nlohmann::json doc = nlohmann::json::parse(kMinimal);
+    doc["camera"]["eye"] = {0.0, bad, 5.0};
+    try {
+      parse_scene(doc, "scene.json", ".");
+      ADD_FAILURE() << "accepted a non-finite number";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where(), "/camera/eye/1");
+      EXPECT_NE(std::string(e.what()).find("finite"), std::string::npos);
+    }
+  }
+}
+
+TEST(SceneFile, OverflowingNumberIsRejected) {
+  // A huge exponent overflows the parser's double: a located error, not a crash.
+  const auto path = std::filesystem::temp_directory_path() / "polyview_overflow.json";
+  std::ofstream(path) << R"({"meshes": [{"procedural": "sphere"}], "camera": {"fov_y": 1e999}})";
+  try {
+    load_scene(path);
+    ADD_FAILURE() << "accepted 1e999";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path.string());
+    EXPECT_NE(std::string(e.what()).find("invalid JSON"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(SceneRules, WrongTypes) {
+  expect_rejected(with("camera", R"("fov_y": "wide")"), "/camera/fov_y", "is a string; expected a number");
+  expect_rejected(with("camera", R"("eye": [0, 1])"), "/camera/eye", "expected an array of 3 numbers");
+  expect_rejected(with("camera", R"("eye": [0, "1", 2])"), "/camera/eye/1", "expected a number");
+  expect_rejected(R"({"meshes": {"procedural": "sphere"}})", "/meshes", "expected an array");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "output": [1]})", "/output", "expected an object");
+  expect_rejected(R"([1, 2])", "/", "expected an object");
+}
+
+TEST(SceneRules, UnknownKeysSuggestNearest) {
+  expect_rejected(with("camera", R"("fovy": 30)"), "/camera/fovy", "did you mean \"fov_y\"");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere", "colour": [1, 0, 0]}]})", "/meshes/0/colour",
+                  "did you mean \"color\"");
+  expect_rejected(R"({"mehses": [], "meshes": [{"procedural": "sphere"}]})", "/mehses", "did you mean \"meshes\"");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "zzzzzzzz": 1})", "/zzzzzzzz", "unknown key");
+}
+
+TEST(SceneRules, EnumsListTheirValues) {
+  expect_rejected(R"({"meshes": [{"procedural": "spehre"}]})", "/meshes/0/procedural",
+                  "expected one of sphere | box | helix | knotted_mug (did you mean \"sphere\"?)");
+  expect_rejected(with("output", R"("format": "tiff")"), "/output/format", "png | exr");
+}
+
+TEST(SceneRules, MissingFile) {
+  expect_rejected(R"({"meshes": [{"file": "no/such/mesh.ply"}]})", "/meshes/0/file", "file not found");
+  expect_rejected(R"({"meshes": [{"file": "${POLYVIEW_SURELY_UNSET_VAR}/a.ply"}]})", "/meshes/0/file", "not set");
+  expect_rejected(R"({"meshes": [{"file": "a.ply", "procedural": "box"}]})", "/meshes/0/procedural",
+                  "exactly one of");
+  expect_rejected(R"({"meshes": []})", "/meshes", "at least one mesh");
+}
+
+TEST(SceneRules, OutputPathAndDepth) {
+  expect_rejected(with("output", R"("path": "out/frame.jpg")"), "/output/path", ".png or .exr");
+  expect_rejected(with("output", R"("path": "a.png", "format": "exr")"), "/output/format", "disagrees");
+  expect_rejected(with("output", R"("path": "a.png", "bit_depth": 32)"), "/output/bit_depth", "8 or 16");
+  expect_rejected(with("output", R"("path": "a.exr", "bit_depth": 8)"), "/output/bit_depth", "16 (half) or 32");
+  expect_rejected(with("output", R"("samples": 0)"), "/output/samples", "[1, 64]");
+}
+
+TEST(SceneRules, LightsAndTransforms) {
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "lights": [{"direction": [0, 0, 0]}]})",
+                  "/lights/0/direction", "zero vector");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "lights": [{"type": "spot"}]})", "/lights/0/type",
+                  "directional | headlight");
+  expect_rejected(R"({"meshes": [{"procedural": "box", "transform": {"scale": [1, 0, 1]}}]})",
+                  "/meshes/0/transform/scale", "zero factor");
+  expect_rejected(R"({"meshes": [{"procedural": "box", "transform": {"matrix": [1, 2]}}]})",
+                  "/meshes/0/transform/matrix", "16 numbers");
+}
+
+TEST(SceneFile, SyntaxErrorGivesLineAndColumn) {
+  const auto path = std::filesystem::temp_directory_path() / "polyview_bad_syntax.json";
+  std::ofstream(path) << "{\n  \"meshes\": [\n    {\"procedural\": \"sphere\",}\n  ]\n}\n";
+  try {
+    load_scene(path);
+    ADD_FAILURE() << "accepted bad JSON";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path.string());
+    EXPECT_EQ(e.where(), "line 3, column 29") << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(SceneFile, MissingSceneFile) {
+  EXPECT_THROW(load_scene("/no/such/scene.json"), InputError);
+}
+
+TEST(SceneFile, RelativeMeshPathsResolveFromTheSceneFolder) {
+  const auto dir = std::filesystem::temp_directory_path() / "polyview_rel_scene";
+  std::filesystem::create_directories(dir / "meshes");
+  std::ofstream(dir / "meshes" / "m.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  std::ofstream(dir / "scene.json") << R"({"meshes": [{"file": "meshes/m.obj"}]})";
+  const Scene s = load_scene(dir / "scene.json");
+  EXPECT_EQ(s.meshes[0].file, (dir / "meshes" / "m.obj").string());
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace pv
