@@ -1,30 +1,15 @@
 // polyview: command-line entry point. Dispatches to one subcommand; maps the library's errors to
 // one-line messages and exit codes (0 ok, 1 retryable failure, 2 bad input).
-#include <malloc.h>
-
 #include <cstdio>
-#include <cstdlib>
 #include <map>
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/malloc_tuning.h"
 #include "core/version.h"
 
-namespace {
-
-// llvmpipe allocates large per-frame buffers; glibc would return them to the kernel and fault them
-// in again every frame, which is very slow in VMs (docs/BENCHMARKS.md). Keep them mapped instead.
-void keep_large_allocations() {
-  if (std::getenv("POLYVIEW_NO_MALLOC_TUNING")) return;
-  mallopt(M_MMAP_MAX, 0);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  mallopt(M_TOP_PAD, 64 << 20);
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
-  keep_large_allocations();
+  pv::keep_large_allocations();  // before any GL work; see docs/BENCHMARKS.md
   using namespace pv::cli;
   CLI::App app{"polyview: headless batch renderer for non-linear perspectives and augmented panoramas"};
   app.set_version_flag("--version", std::string("polyview ") + pv::kPolyviewVersion);

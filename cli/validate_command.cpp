@@ -1,4 +1,5 @@
 // polyview validate SCENE: checks a scene (and that its mesh files load) without rendering.
+#include <cmath>
 #include <cstdio>
 
 #include "cli/commands.h"
@@ -14,15 +15,21 @@ struct ValidateParams {
 
 int run_validate(const ValidateParams& p) {
   const Scene scene = load_scene(p.scene);
-  size_t vertices = 0, triangles = 0;
-  if (!p.skip_meshes) {
-    for (const Mesh& m : load_scene_meshes(scene)) {
-      vertices += m.positions.size();
-      triangles += m.indices.size() / 3;
+  std::printf("%s: ok (%zu meshes, %dx%d, scene hash %s)\n", p.scene.c_str(), scene.meshes.size(),
+              scene.output.width, scene.output.height, scene.hash.c_str());
+  if (p.skip_meshes) return kExitOk;
+  // Per mesh: counts and world-space bounds, which is what one needs to aim a camera.
+  const std::vector<Mesh> meshes = load_scene_meshes(scene);
+  for (size_t i = 0; i < meshes.size(); ++i) {
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (const glm::vec3& v : meshes[i].positions) {
+      const glm::vec3 w(scene.meshes[i].transform * glm::vec4(v, 1.0f));
+      lo = glm::min(lo, w);
+      hi = glm::max(hi, w);
     }
+    std::printf("  /meshes/%zu: %zu vertices, %zu triangles, world bounds [%g %g %g] .. [%g %g %g]\n", i,
+                meshes[i].positions.size(), meshes[i].indices.size() / 3, lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
   }
-  std::printf("%s: ok (%zu meshes, %zu vertices, %zu triangles, %dx%d, scene hash %s)\n", p.scene.c_str(),
-              scene.meshes.size(), vertices, triangles, scene.output.width, scene.output.height, scene.hash.c_str());
   return kExitOk;
 }
 

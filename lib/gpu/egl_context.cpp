@@ -50,7 +50,8 @@ std::string make_current_context(EGLDisplay display, EGLContext& context) {
     eglTerminate(display);
     return "no EGL_KHR_surfaceless_context";
   }
-  const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+  // EGL_SURFACE_TYPE defaults to windows, which offscreen platforms lack: ask for pbuffer configs.
+  const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
   EGLConfig config = nullptr;
   EGLint count = 0;
   eglBindAPI(EGL_OPENGL_API);

@@ -131,6 +131,9 @@ std::vector<glm::vec4> MeshRenderer::capture_clip_positions(int mesh, const glm:
   GLuint buffer = 0;
   gl_.CreateBuffers(1, &buffer);
   gl_.NamedBufferData(buffer, m.vertex_count * sizeof(glm::vec4), nullptr, GL_STATIC_READ);
+  // Draws need a complete framebuffer even with rasterization off (EGL surfaceless has none).
+  const float clear[4] = {0, 0, 0, 0};
+  target_.begin({1, 1, 1, false}, clear);
   set_frame_uniforms(camera, FrameLighting{});
   set_draw_uniforms(feedback_program_, model, glm::vec3(1.0f));
   gl_.UseProgram(feedback_program_);

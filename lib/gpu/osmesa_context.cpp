@@ -6,6 +6,7 @@
 #include <GL/osmesa.h>
 
 #include <array>
+#include <cstdlib>
 
 namespace pv {
 namespace {
@@ -31,6 +32,15 @@ class OSMesaGlContext : public GlContext {
 }  // namespace
 
 std::unique_ptr<GlContext> try_osmesa_context(std::vector<std::string>& tried) {
+  // Mesa 22's OSMesaCreateContextAttribs crashes when GALLIUM_DRIVER names a driver it cannot
+  // load; OSMesa only has the software rasterisers, so refuse anything else up front.
+  if (const char* driver = std::getenv("GALLIUM_DRIVER")) {
+    const std::string name = driver;
+    if (name != "llvmpipe" && name != "softpipe") {
+      tried.push_back("osmesa: GALLIUM_DRIVER=" + name + " is not llvmpipe or softpipe");
+      return nullptr;
+    }
+  }
   const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
                          OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                          OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};

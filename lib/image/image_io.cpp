@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <system_error>
 
@@ -39,6 +40,17 @@ std::vector<float> exr_pixels(const Image& image, int channels) {
   return out;
 }
 
+// 16 numbers, column-major, exactly round-trippable.
+std::string matrix_text(const glm::mat4& m) {
+  std::string out;
+  char number[32];
+  for (int i = 0; i < 16; ++i) {
+    std::snprintf(number, sizeof(number), "%s%.9g", i ? " " : "", m[i / 4][i % 4]);
+    out += number;
+  }
+  return out;
+}
+
 OIIO::ImageSpec make_spec(const Image& image, ImageFormat format, int bit_depth, const ImageMetadata& m) {
   const bool exr = format == ImageFormat::Exr;
   const int channels = exr && !image.depth.empty() ? 5 : 4;
@@ -52,12 +64,16 @@ OIIO::ImageSpec make_spec(const Image& image, ImageFormat format, int bit_depth,
   }
   spec.alpha_channel = 3;
   spec.attribute("Software", std::string("polyview ") + kPolyviewVersion);
+  spec.attribute("DateTime", "");  // an empty value stops OpenEXR stamping the time: same inputs, same bytes
   spec.attribute("polyview:version", kPolyviewVersion);
   spec.attribute("polyview:scene_hash", m.scene_hash);
   for (const auto& [key, value] : m.extra) spec.attribute("polyview:" + key, value);
+  // EXR's standard matrix attributes (Imath's row-vector layout equals GLM's column-major memory);
+  // PNG keeps only text, so every format also gets them as 16 numbers in "polyview:" text.
   spec.attribute("worldtocamera", OIIO::TypeMatrix, &m.world_to_camera[0][0]);
-  spec.attribute("worldtoscreen", OIIO::TypeMatrix, &m.world_to_ndc[0][0]);
   spec.attribute("worldToNDC", OIIO::TypeMatrix, &m.world_to_ndc[0][0]);
+  spec.attribute("polyview:world_to_camera", matrix_text(m.world_to_camera));
+  spec.attribute("polyview:world_to_ndc", matrix_text(m.world_to_ndc));
   if (exr) {
     spec.attribute("compression", "zip");
     spec.attribute("oiio:ColorSpace", "Linear");

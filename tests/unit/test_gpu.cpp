@@ -39,6 +39,7 @@ TEST_P(GpuTest, VertexProgramMatchesCpuTwin) {
   auto context = create_gl_context(GetParam());
   MeshRenderer renderer(*context);
   const Mesh mesh = make_sphere(32, 16);
+  ASSERT_GT(mesh.positions.size(), 400u);
   const int id = renderer.upload(mesh);
   const glm::mat4 model = glm::mat4(glm::vec4(0.8f, 0, 0, 0), glm::vec4(0, 1.1f, 0, 0), glm::vec4(0, 0, 1, 0),
                                     glm::vec4(0.2f, -0.1f, 0.3f, 1));

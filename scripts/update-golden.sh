@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Re-renders the reference image of golden cases after a reviewed change. Usage:
+#   scripts/update-golden.sh CASE [CASE...]    (folders under tests/golden/)
+#   scripts/update-golden.sh --all
+# Look at every updated image (and git diff --stat) before committing it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export POLYVIEW_DATA="${POLYVIEW_DATA:-$HOME/.cache/polyview-data}"
+scripts/fetch-data.sh "$POLYVIEW_DATA" >/dev/null
+cases=("$@")
+[ "${1:-}" = "--all" ] && cases=($(ls tests/golden/*/scene.json | xargs -n1 dirname | xargs -n1 basename))
+[ ${#cases[@]} -gt 0 ] || { echo "usage: $0 CASE [CASE...] | --all" >&2; exit 2; }
+for c in "${cases[@]}"; do
+  dir="tests/golden/$c"
+  [ -f "$dir/scene.json" ] || { echo "no such case: $dir" >&2; exit 2; }
+  ref=$(ls "$dir"/reference.png "$dir"/reference.exr 2>/dev/null | head -n 1)
+  [ -n "$ref" ] || ref="$dir/reference.$(grep -q '\.exr"' "$dir/scene.json" && echo exr || echo png)"
+  build/cli/polyview render "$dir/scene.json" -o "$ref"
+done

@@ -1,0 +1,85 @@
+// polyview benchmarks (Google Benchmark): the full Stanford dragon at 1920x1080 — mesh load,
+// first frame (context + upload + draw + readback), warm frames per backend. Run by
+// scripts/benchmark.sh, which also times the one-shot process; figures go to docs/BENCHMARKS.md.
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "core/malloc_tuning.h"
+#include "gpu/context.h"
+#include "gpu/mesh_renderer.h"
+#include "mesh/mesh.h"
+#include "render/scene_renderer.h"
+#include "scene/scene.h"
+
+namespace pv {
+namespace {
+
+std::string dragon_path() {
+  const char* data = std::getenv("POLYVIEW_DATA");
+  return std::string(data ? data : "") + "/dragon/dragon_vrip.ply.gz";
+}
+
+const Mesh& dragon() {
+  static const Mesh mesh = load_mesh_file(dragon_path());
+  return mesh;
+}
+
+Scene dragon_scene() {
+  Scene scene = parse_scene(nlohmann::json::parse(R"({
+    "output": {"width": 1920, "height": 1080, "samples": 4, "background": [1, 1, 1, 1]},
+    "camera": {"eye": [-0.05, 0.2, 0.3], "center": [-0.01, 0.12, 0.0], "fov_y": 40, "near": 0.01, "far": 10},
+    "meshes": [{"procedural": "sphere"}]})"), "bench", ".");
+  return scene;
+}
+
+void BM_LoadDragon(benchmark::State& state) {
+  for (auto _ : state) {
+    Mesh mesh = load_mesh_file(dragon_path());
+    benchmark::DoNotOptimize(mesh.positions.data());
+    state.counters["vertices"] = static_cast<double>(mesh.positions.size());
+  }
+}
+
+// Context creation, upload and one frame with readback: what a one-shot render pays on the GPU side.
+void BM_FirstFrame(benchmark::State& state, Backend backend) {
+  const Mesh& mesh = dragon();
+  const Scene scene = dragon_scene();
+  for (auto _ : state) {
+    SceneRenderer renderer(scene, {mesh}, backend);
+    Image image = renderer.render(0);
+    benchmark::DoNotOptimize(image.rgba.data());
+  }
+}
+
+void BM_WarmFrame(benchmark::State& state, Backend backend) {
+  const Mesh& mesh = dragon();
+  Scene scene = dragon_scene();
+  scene.output.samples = static_cast<int>(state.range(0));
+  SceneRenderer renderer(scene, {mesh}, backend);
+  renderer.render(0);
+  for (auto _ : state) {
+    Image image = renderer.render(0);
+    benchmark::DoNotOptimize(image.rgba.data());
+  }
+  state.counters["triangles"] = static_cast<double>(mesh.indices.size() / 3);
+}
+
+BENCHMARK(BM_LoadDragon)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK_CAPTURE(BM_FirstFrame, egl, Backend::Egl)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK_CAPTURE(BM_FirstFrame, osmesa, Backend::OSMesa)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK_CAPTURE(BM_WarmFrame, egl, Backend::Egl)->ArgName("samples")->Arg(4)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK_CAPTURE(BM_WarmFrame, osmesa, Backend::OSMesa)->ArgName("samples")->Arg(4)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+
+}  // namespace
+}  // namespace pv
+
+int main(int argc, char** argv) {
+  const bool tuned = pv::keep_large_allocations();
+  benchmark::Initialize(&argc, argv);
+  benchmark::AddCustomContext("malloc_tuning", tuned ? "on" : "off");
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

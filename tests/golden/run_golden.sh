@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# One golden case: renders CASE_DIR/scene.json and compares it with CASE_DIR/reference.{png,exr}
+# using the options in CASE_DIR/tolerance. A failure keeps the output and a diff image in OUT_DIR.
+# Usage: run_golden.sh POLYVIEW CASE_DIR OUT_DIR [--backend B]
+set -euo pipefail
+polyview="$1" case_dir="$2" out_dir="$3"
+shift 3
+reference=$(ls "$case_dir"/reference.png "$case_dir"/reference.exr 2>/dev/null | head -n 1)
+[ -n "$reference" ] || { echo "golden: no reference image in $case_dir"; exit 1; }
+ext="${reference##*.}"
+mkdir -p "$out_dir"
+rm -f "$out_dir/output.$ext" "$out_dir/diff.png"
+"$polyview" render "$case_dir/scene.json" -o "$out_dir/output.$ext" "$@"
+tolerance=$(grep -v '^#' "$case_dir/tolerance" | tr '\n' ' ')
+status=0
+# shellcheck disable=SC2086  # the tolerance is a list of options
+"$polyview" compare "$out_dir/output.$ext" "$reference" $tolerance -o "$out_dir/diff.png" --scale 8 || status=$?
+if [ "$status" -ge 2 ]; then
+  echo "golden: $(basename "$case_dir") FAILED; output: $out_dir/output.$ext, diff (x8): $out_dir/diff.png"
+  echo "golden: after reviewing the output, update the reference with: scripts/update-golden.sh $(basename "$case_dir")"
+  exit 1
+fi
+[ "$status" -eq 1 ] && echo "golden: $(basename "$case_dir") passed with warnings"
+rm -f "$out_dir/diff.png"
+exit 0

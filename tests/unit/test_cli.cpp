@@ -1,0 +1,186 @@
+// The polyview program as users and schedulers see it: exit codes (0 ok, 1 retryable, 2 bad
+// input), one-line located messages, no output file after a failure, printed output paths.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Run run(const std::string& args) {
+  Run r;
+  const std::string command = std::string(POLYVIEW_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buffer{};
+  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) r.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("polyview_cli_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+  }
+  // Renders `scene_text` expecting exit 2, a message naming the scene and `pointer`, and no image.
+  void expect_bad_scene(const std::string& scene_text, const std::string& pointer) {
+    const fs::path scene = write("bad.json", scene_text);
+    const fs::path image = dir_ / "out.png";
+    const Run r = run("render " + scene.string() + " -o " + image.string());
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_EQ(r.output.rfind(scene.string() + ": " + pointer + ": ", 0), 0u) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+    EXPECT_FALSE(fs::exists(image));
+  }
+  fs::path dir_;
+};
+
+const char* kGood = R"({"output": {"width": 64, "height": 48}, "meshes": [{"procedural": "sphere"}]})";
+
+TEST_F(CliTest, RenderPrintsTheFileItWrote) {
+  const fs::path scene = write("good.json", kGood);
+  const fs::path image = dir_ / "sub" / "frame_####.png";
+  const Run r = run("render " + scene.string() + " -o " + image.string() + " --frame 7");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output, (dir_ / "sub" / "frame_0007.png").string() + "\n");
+  EXPECT_TRUE(fs::exists(dir_ / "sub" / "frame_0007.png"));
+  // No temporary file is left beside it.
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "sub"), fs::directory_iterator()), 1);
+}
+
+TEST_F(CliTest, SameInputsGiveSameBytes) {
+  const fs::path scene = write("good.json", kGood);
+  for (const char* ext : {"png", "exr"}) {
+    const std::string a = (dir_ / "a.").string() + ext, b = (dir_ / "b.").string() + ext;
+    ASSERT_EQ(run("render " + scene.string() + " -o " + a).code, 0);
+    ASSERT_EQ(run("render " + scene.string() + " -o " + b).code, 0);
+    std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
+    const std::string da((std::istreambuf_iterator<char>(fa)), {}), db((std::istreambuf_iterator<char>(fb)), {});
+    EXPECT_GT(da.size(), 100u);
+    EXPECT_EQ(da, db) << ext;
+  }
+}
+
+TEST_F(CliTest, BadScenesExitTwoWithALocatedMessage) {
+  expect_bad_scene(R"({"meshes": [{"procedural": "sphere"}], "camera": {"fov_y": 200}})", "/camera/fov_y");
+  expect_bad_scene(R"({"meshes": [{"procedural": "sphere"}], "camera": {"near": 0}})", "/camera/near");
+  expect_bad_scene(R"({"meshes": [{"procedural": "sphere"}], "output": {"width": 20000}})", "/output/width");
+  expect_bad_scene(R"({"meshes": [{"file": "missing.ply"}]})", "/meshes/0/file");
+  expect_bad_scene(R"({"meshes": [{"procedural": "sphere"}], "camrea": {}})", "/camrea");
+  expect_bad_scene("{\"meshes\": [\n", "line 2, column 1");
+}
+
+TEST_F(CliTest, CorruptMeshExitsTwoNamingTheFile) {
+  const fs::path mesh = write("broken.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n1\n");
+  const fs::path scene = write("scene.json", R"({"meshes": [{"file": "broken.ply"}]})");
+  const fs::path image = dir_ / "out.png";
+  const Run r = run("render " + scene.string() + " -o " + image.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(r.output.rfind(mesh.string(), 0), 0u) << r.output;
+  EXPECT_FALSE(fs::exists(image));
+}
+
+TEST_F(CliTest, ValidateChecksWithoutRendering) {
+  const fs::path scene = write("good.json", kGood);
+  const Run ok = run("validate " + scene.string());
+  EXPECT_EQ(ok.code, 0) << ok.output;
+  EXPECT_NE(ok.output.find("ok"), std::string::npos);
+  const fs::path bad = write("bad.json", R"({"meshes": [{"procedural": "sphere"}], "camera": {"far": -1}})");
+  EXPECT_EQ(run("validate " + bad.string()).code, 2);
+}
+
+TEST_F(CliTest, OutputExtensionMustBeAnImageFormat) {
+  const fs::path scene = write("good.json", kGood);
+  const Run r = run("render " + scene.string() + " -o " + (dir_ / "out.jpg").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "out.jpg"));
+}
+
+TEST_F(CliTest, UnknownOptionIsBadInput) {
+  EXPECT_EQ(run("render --no-such-option x.json").code, 2);
+  EXPECT_EQ(run("frobnicate").code, 2);
+}
+
+TEST_F(CliTest, InfoNamesTheBackend) {
+  const Run r = run("info --backend osmesa");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("backend:                osmesa"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("GL_VERSION:             4.5"), std::string::npos) << r.output;
+}
+
+TEST_F(CliTest, InfoWithNoUsableBackendFailsAndSaysWhatWasTried) {
+  // No EGL vendor library and no software rasteriser for OSMesa: no backend can start.
+  const std::string env = "env GALLIUM_DRIVER=nonexistent __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent ";
+  const std::string command = env + POLYVIEW_BINARY + " info 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buffer{};
+  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  EXPECT_EQ(WEXITSTATUS(status), 1) << out;
+  EXPECT_NE(out.find("tried:"), std::string::npos) << out;
+  EXPECT_NE(out.find("osmesa:"), std::string::npos) << out;
+}
+
+TEST_F(CliTest, CompareExitCodesFollowIdiff) {
+  const fs::path scene = write("good.json", kGood);
+  const fs::path a = dir_ / "a.png", b = dir_ / "b.png", small = dir_ / "small.png";
+  ASSERT_EQ(run("render " + scene.string() + " -o " + a.string()).code, 0);
+  // A different light: same size, different pixels.
+  const fs::path scene2 = write("other.json", R"({"output": {"width": 64, "height": 48},
+      "meshes": [{"procedural": "sphere", "color": [0.7, 0.8, 0.8]}]})");
+  ASSERT_EQ(run("render " + scene2.string() + " -o " + b.string()).code, 0);
+  EXPECT_EQ(run("compare " + a.string() + " " + a.string()).code, 0);
+  EXPECT_EQ(run("compare " + a.string() + " " + b.string()).code, 2);
+  EXPECT_EQ(run("compare " + a.string() + " " + b.string() + " --fail 1 --warn 0.001").code, 1);
+  EXPECT_EQ(run("compare " + a.string() + " " + b.string() + " --fail 1 --warn 1").code, 0);
+  EXPECT_EQ(run("compare " + a.string() + " " + b.string() + " --failpercent 100 --hardfail 0.001").code, 2);
+  const fs::path scene3 = write("small.json", R"({"output": {"width": 32, "height": 48}, "meshes": [{"procedural": "sphere"}]})");
+  ASSERT_EQ(run("render " + scene3.string() + " -o " + small.string()).code, 0);
+  const Run size = run("compare " + a.string() + " " + small.string());
+  EXPECT_EQ(size.code, 2);
+  EXPECT_NE(size.output.find("differ in size"), std::string::npos) << size.output;
+  const Run json = run("compare --json " + a.string() + " " + b.string() + " -o " + (dir_ / "diff.png").string());
+  EXPECT_NE(json.output.find("\"psnr\""), std::string::npos) << json.output;
+  EXPECT_TRUE(fs::exists(dir_ / "diff.png"));
+}
+
+TEST_F(CliTest, ProjectWritesTheCsvHeaderAndOneRowPerVertex) {
+  const fs::path scene = write("box.json", R"({"meshes": [{"procedural": "box"}, {"procedural": "sphere"}]})");
+  const fs::path csv = dir_ / "p.csv";
+  const Run r = run("project " + scene.string() + " -o " + csv.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(csv);
+  std::string header, line, last;
+  std::getline(in, header);
+  EXPECT_EQ(header, "mesh,vertex,x,y,z");
+  size_t rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    last = line;
+  }
+  EXPECT_EQ(last.rfind("1,", 0), 0u);
+  EXPECT_GT(rows, 24u);
+}
+
+}  // namespace
