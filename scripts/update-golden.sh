@@ -13,7 +13,11 @@ cases=("$@")
 for c in "${cases[@]}"; do
   dir="tests/golden/$c"
   [ -f "$dir/scene.json" ] || { echo "no such case: $dir" >&2; exit 2; }
-  ref=$(ls "$dir"/reference.png "$dir"/reference.exr 2>/dev/null | head -n 1)
+  ref=""
+  for candidate in "$dir"/reference.png "$dir"/reference.exr; do
+    [ -f "$candidate" ] && ref="$candidate" && break
+  done
+  # A new case: EXR when its scene asks for EXR output, else PNG.
   [ -n "$ref" ] || ref="$dir/reference.$(grep -q '\.exr"' "$dir/scene.json" && echo exr || echo png)"
   build/cli/polyview render "$dir/scene.json" -o "$ref"
 done

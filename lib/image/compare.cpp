@@ -47,7 +47,7 @@ CompareResult compare_images(const std::string& a, const std::string& b, const C
   if (sa.nchannels != sb.nchannels)
     return failure("images differ in channel count: " + std::to_string(sa.nchannels) + " vs " + std::to_string(sb.nchannels));
   const auto cr = OIIO::ImageBufAlgo::compare(A, B, static_cast<float>(t.fail), static_cast<float>(t.warn));
-  if (cr.error) return failure("comparison failed: " + OIIO::geterror());
+  // cr.error is not an error report: OIIO 2.4 sets it whenever some pixel exceeds `fail`.
   CompareResult r;
   r.width = sa.width;
   r.height = sa.height;

@@ -1,5 +1,5 @@
 // polyview mesh: the triangle mesh every renderer path consumes, and the functions that make one.
-// Loaders read files (glTF via tinygltf; PLY/OBJ/OFF/STL via Assimp; .gz for any); generators build the papers' shapes.
+// Loaders read files (glTF via tinygltf; PLY with our own reader; OBJ/OFF/STL via Assimp; .gz for any); generators build the papers' shapes.
 #pragma once
 
 #include <cstdint>

@@ -5,7 +5,10 @@
 set -euo pipefail
 polyview="$1" case_dir="$2" out_dir="$3"
 shift 3
-reference=$(ls "$case_dir"/reference.png "$case_dir"/reference.exr 2>/dev/null | head -n 1)
+reference=""
+for candidate in "$case_dir"/reference.png "$case_dir"/reference.exr; do
+  [ -f "$candidate" ] && reference="$candidate" && break
+done
 [ -n "$reference" ] || { echo "golden: no reference image in $case_dir"; exit 1; }
 ext="${reference##*.}"
 mkdir -p "$out_dir"

@@ -14,13 +14,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct RunResult {
   int code = -1;
   std::string output;  // stdout and stderr
 };
 
-Run run(const std::string& args) {
-  Run r;
+RunResult run(const std::string& args) {
+  RunResult r;
   const std::string command = std::string(POLYVIEW_BINARY) + " " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   std::array<char, 4096> buffer{};
@@ -46,7 +46,7 @@ class CliTest : public ::testing::Test {
   void expect_bad_scene(const std::string& scene_text, const std::string& pointer) {
     const fs::path scene = write("bad.json", scene_text);
     const fs::path image = dir_ / "out.png";
-    const Run r = run("render " + scene.string() + " -o " + image.string());
+    const RunResult r = run("render " + scene.string() + " -o " + image.string());
     EXPECT_EQ(r.code, 2) << r.output;
     EXPECT_EQ(r.output.rfind(scene.string() + ": " + pointer + ": ", 0), 0u) << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
@@ -60,7 +60,7 @@ const char* kGood = R"({"output": {"width": 64, "height": 48}, "meshes": [{"proc
 TEST_F(CliTest, RenderPrintsTheFileItWrote) {
   const fs::path scene = write("good.json", kGood);
   const fs::path image = dir_ / "sub" / "frame_####.png";
-  const Run r = run("render " + scene.string() + " -o " + image.string() + " --frame 7");
+  const RunResult r = run("render " + scene.string() + " -o " + image.string() + " --frame 7");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(r.output, (dir_ / "sub" / "frame_0007.png").string() + "\n");
   EXPECT_TRUE(fs::exists(dir_ / "sub" / "frame_0007.png"));
@@ -94,7 +94,7 @@ TEST_F(CliTest, CorruptMeshExitsTwoNamingTheFile) {
   const fs::path mesh = write("broken.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n1\n");
   const fs::path scene = write("scene.json", R"({"meshes": [{"file": "broken.ply"}]})");
   const fs::path image = dir_ / "out.png";
-  const Run r = run("render " + scene.string() + " -o " + image.string());
+  const RunResult r = run("render " + scene.string() + " -o " + image.string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_EQ(r.output.rfind(mesh.string(), 0), 0u) << r.output;
   EXPECT_FALSE(fs::exists(image));
@@ -102,7 +102,7 @@ TEST_F(CliTest, CorruptMeshExitsTwoNamingTheFile) {
 
 TEST_F(CliTest, ValidateChecksWithoutRendering) {
   const fs::path scene = write("good.json", kGood);
-  const Run ok = run("validate " + scene.string());
+  const RunResult ok = run("validate " + scene.string());
   EXPECT_EQ(ok.code, 0) << ok.output;
   EXPECT_NE(ok.output.find("ok"), std::string::npos);
   const fs::path bad = write("bad.json", R"({"meshes": [{"procedural": "sphere"}], "camera": {"far": -1}})");
@@ -111,7 +111,7 @@ TEST_F(CliTest, ValidateChecksWithoutRendering) {
 
 TEST_F(CliTest, OutputExtensionMustBeAnImageFormat) {
   const fs::path scene = write("good.json", kGood);
-  const Run r = run("render " + scene.string() + " -o " + (dir_ / "out.jpg").string());
+  const RunResult r = run("render " + scene.string() + " -o " + (dir_ / "out.jpg").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "out.jpg"));
 }
@@ -122,7 +122,7 @@ TEST_F(CliTest, UnknownOptionIsBadInput) {
 }
 
 TEST_F(CliTest, InfoNamesTheBackend) {
-  const Run r = run("info --backend osmesa");
+  const RunResult r = run("info --backend osmesa");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("backend:                osmesa"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("GL_VERSION:             4.5"), std::string::npos) << r.output;
@@ -157,18 +157,19 @@ TEST_F(CliTest, CompareExitCodesFollowIdiff) {
   EXPECT_EQ(run("compare " + a.string() + " " + b.string() + " --failpercent 100 --hardfail 0.001").code, 2);
   const fs::path scene3 = write("small.json", R"({"output": {"width": 32, "height": 48}, "meshes": [{"procedural": "sphere"}]})");
   ASSERT_EQ(run("render " + scene3.string() + " -o " + small.string()).code, 0);
-  const Run size = run("compare " + a.string() + " " + small.string());
+  const RunResult size = run("compare " + a.string() + " " + small.string());
   EXPECT_EQ(size.code, 2);
   EXPECT_NE(size.output.find("differ in size"), std::string::npos) << size.output;
-  const Run json = run("compare --json " + a.string() + " " + b.string() + " -o " + (dir_ / "diff.png").string());
+  const RunResult json = run("compare --json " + a.string() + " " + b.string() + " -o " + (dir_ / "diff.png").string());
   EXPECT_NE(json.output.find("\"psnr\""), std::string::npos) << json.output;
+  EXPECT_EQ(json.output.find("message"), std::string::npos) << json.output;
   EXPECT_TRUE(fs::exists(dir_ / "diff.png"));
 }
 
 TEST_F(CliTest, ProjectWritesTheCsvHeaderAndOneRowPerVertex) {
   const fs::path scene = write("box.json", R"({"meshes": [{"procedural": "box"}, {"procedural": "sphere"}]})");
   const fs::path csv = dir_ / "p.csv";
-  const Run r = run("project " + scene.string() + " -o " + csv.string());
+  const RunResult r = run("project " + scene.string() + " -o " + csv.string());
   ASSERT_EQ(r.code, 0) << r.output;
   std::ifstream in(csv);
   std::string header, line, last;

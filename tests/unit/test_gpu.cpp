@@ -70,14 +70,17 @@ TEST_P(GpuTest, RendersCoverageAlphaAndDepth) {
   const PvCamera camera = make_gpu_camera(cam, 1.5f);
   FrameLighting lighting;
   lighting.lights = {{glm::vec3(0, 0, 1), glm::vec3(1.0f)}};
+  lighting.ambient = glm::vec3(0.0f);
   const Image image = renderer.render(camera, lighting, {{id, glm::mat4(1.0f), glm::vec3(1.0f, 0.5f, 0.25f)}}, request);
   ASSERT_EQ(image.width, 96);
   ASSERT_EQ(image.height, 64);
   auto at = [&](int x, int y, int c) { return image.rgba[(static_cast<size_t>(y) * 96 + x) * 4 + c]; };
-  // Center: the sphere, lit head-on, opaque, at depth 3 (eye at 4, radius 1).
+  // Center: the sphere lit head-on (n = l = h), opaque, at depth 3 (eye at 4, radius 1):
+  // color * 1 (diffuse) + 0.08 (highlight) per channel, linear, unclamped in RGBA16F.
   EXPECT_NEAR(at(48, 32, 3), 1.0f, 1e-3f);
-  EXPECT_GT(at(48, 32, 0), 0.9f);
-  EXPECT_NEAR(at(48, 32, 1) / at(48, 32, 0), 0.5f, 0.01f);
+  EXPECT_NEAR(at(48, 32, 0), 1.0f + 0.08f, 0.01f);
+  EXPECT_NEAR(at(48, 32, 1), 0.5f + 0.08f, 0.01f);
+  EXPECT_NEAR(at(48, 32, 2), 0.25f + 0.08f, 0.01f);
   EXPECT_NEAR(image.depth[32 * 96 + 48], 3.0f, 0.01f);
   // Corner: transparent background, far depth.
   EXPECT_EQ(at(0, 0, 3), 0.0f);

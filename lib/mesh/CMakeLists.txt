@@ -1,0 +1,14 @@
+add_library(pv_mesh STATIC
+  load_mesh.cpp
+  mesh_file_bytes.cpp
+  load_gltf.cpp
+  gltf_accessors.cpp
+  load_ply.cpp
+  ply_header.cpp
+  load_assimp.cpp
+  mesh_build.cpp
+  mesh_normals.cpp
+  procedural.cpp
+  procedural_tube.cpp
+  procedural_mug.cpp)
+target_link_libraries(pv_mesh PUBLIC pv_core PRIVATE TinyGLTF::TinyGLTF assimp::assimp ZLIB::ZLIB polyview_warnings)

@@ -1,0 +1,20 @@
+// polyview mesh (internal): bounds-checked reading of glTF accessors into plain arrays.
+// Every offset, stride and count is checked against the buffer before a byte is read.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <tiny_gltf.h>
+
+namespace pv::mesh_detail {
+
+// A float VEC3 accessor (POSITION, NORMAL), sparse substitution applied.
+std::vector<glm::vec3> read_vec3_accessor(const tinygltf::Model& model, int accessor, const std::string& file);
+
+// An unsigned SCALAR accessor (indices: UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT).
+std::vector<uint32_t> read_index_accessor(const tinygltf::Model& model, int accessor, const std::string& file);
+
+}  // namespace pv::mesh_detail

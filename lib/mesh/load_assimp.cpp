@@ -1,0 +1,131 @@
+// OBJ, OFF and STL through Assimp: every triangle of every mesh in the node hierarchy, merged.
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <sstream>
+
+#include "core/error.h"
+#include "mesh/mesh_build.h"
+#include "mesh/mesh_loaders.h"
+
+namespace pv::mesh_detail {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& file, const std::string& why) {
+  throw InputError(file, "", "cannot read mesh: " + why);
+}
+
+// Assimp's OFF loader allocates the vertex count of the header before reading a vertex:
+// invalid/OutOfMemory.off (309 bytes, 353,535,235,358 vertices) made it take 16 GB and a
+// minute. A vertex line takes at least 6 bytes ("0 0 0\n") and a face at least 4 ("1 0\n"),
+// so counts that the file cannot hold are refused first.
+void check_off_counts(const std::vector<unsigned char>& bytes, const std::string& file) {
+  std::string text(reinterpret_cast<const char*>(bytes.data()), std::min<std::size_t>(bytes.size(), 4096));
+  std::istringstream header(text);
+  std::string token;
+  std::vector<unsigned long long> counts;
+  while (counts.size() < 2 && header >> token) {
+    if (token[0] == '#') {  // comment to the end of the line
+      std::getline(header, token);
+    } else if (token.find("OFF") == std::string::npos) {  // the OFF, COFF, NOFF... keyword
+      char* end = nullptr;
+      counts.push_back(std::strtoull(token.c_str(), &end, 10));
+      if (*end != '\0') return;  // not a count: leave the diagnosis to Assimp
+    }
+  }
+  if (counts.size() == 2 && (counts[0] > bytes.size() / 6 || counts[1] > bytes.size() / 4))
+    fail(file, "OFF header declares " + std::to_string(counts[0]) + " vertices and " + std::to_string(counts[1]) +
+                   " faces, more than the file's " + std::to_string(bytes.size()) + " bytes can hold");
+}
+
+// Checks what Assimp's loaders hand back before any post-processing touches it: on bad input
+// some leave null arrays or empty faces (invalid/OutOfMemory.off), on which Triangulate aborts
+// the process through an assertion. Unlike ValidateDataStructure this accepts meshes without
+// faces (point clouds, STL/triangle_with_empty_solid.stl), so that one empty part does not
+// reject a file and a file of points only ends in "no triangles".
+void check_structure(const aiScene& scene, const std::string& file) {
+  if (scene.mNumMeshes > 0 && !scene.mMeshes) fail(file, "scene without mesh list");
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh* mesh = scene.mMeshes[m];
+    if (!mesh) fail(file, "missing mesh " + std::to_string(m));
+    if ((mesh->mNumVertices > 0 && !mesh->mVertices) || (mesh->mNumFaces > 0 && !mesh->mFaces))
+      fail(file, "mesh without vertex or face data");
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices == 0 || !face.mIndices) fail(file, "face " + std::to_string(f) + " without vertices");
+      for (unsigned k = 0; k < face.mNumIndices; ++k)
+        if (face.mIndices[k] >= mesh->mNumVertices)
+          fail(file, "vertex index " + std::to_string(face.mIndices[k]) + " out of range (" +
+                         std::to_string(mesh->mNumVertices) + " vertices)");
+    }
+  }
+}
+
+// One aiMesh as a Mesh in its own space. Points and lines (faces of 1 or 2 corners, left after
+// Triangulate) are dropped; the vertices are kept as they are so that the file's order survives.
+Mesh convert_mesh(const aiMesh& in) {
+  Mesh out;
+  out.positions.resize(in.mNumVertices);
+  for (unsigned v = 0; v < in.mNumVertices; ++v)
+    out.positions[v] = {in.mVertices[v].x, in.mVertices[v].y, in.mVertices[v].z};
+  if (in.mNormals) {
+    out.normals.resize(in.mNumVertices);
+    for (unsigned v = 0; v < in.mNumVertices; ++v)
+      out.normals[v] = {in.mNormals[v].x, in.mNormals[v].y, in.mNormals[v].z};
+  }
+  out.indices.reserve(std::size_t{in.mNumFaces} * 3);
+  for (unsigned f = 0; f < in.mNumFaces; ++f) {
+    const aiFace& face = in.mFaces[f];
+    if (face.mNumIndices == 3) out.indices.insert(out.indices.end(), face.mIndices, face.mIndices + 3);
+  }
+  return out;
+}
+
+// Assimp's matrices are row-major with translation in the fourth column; glm is column-major.
+glm::dmat4 to_glm(const aiMatrix4x4& m) { return glm::transpose(glm::dmat4(glm::make_mat4(&m.a1))); }
+
+// Walks the node tree (Assimp builds a tree) appending each referenced mesh, transformed.
+void collect(const aiScene& scene, const aiNode& node, const glm::dmat4& parent, Mesh& out,
+             const std::string& file) {
+  const glm::dmat4 world = parent * to_glm(node.mTransformation);
+  if (node.mNumMeshes > 0 && !node.mMeshes) fail(file, "node without mesh list");
+  for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+    const unsigned m = node.mMeshes[i];
+    if (m >= scene.mNumMeshes) fail(file, "node refers to missing mesh " + std::to_string(m));
+    append_transformed(out, convert_mesh(*scene.mMeshes[m]), world);
+  }
+  if (node.mNumChildren > 0 && !node.mChildren) fail(file, "node without child list");
+  for (unsigned c = 0; c < node.mNumChildren; ++c) {
+    if (!node.mChildren[c]) fail(file, "missing child node");
+    collect(scene, *node.mChildren[c], world, out, file);
+  }
+}
+
+}  // namespace
+
+Mesh load_assimp_bytes(const std::vector<unsigned char>& bytes, const std::string& extension,
+                       const std::string& file) {
+  if (extension == "off") check_off_counts(bytes, file);
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, extension.c_str());
+  if (!scene) fail(file, importer.GetErrorString());
+  check_structure(*scene, file);
+  // Triangulate only: JoinIdenticalVertices would re-index (and cost 1.9 s instead of 0.43 s on
+  // the ASCII dragon), and the file's own indexing is what we want.
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
+  if (!scene) fail(file, importer.GetErrorString());
+  if (!scene->mRootNode) fail(file, "no triangles");
+  Mesh mesh;
+  collect(*scene, *scene->mRootNode, glm::dmat4(1.0), mesh, file);
+  finish_loaded_mesh(mesh, file);
+  return mesh;
+}
+
+}  // namespace pv::mesh_detail

@@ -1,0 +1,75 @@
+// Merging mesh parts under a transform, and the checks that end every loader.
+
+#include <cmath>
+
+#include "core/error.h"
+#include "mesh/mesh_build.h"
+
+namespace pv::mesh_detail {
+
+void append_mesh(Mesh& out, const Mesh& part) {
+  append_transformed(out, part, glm::dmat4(1.0));
+}
+
+void append_transformed(Mesh& out, const Mesh& part, const glm::dmat4& transform) {
+  const auto base = static_cast<uint32_t>(out.positions.size());
+  // Normals transform by the inverse transpose so that they stay perpendicular under
+  // non-uniform scale; they are renormalised in finish_loaded_mesh.
+  const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(transform)));
+  out.positions.reserve(out.positions.size() + part.positions.size());
+  for (const glm::vec3& p : part.positions)
+    out.positions.push_back(glm::vec3(transform * glm::dvec4(glm::dvec3(p), 1.0)));
+  out.normals.resize(base);  // parts without normals leave zeros, filled in later
+  for (std::size_t v = 0; v < part.positions.size(); ++v)
+    out.normals.push_back(v < part.normals.size() ? glm::vec3(normal_matrix * glm::dvec3(part.normals[v]))
+                                                  : glm::vec3(0.0f));
+  // glTF 2.0 §3.7.2.1: a negative determinant makes the faces clockwise; swap two corners
+  // so that every triangle of the merged mesh is counter-clockwise seen from outside.
+  const bool mirrored = glm::determinant(glm::dmat3(transform)) < 0.0;
+  out.indices.reserve(out.indices.size() + part.indices.size());
+  for (std::size_t t = 0; t + 2 < part.indices.size(); t += 3) {
+    out.indices.push_back(base + part.indices[t]);
+    out.indices.push_back(base + part.indices[t + (mirrored ? 2 : 1)]);
+    out.indices.push_back(base + part.indices[t + (mirrored ? 1 : 2)]);
+  }
+}
+
+namespace {
+
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+void check_geometry(const Mesh& mesh, const std::string& file) {
+  if (mesh.indices.empty()) throw InputError(file, "", "cannot read mesh: no triangles");
+  if (mesh.indices.size() % 3 != 0) throw InputError(file, "", "cannot read mesh: index count not a multiple of 3");
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v)
+    if (!finite(mesh.positions[v]))
+      throw InputError(file, "vertex " + std::to_string(v), "cannot read mesh: position is not finite");
+  for (std::size_t i = 0; i < mesh.indices.size(); ++i)
+    if (mesh.indices[i] >= mesh.positions.size())
+      throw InputError(file, "triangle " + std::to_string(i / 3),
+                       "cannot read mesh: vertex index " + std::to_string(mesh.indices[i]) + " out of range (" +
+                           std::to_string(mesh.positions.size()) + " vertices)");
+}
+
+}  // namespace
+
+void finish_loaded_mesh(Mesh& mesh, const std::string& file) {
+  check_geometry(mesh, file);
+  // Files may lack normals, or carry zero or broken ones (the glTF sample BoxBadNormals):
+  // keep every usable file normal, normalised, and compute the rest.
+  if (mesh.normals.size() != mesh.positions.size()) mesh.normals.assign(mesh.positions.size(), glm::vec3(0.0f));
+  bool any_bad = false;
+  for (glm::vec3& n : mesh.normals) {
+    const float len = glm::length(n);
+    const bool ok = finite(n) && len > 1e-20f && std::isfinite(len);
+    n = ok ? n / len : glm::vec3(0.0f);
+    any_bad = any_bad || !ok;
+  }
+  if (!any_bad) return;
+  Mesh computed{mesh.positions, {}, mesh.indices};
+  compute_normals(computed);
+  for (std::size_t v = 0; v < mesh.normals.size(); ++v)
+    if (mesh.normals[v] == glm::vec3(0.0f)) mesh.normals[v] = computed.normals[v];
+}
+
+}  // namespace pv::mesh_detail

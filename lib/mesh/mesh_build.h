@@ -1,0 +1,24 @@
+// polyview mesh (internal): assembling one Mesh from the parts a file holds, and the checks every loader ends with.
+// Shared by the glTF and Assimp loaders and by the procedural generators.
+#pragma once
+
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "mesh/mesh.h"
+
+namespace pv::mesh_detail {
+
+// Appends `part` to `out`, positions by `transform` and normals by its inverse transpose.
+// A mirroring transform (negative determinant) reverses the winding so that faces stay CCW.
+void append_transformed(Mesh& out, const Mesh& part, const glm::dmat4& transform);
+
+// Appends `part` unchanged (indices offset past out's vertices).
+void append_mesh(Mesh& out, const Mesh& part);
+
+// The last step of every loader: requires at least one triangle, finite positions and indices
+// in range, then normalises the normals, computing those missing, zero or not finite.
+void finish_loaded_mesh(Mesh& mesh, const std::string& file);
+
+}  // namespace pv::mesh_detail

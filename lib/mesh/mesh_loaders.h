@@ -1,0 +1,35 @@
+// polyview mesh (internal): the per-format loaders behind load_mesh_file, and the byte reading they share.
+// Each loader parses bytes already in memory so that plain and .gz files take the same path.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh.h"
+
+namespace pv::mesh_detail {
+
+// The largest file or decompressed stream we accept: a bound against gzip bombs and against
+// lengths that tinygltf's 32-bit size arguments cannot hold.
+inline constexpr std::size_t kMaxMeshBytes = (std::size_t{4} << 30) - 1;
+
+// Reads a whole regular file; `file` is the name used in diagnostics.
+std::vector<unsigned char> read_file_bytes(const std::filesystem::path& path, const std::string& file);
+
+// Decompresses gzip data (one or more members) up to kMaxMeshBytes.
+std::vector<unsigned char> gunzip_bytes(const std::vector<unsigned char>& gz, const std::string& file);
+
+// glTF 2.0, JSON (.gltf, external buffers resolved against base_dir) or binary (.glb).
+Mesh load_gltf_bytes(const std::vector<unsigned char>& bytes, bool binary,
+                     const std::filesystem::path& base_dir, const std::string& file);
+
+// PLY, ASCII or binary, with our own reader (see load_ply.cpp).
+Mesh load_ply_bytes(const std::vector<unsigned char>& bytes, const std::string& file);
+
+// OBJ, OFF, STL through Assimp; `extension` is the format hint without the dot ("obj").
+Mesh load_assimp_bytes(const std::vector<unsigned char>& bytes, const std::string& extension,
+                       const std::string& file);
+
+}  // namespace pv::mesh_detail
