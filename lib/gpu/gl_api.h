@@ -9,7 +9,7 @@ namespace pv {
 // X-macro list: (PFN type suffix, member name). Add a function here to use it.
 #define PV_GL_FUNCTIONS(X)                                                                      \
   X(GETSTRING, GetString) X(GETINTEGERV, GetIntegerv) X(GETERROR, GetError)                     \
-  X(ENABLE, Enable) X(DISABLE, Disable) X(VIEWPORT, Viewport) X(DEPTHFUNC, DepthFunc)           \
+  X(ENABLE, Enable) X(DISABLE, Disable) X(CULLFACE, CullFace) X(VIEWPORT, Viewport) X(DEPTHFUNC, DepthFunc)           \
   X(FINISH, Finish) X(PIXELSTOREI, PixelStorei) X(READPIXELS, ReadPixels)                       \
   X(CREATESHADER, CreateShader) X(SHADERSOURCE, ShaderSource) X(COMPILESHADER, CompileShader)   \
   X(GETSHADERIV, GetShaderiv) X(GETSHADERINFOLOG, GetShaderInfoLog) X(DELETESHADER, DeleteShader) \

@@ -103,10 +103,13 @@ Image MeshRenderer::render(const PvCamera& camera, const FrameLighting& lighting
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LESS);
   gl_.Enable(GL_MULTISAMPLE);
+  gl_.CullFace(GL_BACK);
   gl_.UseProgram(program_);
   for (const DrawItem& item : items) {
     const GpuMesh& m = meshes_.at(static_cast<size_t>(item.mesh));
     set_draw_uniforms(program_, item.model, item.color);
+    if (item.cull_back_faces) gl_.Enable(GL_CULL_FACE);
+    else gl_.Disable(GL_CULL_FACE);
     gl_.BindVertexArray(m.vao);
     gl_.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
   }

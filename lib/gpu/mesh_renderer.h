@@ -30,6 +30,7 @@ struct DrawItem {
   int mesh = -1;                   // id from MeshRenderer::upload
   glm::mat4 model{1.0f};           // object -> world
   glm::vec3 color{0.8f};           // linear RGB base color
+  bool cull_back_faces = false;    // skip triangles facing away (counter-clockwise = front)
 };
 
 struct FrameRequest {

@@ -69,7 +69,7 @@ Image SceneRenderer::render(int /*frame*/) {
   request.read_depth = o.format == ImageFormat::Exr;
   std::vector<DrawItem> items;
   for (size_t i = 0; i < scene_.meshes.size(); ++i)
-    items.push_back({mesh_ids_[i], scene_.meshes[i].transform, scene_.meshes[i].color});
+    items.push_back({mesh_ids_[i], scene_.meshes[i].transform, scene_.meshes[i].color, scene_.meshes[i].cull_back_faces});
   return renderer_->render(scene_gpu_camera(scene_), scene_lighting(scene_), items, request);
 }
 

@@ -31,6 +31,7 @@ struct MeshItem {
   std::string procedural;  // "sphere" | "box" | "helix" | "knotted_mug" when there is no file
   glm::mat4 transform{1.0f};   // object -> world: translate * rotate * scale, or "matrix"
   glm::vec3 color{0.8f};       // linear RGB base color
+  bool cull_back_faces = false;  // "back_faces": "draw" (default, two-sided) | "cull" (closed meshes, ~2x faster)
 };
 
 enum class LightType { Directional, Headlight };

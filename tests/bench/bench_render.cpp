@@ -57,6 +57,7 @@ void BM_WarmFrame(benchmark::State& state, Backend backend) {
   const Mesh& mesh = dragon();
   Scene scene = dragon_scene();
   scene.output.samples = static_cast<int>(state.range(0));
+  scene.meshes[0].cull_back_faces = state.range(1) != 0;
   SceneRenderer renderer(scene, {mesh}, backend);
   renderer.render(0);
   for (auto _ : state) {
@@ -69,8 +70,11 @@ void BM_WarmFrame(benchmark::State& state, Backend backend) {
 BENCHMARK(BM_LoadDragon)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK_CAPTURE(BM_FirstFrame, egl, Backend::Egl)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK_CAPTURE(BM_FirstFrame, osmesa, Backend::OSMesa)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
-BENCHMARK_CAPTURE(BM_WarmFrame, egl, Backend::Egl)->ArgName("samples")->Arg(4)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
-BENCHMARK_CAPTURE(BM_WarmFrame, osmesa, Backend::OSMesa)->ArgName("samples")->Arg(4)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+// Args: samples per pixel, back-face culling (0 = two-sided, the default; 1 = "back_faces": "cull").
+BENCHMARK_CAPTURE(BM_WarmFrame, egl, Backend::Egl)->ArgNames({"samples", "cull"})->ArgsProduct({{1, 4}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK_CAPTURE(BM_WarmFrame, osmesa, Backend::OSMesa)->ArgNames({"samples", "cull"})->ArgsProduct({{1, 4}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
 }  // namespace
 }  // namespace pv
