@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# Benchmarks for docs/BENCHMARKS.md: the full Stanford dragon (437,645 vertices) at 1920x1080.
-# 1. bench_render (Google Benchmark): load, first frame, warm frames on EGL and OSMesa, run twice
-#    in this invocation: with polyview's malloc tuning (the default) and without (the baseline).
-# 2. The one-shot process: polyview render (load PLY.gz, render, write PNG), median of N runs.
+# Benchmarks for docs/BENCHMARKS.md: the full Stanford dragon (437,645 vertices, 871,414
+# triangles) at 1920x1080.
+# 1. bench_render (Google Benchmark): mesh load, first frame (context + upload + draw + readback),
+#    warm frames on EGL and OSMesa for samples {1, 4} x back faces {drawn, culled}; medians of 3.
+# 2. malloc tuning: warm frames with polyview's tuning (the default) and without it, interleaved
+#    in this invocation, 3 runs each; the ratio of the medians.
+# 3. The one-shot process: polyview render (load PLY.gz, render, write PNG), median of RUNS runs,
+#    for the default settings (4x MSAA, two-sided) and the fast ones (no MSAA, back faces culled).
 # Usage: scripts/benchmark.sh [RUNS]   (needs a build: scripts/setup.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,37 +15,60 @@ export POLYVIEW_DATA="${POLYVIEW_DATA:-$HOME/.cache/polyview-data}"
 scripts/fetch-data.sh "$POLYVIEW_DATA" >/dev/null
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
+bench=build/tests/bench/bench_render
 
-echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
+echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(date -u +%F)"
 build/cli/polyview info | sed -n '2,4p'
-echo "== bench_render, malloc tuning on"
-build/tests/bench/bench_render --benchmark_out="$out/on.json" --benchmark_out_format=json
-echo "== bench_render, malloc tuning off (baseline)"
-POLYVIEW_NO_MALLOC_TUNING=1 build/tests/bench/bench_render --benchmark_filter=WarmFrame \
-  --benchmark_out="$out/off.json" --benchmark_out_format=json
-python3 - "$out/on.json" "$out/off.json" <<'PY'
-import json, sys
-on = {b["name"]: b["real_time"] for b in json.load(open(sys.argv[1]))["benchmarks"]}
-off = {b["name"]: b["real_time"] for b in json.load(open(sys.argv[2]))["benchmarks"]}
-for name in sorted(off):
-    print(f"{name}: tuned {on[name]:.1f} ms, untuned {off[name]:.1f} ms, untuned/tuned = {off[name] / on[name]:.2f}")
+
+echo "== 1. bench_render (medians of 3)"
+"$bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true 2>&1 | grep -E "median|Benchmark"
+
+echo "== 2. malloc tuning on vs off, warm frames, samples 1, two-sided (3 interleaved runs each)"
+filter='WarmFrame/(egl|osmesa)/samples:1/cull:0'
+for i in 1 2 3; do
+  "$bench" --benchmark_filter="$filter" --benchmark_format=json > "$out/on$i.json" 2>/dev/null
+  POLYVIEW_NO_MALLOC_TUNING=1 "$bench" --benchmark_filter="$filter" --benchmark_format=json > "$out/off$i.json" 2>/dev/null
+done
+python3 - "$out" <<'PY'
+import json, statistics, sys
+def times(kind):
+    runs = {}
+    for i in (1, 2, 3):
+        for b in json.load(open(f"{sys.argv[1]}/{kind}{i}.json"))["benchmarks"]:
+            runs.setdefault(b["name"].split("/min_time")[0], []).append(b["real_time"])
+    return runs
+on, off = times("on"), times("off")
+for name in sorted(on):
+    a, b = statistics.median(on[name]), statistics.median(off[name])
+    print(f"{name}: tuned {a:.0f} ms {sorted(round(x) for x in on[name])}, untuned {b:.0f} ms "
+          f"{sorted(round(x) for x in off[name])}, untuned/tuned = {b / a:.2f}")
 PY
 
-cat > "$out/dragon.json" <<JSON
-{"output": {"width": 1920, "height": 1080, "samples": 4, "background": [1, 1, 1, 1]},
+mesh="$POLYVIEW_DATA/dragon/dragon_vrip.ply.gz"
+for variant in default fast; do
+  if [ "$variant" = default ]; then samples=4; faces=draw; else samples=1; faces=cull; fi
+  cat > "$out/$variant.json" <<JSON
+{"output": {"width": 1920, "height": 1080, "samples": $samples, "background": [1, 1, 1, 1]},
  "camera": {"eye": [-0.05, 0.2, 0.3], "center": [-0.01, 0.12, 0.0], "fov_y": 40, "near": 0.01, "far": 10},
- "meshes": [{"file": "$POLYVIEW_DATA/dragon/dragon_vrip.ply.gz", "color": [0.75, 0.7, 0.6]}],
+ "meshes": [{"file": "$mesh", "color": [0.75, 0.7, 0.6], "back_faces": "$faces"}],
  "lights": [{"type": "directional", "direction": [0.3, 1, 0.6]}, {"type": "headlight", "intensity": 0.4}]}
 JSON
-echo "== one-shot: polyview render dragon.json -o dragon.png (load PLY.gz, render 1920x1080, write PNG), $runs runs"
-for backend in egl osmesa; do
-  times=()
-  for _ in $(seq "$runs"); do
-    start=$EPOCHREALTIME
-    build/cli/polyview render "$out/dragon.json" -o "$out/dragon.png" --backend "$backend" >/dev/null
-    end=$EPOCHREALTIME
-    times+=("$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.3f", b - a }')")
-  done
-  median=$(printf '%s\n' "${times[@]}" | sort -n | sed -n "$(( (runs + 1) / 2 ))p")
-  echo "one-shot $backend: median ${median}s of: ${times[*]}"
 done
+echo "== 3. one-shot: polyview render dragon.json -o dragon.png, median of $runs runs"
+for variant in default fast; do
+  for backend in egl osmesa; do
+    times=()
+    for _ in $(seq "$runs"); do
+      start=$EPOCHREALTIME
+      build/cli/polyview render "$out/$variant.json" -o "$out/dragon.png" --backend "$backend" >/dev/null
+      end=$EPOCHREALTIME
+      times+=("$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.2f", b - a }')")
+    done
+    median=$(printf '%s\n' "${times[@]}" | sort -n | sed -n "$(( (runs + 1) / 2 ))p")
+    echo "one-shot $variant ($backend): median ${median} s of: ${times[*]}"
+  done
+done
+echo "== stages of one default one-shot run:"
+build/cli/polyview render "$out/default.json" -o "$out/dragon.png" --timings 2>&1 >/dev/null
+start=$EPOCHREALTIME; build/cli/polyview --version >/dev/null; end=$EPOCHREALTIME
+echo "process start + exit with nothing to do (polyview --version): $(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.2f", b - a }') s"

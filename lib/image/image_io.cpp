@@ -3,7 +3,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <cmath>
 #include <system_error>
 
@@ -15,16 +17,30 @@
 namespace pv {
 namespace {
 
-// PNG pixels: un-premultiply in linear light, then encode sRGB (alpha stays linear).
-std::vector<float> png_pixels(const Image& image) {
-  std::vector<float> out(image.rgba.size());
+// 8-bit sRGB codes through a table over linear [0, 1] in 2^16 steps: within 0.05 of the exact
+// code even in the darks (slope 12.92), and much faster than pow() per channel.
+uint8_t srgb8(float linear) {
+  static const std::vector<uint8_t> table = [] {
+    std::vector<uint8_t> t(65536);
+    for (size_t i = 0; i < t.size(); ++i)
+      t[i] = static_cast<uint8_t>(std::lround(255.0f * linear_to_srgb(static_cast<float>(i) / 65535.0f)));
+    return t;
+  }();
+  return table[static_cast<size_t>(linear * 65535.0f + 0.5f)];
+}
+
+uint16_t srgb16(float linear) { return static_cast<uint16_t>(std::lround(65535.0f * linear_to_srgb(linear))); }
+
+// PNG pixels as integer codes: un-premultiply in linear light, encode sRGB; alpha stays linear.
+template <typename Code, Code (*encode)(float)>
+std::vector<Code> png_pixels(const Image& image) {
+  constexpr float kMax = static_cast<float>(std::numeric_limits<Code>::max());
+  std::vector<Code> out(image.rgba.size());
   for (size_t i = 0; i < image.rgba.size(); i += 4) {
     const float a = std::clamp(image.rgba[i + 3], 0.0f, 1.0f);
-    for (int c = 0; c < 3; ++c) {
-      const float straight = a > 0.0f ? image.rgba[i + c] / a : 0.0f;
-      out[i + c] = linear_to_srgb(std::clamp(straight, 0.0f, 1.0f));
-    }
-    out[i + 3] = a;
+    const float inverse_alpha = a > 0.0f ? 1.0f / a : 0.0f;
+    for (int c = 0; c < 3; ++c) out[i + c] = encode(std::clamp(image.rgba[i + c] * inverse_alpha, 0.0f, 1.0f));
+    out[i + 3] = static_cast<Code>(std::lround(a * kMax));
   }
   return out;
 }
@@ -80,7 +96,10 @@ OIIO::ImageSpec make_spec(const Image& image, ImageFormat format, int bit_depth,
   } else {
     spec.attribute("oiio:ColorSpace", "sRGB");
     spec.attribute("oiio:UnassociatedAlpha", 1);  // we un-premultiplied already
+    // Measured on a 1080p frame (docs/BENCHMARKS.md): the "up" filter at level 4 writes in 70% of
+    // the time of libpng's adaptive default and gives a slightly smaller file.
     spec.attribute("png:compressionLevel", 4);
+    spec.attribute("png:filter", 32);  // PNG_FILTER_UP
   }
   return spec;
 }
@@ -94,7 +113,24 @@ float linear_to_srgb(float v) {
 void write_image(const Image& image, const std::filesystem::path& path, ImageFormat format,
                  int bit_depth, const ImageMetadata& metadata) {
   const OIIO::ImageSpec spec = make_spec(image, format, bit_depth, metadata);
-  const std::vector<float> pixels = format == ImageFormat::Exr ? exr_pixels(image, spec.nchannels) : png_pixels(image);
+  // Pixels in the file's own type where we encode them (PNG), else floats for OIIO to convert.
+  std::vector<float> floats;
+  std::vector<uint8_t> codes8;
+  std::vector<uint16_t> codes16;
+  const void* pixels = nullptr;
+  OIIO::TypeDesc pixel_type = OIIO::TypeDesc::FLOAT;
+  if (format == ImageFormat::Exr) {
+    floats = exr_pixels(image, spec.nchannels);
+    pixels = floats.data();
+  } else if (bit_depth == 16) {
+    codes16 = png_pixels<uint16_t, srgb16>(image);
+    pixels = codes16.data();
+    pixel_type = OIIO::TypeDesc::UINT16;
+  } else {
+    codes8 = png_pixels<uint8_t, srgb8>(image);
+    pixels = codes8.data();
+    pixel_type = OIIO::TypeDesc::UINT8;
+  }
   std::error_code ec;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
   if (ec) throw RuntimeFailure(path.string() + ": cannot create the output folder: " + ec.message());
@@ -102,7 +138,7 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageFor
       path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
   auto out = OIIO::ImageOutput::create(format == ImageFormat::Exr ? "openexr" : "png");
   if (!out) throw RuntimeFailure(path.string() + ": no OpenImageIO writer: " + OIIO::geterror());
-  bool ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixels.data());
+  bool ok = out->open(tmp.string(), spec) && out->write_image(pixel_type, pixels);
   ok = out->close() && ok;
   if (ok) std::filesystem::rename(tmp, path, ec);
   if (!ok || ec) {

@@ -1,5 +1,7 @@
 #include "render/scene_renderer.h"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "core/error.h"
 #include "image/image_io.h"
 
@@ -53,28 +55,38 @@ std::string frame_output_path(const std::string& pattern, int frame) {
   return pattern.substr(0, start) + number + (end == std::string::npos ? "" : pattern.substr(end));
 }
 
-SceneRenderer::SceneRenderer(const Scene& scene, const std::vector<Mesh>& meshes, Backend backend)
+SceneRenderer::SceneRenderer(const Scene& scene, Backend backend)
     : scene_(scene), context_(create_gl_context(backend)) {
   renderer_ = std::make_unique<MeshRenderer>(*context_);
+  const int box = renderer_->upload(make_box());
+  const glm::mat4 tiny = glm::scale(glm::mat4(1.0f), glm::vec3(1e-3f));
+  renderer_->render(scene_gpu_camera(scene_), scene_lighting(scene_), {{box, tiny, glm::vec3(0.5f)}},
+                    frame_request());
+}
+
+void SceneRenderer::upload(const std::vector<Mesh>& meshes) {
   for (const Mesh& mesh : meshes) mesh_ids_.push_back(renderer_->upload(mesh));
 }
 
-Image SceneRenderer::render(int /*frame*/) {
-  // Frames do not change the scene yet (animation tracks come with the batch issue).
+FrameRequest SceneRenderer::frame_request() const {
   const OutputSettings& o = scene_.output;
   FrameRequest request;
   request.target = {o.width, o.height, std::min(o.samples, std::max(1, context_->info().max_samples)),
                     o.format == ImageFormat::Exr && o.bit_depth == 32};
   request.background = glm::vec4(glm::vec3(o.background) * o.background.a, o.background.a);  // premultiplied
   request.read_depth = o.format == ImageFormat::Exr;
+  return request;
+}
+
+Image SceneRenderer::render(int /*frame*/) {
+  // Frames do not change the scene yet (animation tracks come with the batch issue).
   std::vector<DrawItem> items;
   for (size_t i = 0; i < scene_.meshes.size(); ++i)
     items.push_back({mesh_ids_[i], scene_.meshes[i].transform, scene_.meshes[i].color, scene_.meshes[i].cull_back_faces});
-  return renderer_->render(scene_gpu_camera(scene_), scene_lighting(scene_), items, request);
+  return renderer_->render(scene_gpu_camera(scene_), scene_lighting(scene_), items, frame_request());
 }
 
-void SceneRenderer::render_to_file(int frame, const std::filesystem::path& path) {
-  const Image image = render(frame);
+void SceneRenderer::write(int frame, const Image& image, const std::filesystem::path& path) const {
   ImageMetadata metadata;
   metadata.scene_hash = scene_.hash;
   metadata.world_to_camera = world_to_camera_matrix(scene_.camera);

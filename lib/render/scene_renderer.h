@@ -31,15 +31,25 @@ std::string frame_output_path(const std::string& pattern, int frame);
 
 class SceneRenderer {
  public:
-  SceneRenderer(const Scene& scene, const std::vector<Mesh>& meshes, Backend backend);
+  // Makes the context and programs and draws one small warm-up frame at the scene's size, so
+  // llvmpipe compiles its shaders and allocates the framebuffer while meshes are still loading.
+  SceneRenderer(const Scene& scene, Backend backend);
+  SceneRenderer(const Scene& scene, const std::vector<Mesh>& meshes, Backend backend)
+      : SceneRenderer(scene, backend) {
+    upload(meshes);
+  }
+  // The scene's meshes, in scene order (once).
+  void upload(const std::vector<Mesh>& meshes);
   Image render(int frame);
-  // Renders `frame` and writes it to `path`, atomically.
-  void render_to_file(int frame, const std::filesystem::path& path);
+  // Writes a rendered frame to `path` atomically, with the scene's metadata.
+  void write(int frame, const Image& image, const std::filesystem::path& path) const;
+  void render_to_file(int frame, const std::filesystem::path& path) { write(frame, render(frame), path); }
   const ContextInfo& context_info() const { return context_->info(); }
   MeshRenderer& mesh_renderer() { return *renderer_; }
   const std::vector<int>& mesh_ids() const { return mesh_ids_; }
 
  private:
+  FrameRequest frame_request() const;
   const Scene& scene_;
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<MeshRenderer> renderer_;

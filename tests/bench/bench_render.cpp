@@ -72,9 +72,9 @@ BENCHMARK_CAPTURE(BM_FirstFrame, egl, Backend::Egl)->Unit(benchmark::kMillisecon
 BENCHMARK_CAPTURE(BM_FirstFrame, osmesa, Backend::OSMesa)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 // Args: samples per pixel, back-face culling (0 = two-sided, the default; 1 = "back_faces": "cull").
 BENCHMARK_CAPTURE(BM_WarmFrame, egl, Backend::Egl)->ArgNames({"samples", "cull"})->ArgsProduct({{1, 4}, {0, 1}})
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_WarmFrame, osmesa, Backend::OSMesa)->ArgNames({"samples", "cull"})->ArgsProduct({{1, 4}, {0, 1}})
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 }  // namespace
 }  // namespace pv
