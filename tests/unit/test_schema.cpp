@@ -36,8 +36,8 @@ void collect_schema_keys(const nlohmann::json& node, std::set<std::string>& keys
 // Every key the loader asks JsonFields for: the string literal passed to a getter or read_list.
 std::set<std::string> loader_keys() {
   const std::string source = read_text(std::string(POLYVIEW_SOURCE_DIR) + "/lib/scene/load_scene.cpp");
-  const std::regex getter(R"(\.(number|integer|boolean|string|choice|vec2|vec3|vec4|has|get)\("([^"]+)\")");
-  const std::regex list(R"(read_list<\w+>\(\w+, "([^"]+)")");
+  const std::regex getter(R"re(\.(number|integer|boolean|string|choice|vec2|vec3|vec4|has|get)\("([^"]+)")re");
+  const std::regex list(R"re(read_list<\w+>\(\w+, "([^"]+)")re");
   std::set<std::string> keys;
   for (auto it = std::sregex_iterator(source.begin(), source.end(), getter); it != std::sregex_iterator(); ++it)
     keys.insert((*it)[2]);
