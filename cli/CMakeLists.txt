@@ -2,3 +2,7 @@ add_executable(polyview main.cpp render_command.cpp validate_command.cpp project
                         compare_command.cpp info_command.cpp)
 target_include_directories(polyview PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(polyview PRIVATE pv_render CLI11::CLI11 polyview_warnings)
+
+# Installed layout: the image module goes where the loader looks, <prefix>/lib/polyview/.
+install(TARGETS polyview RUNTIME DESTINATION bin)
+install(TARGETS polyview_oiio LIBRARY DESTINATION lib/polyview)

@@ -5,6 +5,7 @@
 
 #include "cli/backend_option.h"
 #include "cli/commands.h"
+#include "image/oiio_module.h"
 #include "render/scene_renderer.h"
 
 namespace pv::cli {
@@ -36,6 +37,9 @@ int run_render(const RenderParams& p) {
   // Meshes load on a second thread while this one starts GL (context, shaders, warm-up frame).
   auto meshes = std::async(std::launch::async, [&scene] { return load_scene_meshes(scene); });
   SceneRenderer renderer(scene, backend_from_option(p.backend));
+  // OpenImageIO loads on a third thread while the frame renders (its dlopen would otherwise
+  // hold the loader lock that Mesa's driver loading above needs).
+  preload_image_module();
   const double setup_s = lap(clock);
   renderer.upload(meshes.get());
   const double load_s = lap(clock);

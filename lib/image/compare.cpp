@@ -1,9 +1,10 @@
 #include "image/compare.h"
+#include "image/oiio_module.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
-namespace pv {
+namespace pv::oiio_module {
 namespace {
 
 CompareResult failure(std::string message) {
@@ -26,16 +27,7 @@ CompareVerdict decide(const CompareResult& r, const CompareThresholds& t) {
 
 }  // namespace
 
-std::string_view verdict_name(CompareVerdict verdict) {
-  switch (verdict) {
-    case CompareVerdict::Pass: return "pass";
-    case CompareVerdict::Warn: return "warn";
-    case CompareVerdict::Fail: return "fail";
-  }
-  return "fail";
-}
-
-CompareResult compare_images(const std::string& a, const std::string& b, const CompareThresholds& t,
+CompareResult oiio_compare_images(const std::string& a, const std::string& b, const CompareThresholds& t,
                              const std::string& diff_path, float diff_scale) {
   OIIO::ImageBuf A(a), B(b);
   if (!A.read(0, 0, true, OIIO::TypeDesc::FLOAT)) return failure(a + ": cannot read image: " + A.geterror());
@@ -74,4 +66,4 @@ CompareResult compare_images(const std::string& a, const std::string& b, const C
   return r;
 }
 
-}  // namespace pv
+}  // namespace pv::oiio_module

@@ -1,4 +1,6 @@
 #include "image/image_io.h"
+#include "image/oiio_module.h"
+#include "image/srgb.h"
 
 #include <unistd.h>
 
@@ -14,7 +16,7 @@
 #include "core/error.h"
 #include "core/version.h"
 
-namespace pv {
+namespace pv::oiio_module {
 namespace {
 
 // 8-bit sRGB codes through a table over linear [0, 1] in 2^16 steps: within 0.05 of the exact
@@ -106,11 +108,7 @@ OIIO::ImageSpec make_spec(const Image& image, ImageFormat format, int bit_depth,
 
 }  // namespace
 
-float linear_to_srgb(float v) {
-  return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
-}
-
-void write_image(const Image& image, const std::filesystem::path& path, ImageFormat format,
+void oiio_write_image(const Image& image, const std::filesystem::path& path, ImageFormat format,
                  int bit_depth, const ImageMetadata& metadata) {
   const OIIO::ImageSpec spec = make_spec(image, format, bit_depth, metadata);
   // Pixels in the file's own type where we encode them (PNG), else floats for OIIO to convert.
@@ -134,8 +132,11 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageFor
   std::error_code ec;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
   if (ec) throw RuntimeFailure(path.string() + ": cannot create the output folder: " + ec.message());
-  const std::filesystem::path tmp =
-      path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
+  // ".NAME.tmpPID" beside the target (appended piecewise: GCC 12 warns falsely on "." + string).
+  std::string tmp_name = ".";
+  tmp_name += path.filename().string();
+  tmp_name += ".tmp" + std::to_string(::getpid());
+  const std::filesystem::path tmp = path.parent_path() / tmp_name;
   auto out = OIIO::ImageOutput::create(format == ImageFormat::Exr ? "openexr" : "png");
   if (!out) throw RuntimeFailure(path.string() + ": no OpenImageIO writer: " + OIIO::geterror());
   bool ok = out->open(tmp.string(), spec) && out->write_image(pixel_type, pixels);
@@ -148,4 +149,4 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageFor
   }
 }
 
-}  // namespace pv
+}  // namespace pv::oiio_module

@@ -23,10 +23,8 @@ struct ImageMetadata {
 // Writes `image` to `path`. PNG: un-premultiplied, sRGB-encoded, 8 or 16 bits. EXR: linear
 // premultiplied RGBA (+ Z when the image has depth), 16 = half, 32 = float. Creates the folder.
 // Throws RuntimeFailure (naming the file and OIIO's reason) and leaves no file behind on failure.
+// OpenImageIO lives in a module loaded on first use (image/oiio_module.h).
 void write_image(const Image& image, const std::filesystem::path& path, ImageFormat format,
                  int bit_depth, const ImageMetadata& metadata);
-
-// Linear -> sRGB transfer (IEC 61966-2-1), for values in [0, 1].
-float linear_to_srgb(float linear);
 
 }  // namespace pv

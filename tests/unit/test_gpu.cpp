@@ -100,7 +100,7 @@ TEST_P(GpuTest, RendersCoverageAlphaAndDepth) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, GpuTest, ::testing::Values(Backend::Egl, Backend::OSMesa),
-                         [](const auto& info) { return std::string(backend_name(info.param)); });
+                         [](const auto& param_info) { return std::string(backend_name(param_info.param)); });
 
 }  // namespace
 }  // namespace pv
