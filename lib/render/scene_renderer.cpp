@@ -55,8 +55,8 @@ std::string frame_output_path(const std::string& pattern, int frame) {
   return pattern.substr(0, start) + number + (end == std::string::npos ? "" : pattern.substr(end));
 }
 
-SceneRenderer::SceneRenderer(const Scene& scene, Backend backend)
-    : scene_(scene), context_(create_gl_context(backend)) {
+SceneRenderer::SceneRenderer(const Scene& scene, std::unique_ptr<GlContext> context)
+    : scene_(scene), context_(std::move(context)) {
   renderer_ = std::make_unique<MeshRenderer>(*context_);
   const int box = renderer_->upload(make_box());
   const glm::mat4 tiny = glm::scale(glm::mat4(1.0f), glm::vec3(1e-3f));

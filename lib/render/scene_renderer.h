@@ -33,7 +33,8 @@ class SceneRenderer {
  public:
   // Makes the context and programs and draws one small warm-up frame at the scene's size, so
   // llvmpipe compiles its shaders and allocates the framebuffer while meshes are still loading.
-  SceneRenderer(const Scene& scene, Backend backend);
+  SceneRenderer(const Scene& scene, std::unique_ptr<GlContext> context);
+  SceneRenderer(const Scene& scene, Backend backend) : SceneRenderer(scene, create_gl_context(backend)) {}
   SceneRenderer(const Scene& scene, const std::vector<Mesh>& meshes, Backend backend)
       : SceneRenderer(scene, backend) {
     upload(meshes);

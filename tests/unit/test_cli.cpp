@@ -100,6 +100,19 @@ TEST_F(CliTest, CorruptMeshExitsTwoNamingTheFile) {
   EXPECT_FALSE(fs::exists(image));
 }
 
+TEST_F(CliTest, UnwritableOutputFailsRetryablyAndLeavesNothing) {
+  // The output folder cannot be made (a regular file stands where it would be): exit 1, a
+  // message naming the file, no image and no temporary file anywhere under the test folder.
+  const fs::path scene = write("good.json", kGood);
+  write("blocker", "not a folder");
+  const fs::path image = dir_ / "blocker" / "frame.png";
+  const RunResult r = run("render " + scene.string() + " -o " + image.string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find(image.string()), std::string::npos) << r.output;
+  for (const auto& entry : fs::recursive_directory_iterator(dir_))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+}
+
 TEST_F(CliTest, ValidateChecksWithoutRendering) {
   const fs::path scene = write("good.json", kGood);
   const RunResult ok = run("validate " + scene.string());
