@@ -36,11 +36,11 @@ int run_render(const RenderParams& p) {
   }
   // Meshes load on a second thread while this one starts GL (context, shaders, warm-up frame).
   auto meshes = std::async(std::launch::async, [&scene] { return load_scene_meshes(scene); });
-  std::unique_ptr<GlContext> context = create_gl_context(backend_from_option(p.backend));
-  // OpenImageIO loads on a third thread from here on. Not earlier: its dlopen holds the loader
-  // lock that Mesa's driver loading in create_gl_context needs.
+  SceneRenderer renderer(scene, backend_from_option(p.backend));
+  // OpenImageIO loads on a third thread while the frame renders. Started earlier, its dlopen
+  // holds the loader lock Mesa's driver loading needs, and it competes with the shader
+  // compilation for the two cores (measured: 0.05-0.1 s slower one-shot, docs/BENCHMARKS.md).
   preload_image_module();
-  SceneRenderer renderer(scene, std::move(context));
   const double setup_s = lap(clock);
   renderer.upload(meshes.get());
   const double load_s = lap(clock);
