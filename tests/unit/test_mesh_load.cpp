@@ -17,6 +17,7 @@
 
 #include "core/error.h"
 #include "mesh/mesh.h"
+#include "mesh_measures.h"
 
 namespace fs = std::filesystem;
 
@@ -99,14 +100,7 @@ void expect_bounds(const pv::Mesh& m, const glm::vec3& lo, const glm::vec3& hi, 
   expect_vec_near(b.max, hi, tol);
 }
 
-double signed_volume(const pv::Mesh& m) {
-  double v = 0.0;
-  for (std::size_t t = 0; t < m.indices.size(); t += 3) {
-    const glm::dvec3 a(m.positions[m.indices[t]]), b(m.positions[m.indices[t + 1]]), c(m.positions[m.indices[t + 2]]);
-    v += glm::dot(a, glm::cross(b, c)) / 6.0;
-  }
-  return v;
-}
+using pv::test::signed_volume;
 
 void expect_same_mesh(const pv::Mesh& a, const pv::Mesh& b) {
   ASSERT_EQ(a.positions.size(), b.positions.size());

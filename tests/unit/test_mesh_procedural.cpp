@@ -9,17 +9,11 @@
 #include <numbers>
 
 #include "mesh/mesh.h"
+#include "mesh_measures.h"
 
 namespace {
 
-double signed_volume(const pv::Mesh& m) {
-  double v = 0.0;
-  for (std::size_t t = 0; t < m.indices.size(); t += 3) {
-    const glm::dvec3 a(m.positions[m.indices[t]]), b(m.positions[m.indices[t + 1]]), c(m.positions[m.indices[t + 2]]);
-    v += glm::dot(a, glm::cross(b, c)) / 6.0;
-  }
-  return v;
-}
+using pv::test::signed_volume;
 
 // Closed and consistently wound: after merging vertices at equal positions (the box and the
 // cup repeat corners for sharp normals), every directed edge occurs once and its reverse once.
