@@ -33,15 +33,18 @@ uint8_t srgb8(float linear) {
 
 uint16_t srgb16(float linear) { return static_cast<uint16_t>(std::lround(65535.0f * linear_to_srgb(linear))); }
 
+// Clamps to [0, 1], taking NaN to 0 (std::clamp would pass it through to a table index).
+float unit_interval(float v) { return v > 0.0f ? std::min(v, 1.0f) : 0.0f; }
+
 // PNG pixels as integer codes: un-premultiply in linear light, encode sRGB; alpha stays linear.
 template <typename Code, Code (*encode)(float)>
 std::vector<Code> png_pixels(const Image& image) {
   constexpr float kMax = static_cast<float>(std::numeric_limits<Code>::max());
   std::vector<Code> out(image.rgba.size());
   for (size_t i = 0; i < image.rgba.size(); i += 4) {
-    const float a = std::clamp(image.rgba[i + 3], 0.0f, 1.0f);
+    const float a = unit_interval(image.rgba[i + 3]);
     const float inverse_alpha = a > 0.0f ? 1.0f / a : 0.0f;
-    for (int c = 0; c < 3; ++c) out[i + c] = encode(std::clamp(image.rgba[i + c] * inverse_alpha, 0.0f, 1.0f));
+    for (int c = 0; c < 3; ++c) out[i + c] = encode(unit_interval(image.rgba[i + c] * inverse_alpha));
     out[i + 3] = static_cast<Code>(std::lround(a * kMax));
   }
   return out;
