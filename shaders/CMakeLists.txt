@@ -1,6 +1,7 @@
 # Embeds the GLSL sources into the binary at build time (never loaded by path at run time).
 set(shader_entries
   projection_glsl=${CMAKE_CURRENT_SOURCE_DIR}/projection.glsl
+  singh_glsl=${CMAKE_CURRENT_SOURCE_DIR}/singh.glsl
   mesh_vert=${CMAKE_CURRENT_SOURCE_DIR}/mesh.vert
   mesh_frag=${CMAKE_CURRENT_SOURCE_DIR}/mesh.frag)
 set(shader_files)

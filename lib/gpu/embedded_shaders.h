@@ -4,6 +4,7 @@
 
 namespace pv::shaders {
 extern const char* const projection_glsl;  // shared projection math (also compiled as C++)
+extern const char* const singh_glsl;       // shared Singh blend math (also compiled as C++)
 extern const char* const mesh_vert;
 extern const char* const mesh_frag;
 }  // namespace pv::shaders

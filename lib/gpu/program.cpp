@@ -7,9 +7,10 @@ namespace pv {
 namespace {
 
 GLuint compile_stage(const GlApi& gl, GLenum stage, const char* body, const char* stage_name) {
-  const char* parts[] = {"#version 450 core\n#define PV_FN\n", shaders::projection_glsl, "\n#line 1 1\n", body};
+  const char* parts[] = {"#version 450 core\n#define PV_FN\n", shaders::projection_glsl, "\n", shaders::singh_glsl,
+                         "\n#line 1 1\n", body};
   const GLuint shader = gl.CreateShader(stage);
-  gl.ShaderSource(shader, 4, parts, nullptr);
+  gl.ShaderSource(shader, 6, parts, nullptr);
   gl.CompileShader(shader);
   GLint ok = GL_FALSE;
   gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);

@@ -9,7 +9,7 @@
 
 namespace pv {
 
-// Builds "#version 450 core" + projection.glsl + the stage source for each stage; throws
+// Builds "#version 450 core" + projection.glsl + singh.glsl + the stage source for each stage; throws
 // RuntimeFailure with the driver's log on a compile or link error. `feedback_varyings`, when
 // given, are captured by transform feedback (interleaved) and set before linking.
 GLuint build_program(const GlApi& gl, const char* vertex_source, const char* fragment_source,

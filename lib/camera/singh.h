@@ -1,0 +1,34 @@
+// polyview camera: the CPU twin of Singh's blend (shaders/singh.glsl, compiled here with GLM),
+// and the helpers that prepare its inputs from linear cameras.
+#pragma once
+
+#include <array>
+
+#include <glm/glm.hpp>
+
+#include "camera/camera.h"
+
+#define PV_FN inline
+namespace pv::glsl {
+using namespace glm;
+#include "singh.glsl"
+}  // namespace pv::glsl
+#undef PV_FN
+
+namespace pv {
+
+using glsl::PvInfluence;
+using glsl::PvWeights;
+inline constexpr int kMaxCameras = PV_MAX_CAMERAS;
+static_assert(sizeof(PvInfluence) == 4 * 16 && sizeof(PvWeights) == 4 * 16, "std140 layout");
+
+// The unit quaternion (x, y, z, w) that turns camera space (x right, y up, -z forward) into
+// world space, from the camera's look-at basis.
+glm::vec4 camera_rotation(const PvCamera& camera);
+
+// Weights of every camera at a world point (raw, then normalised), as the vertex program does.
+PvWeights camera_weights(const std::array<PvCamera, kMaxCameras>& cameras,
+                         const std::array<PvInfluence, kMaxCameras>& influences, int n, int master,
+                         glm::vec3 p, const std::array<float, kMaxCameras>& painted = {});
+
+}  // namespace pv

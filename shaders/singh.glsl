@@ -1,0 +1,103 @@
+// polyview shared math of Singh's non-linear perspective ("A Fresh Perspective", GI 2002):
+// per-point camera weights from influences, and the blended camera or blended points.
+// Compiled as GLSL after projection.glsl and as C++ with GLM (lib/camera/singh.h), like it.
+
+#define PV_MAX_CAMERAS 16
+
+// The influences of one exploratory camera (std140: vec4 members only). Intensities >= 0,
+// radii > 0, decays > 0; an influence with w = 0 is off.
+struct PvInfluence {
+  vec4 center;       // xyz = the camera's center of interest (world); w = base weight
+  vec4 positional;   // x = intensity I, y = radius R (world units), z = decay k, w = 1 when on
+  vec4 directional;  // x = intensity I, y = radius R (1 = the frustum's edge), z = decay k, w = 1 when on
+  vec4 painted;      // x = intensity I (times the vertex's painted value), w = 1 when on
+};
+
+// Sixteen weights, four per vec4 (arrays of scalars would be padded to vec4s in std140).
+struct PvWeights {
+  vec4 w[4];
+};
+
+PV_FN float pv_weight_at(PvWeights weights, int i) { return weights.w[i / 4][i % 4]; }
+
+// Drop-off (1 - clamp(d / R, 0, 1))^k: 1 at the center, 0 from the radius on.
+PV_FN float pv_dropoff(float d, float radius, float decay) {
+  float t = 1.0f - clamp(d / radius, 0.0f, 1.0f);
+  return t > 0.0f ? pow(t, decay) : 0.0f;
+}
+
+// Directional coordinate u of a view-space point: 0 on the axis, 1 on the frustum's edge, with
+// prismatic iso-lines: max(|x| / (depth tan(fov_x / 2)), |y| / (depth tan(fov_y / 2))).
+PV_FN float pv_directional_u(PvCamera c, vec3 v) {
+  return max(abs(v.x) * c.lens.x / (c.lens.y * v.z), abs(v.y) * c.lens.x / v.z);
+}
+
+// Raw weight r_i = base + positional + directional + painted (DESIGN.md, "Singh blend").
+PV_FN float pv_raw_weight(PvCamera c, PvInfluence f, vec3 p, float painted_value) {
+  float r = f.center.w;
+  if (f.positional.w > 0.5f) r += f.positional.x * pv_dropoff(length(p - vec3(f.center)), f.positional.y, f.positional.z);
+  vec3 v = pv_view_point(c, p);
+  if (f.directional.w > 0.5f && v.z > 0.0f)
+    r += f.directional.x * pv_dropoff(pv_directional_u(c, v), f.directional.y, f.directional.z);
+  if (f.painted.w > 0.5f) r += f.painted.x * painted_value;
+  return r;
+}
+
+// Normalised weights w_i = r_i / sum r; the master alone when the sum is below 1e-6.
+PV_FN PvWeights pv_normalize_weights(PvWeights raw, int n, int master) {
+  float sum = 0.0f;
+  for (int i = 0; i < n; ++i) sum += pv_weight_at(raw, i);
+  PvWeights w;
+  for (int i = 0; i < 4; ++i) w.w[i] = vec4(0.0f);
+  if (sum < 1e-6f) {
+    w.w[master / 4][master % 4] = 1.0f;
+    return w;
+  }
+  for (int i = 0; i < n; ++i) w.w[i / 4][i % 4] = pv_weight_at(raw, i) / sum;
+  return w;
+}
+
+// Rotates v by the unit quaternion q = (x, y, z, w).
+PV_FN vec3 pv_rotate(vec4 q, vec3 v) {
+  vec3 u = vec3(q.x, q.y, q.z);
+  return v + 2.0f * cross(u, cross(u, v) + q.w * v);
+}
+
+// Singh's interpolated camera: eye and zoom, near, far, cop, viewport and depth range averaged
+// with the weights, the rotation by quaternion (each flipped to the master's hemisphere so the
+// blend takes the short way). rotations[i] turns camera space (x right, y up, -z forward) into
+// world space for camera i. The aspect is the image's, the same for every camera.
+PV_FN PvCamera pv_blend_cameras(PvCamera cams[PV_MAX_CAMERAS], vec4 rotations[PV_MAX_CAMERAS], PvWeights w,
+                                int n, int master) {
+  PvCamera b;
+  b.eye = vec4(0.0f);
+  b.lens = vec4(0.0f);
+  b.cop = vec4(0.0f);
+  b.viewport = vec4(0.0f);
+  b.depth_range = vec4(0.0f);
+  vec4 q = vec4(0.0f);
+  for (int i = 0; i < n; ++i) {
+    float wi = pv_weight_at(w, i);
+    b.eye += wi * cams[i].eye;
+    b.lens += wi * cams[i].lens;
+    b.cop += wi * cams[i].cop;
+    b.viewport += wi * cams[i].viewport;
+    b.depth_range += wi * cams[i].depth_range;
+    float s = dot(rotations[i], rotations[master]) < 0.0f ? -1.0f : 1.0f;
+    q += (wi * s) * rotations[i];
+  }
+  b.lens.y = cams[master].lens.y;
+  q = normalize(q);
+  b.right = vec4(pv_rotate(q, vec3(1.0f, 0.0f, 0.0f)), 0.0f);
+  b.up = vec4(pv_rotate(q, vec3(0.0f, 1.0f, 0.0f)), 0.0f);
+  b.forward = vec4(pv_rotate(q, vec3(0.0f, 0.0f, -1.0f)), 0.0f);
+  return b;
+}
+
+// The `points` blend (the widgets paper's cheaper form): every camera projects the point, and the
+// canonical screen positions are averaged with the weights.
+PV_FN vec3 pv_blend_points(PvCamera cams[PV_MAX_CAMERAS], PvWeights w, int n, vec3 p) {
+  vec3 q = vec3(0.0f);
+  for (int i = 0; i < n; ++i) q += pv_weight_at(w, i) * pv_screen_from_clip(pv_clip_from_world(cams[i], p));
+  return q;
+}

@@ -1,0 +1,132 @@
+// Singh's blend on the GPU equals its CPU twin: the same shaders/singh.glsl runs in a vertex
+// program (captured with transform feedback) and in C++, on a mesh seen by several cameras
+// with every kind of influence, in both blend modes.
+#include <gtest/gtest.h>
+
+#include "camera/singh.h"
+#include "gpu/context.h"
+#include "gpu/program.h"
+#include "mesh/mesh.h"
+
+namespace pv {
+namespace {
+
+// A vertex program that outputs canonical screen space (x_s, y_s, z_s, 1) of each vertex.
+const char* kVertex = R"(
+layout(std140, binding = 1) uniform Singh {
+  PvCamera cameras[PV_MAX_CAMERAS];
+  PvInfluence influences[PV_MAX_CAMERAS];
+  vec4 rotations[PV_MAX_CAMERAS];
+  ivec4 setup;  // x = camera count, y = master, z = 0 camera blend | 1 point blend
+};
+layout(location = 0) in vec3 position;
+void main() {
+  PvWeights raw;
+  for (int i = 0; i < 4; ++i) raw.w[i] = vec4(0.0f);
+  for (int i = 0; i < setup.x; ++i) raw.w[i / 4][i % 4] = pv_raw_weight(cameras[i], influences[i], position, 0.0f);
+  PvWeights w = pv_normalize_weights(raw, setup.x, setup.y);
+  vec3 s = setup.z == 0
+      ? pv_screen_from_clip(pv_clip_from_world(pv_blend_cameras(cameras, rotations, w, setup.x, setup.y), position))
+      : pv_blend_points(cameras, w, setup.x, position);
+  gl_Position = vec4(s, 1.0f);
+}
+)";
+
+struct SinghBlock {
+  PvCamera cameras[kMaxCameras];
+  PvInfluence influences[kMaxCameras];
+  glm::vec4 rotations[kMaxCameras];
+  glm::ivec4 setup;
+};
+
+struct CameraRig {
+  std::array<PvCamera, kMaxCameras> cameras{};
+  std::array<PvInfluence, kMaxCameras> influences{};
+  int n = 0;
+};
+
+CameraRig three_cameras() {
+  CameraRig s;
+  auto add = [&](glm::vec3 eye, glm::vec3 center, float fov, Viewport v, PvInfluence f) {
+    LinearCamera c;
+    c.eye = eye;
+    c.center = center;
+    c.fov_y = fov;
+    c.near = 0.1f;
+    c.far = 30.0f;
+    s.cameras[s.n] = make_gpu_camera(c, 1.5f, v);
+    f.center = glm::vec4(center, f.center.w);
+    s.influences[s.n++] = f;
+  };
+  add({0, 0.5f, 4}, {0, 0, 0}, 40, {0.5f, 1, -0.5f, 0, 0, 1}, {{0, 0, 0, 0.2f}, {1, 1.5f, 2, 1}, {1, 1, 1, 1}, {}});
+  add({3.5f, 1, 2}, {0, 0, 0}, 50, {0.5f, 1, 0.5f, 0, 0.1f, 0.9f}, {{0, 0, 0, 0.1f}, {0, 0, 0, 0}, {2, 0.8f, 1.5f, 1}, {}});
+  add({0.2f, 0.3f, 1.8f}, {0.3f, 0.4f, 0.5f}, 25, {-0.4f, 0.4f, 0.2f, 0.3f, 0, 0.5f}, {{0, 0, 0, 0}, {3, 0.5f, 1, 1}, {}, {}});
+  return s;
+}
+
+class SinghGpuTest : public ::testing::TestWithParam<int> {};  // 0 camera blend, 1 point blend
+
+TEST_P(SinghGpuTest, VertexProgramMatchesCpuTwin) {
+  const int mode = GetParam();
+  auto context = create_gl_context(Backend::Auto);
+  const GlApi& gl = context->gl();
+  const GLuint program = build_program(gl, kVertex, nullptr, {"gl_Position"});
+  const Mesh mesh = make_sphere(48, 24);
+  const CameraRig s = three_cameras();
+  SinghBlock block{};
+  for (int i = 0; i < s.n; ++i) {
+    block.cameras[i] = s.cameras[i];
+    block.influences[i] = s.influences[i];
+    block.rotations[i] = camera_rotation(s.cameras[i]);
+  }
+  block.setup = {s.n, 0, mode, 0};
+  GLuint buffers[3], vao = 0, fbo = 0, rb = 0;
+  gl.CreateBuffers(3, buffers);
+  gl.NamedBufferData(buffers[0], sizeof(block), &block, GL_STATIC_DRAW);
+  gl.NamedBufferData(buffers[1], mesh.positions.size() * sizeof(glm::vec3), mesh.positions.data(), GL_STATIC_DRAW);
+  gl.NamedBufferData(buffers[2], mesh.positions.size() * sizeof(glm::vec4), nullptr, GL_STATIC_READ);
+  gl.CreateVertexArrays(1, &vao);
+  gl.VertexArrayVertexBuffer(vao, 0, buffers[1], 0, sizeof(glm::vec3));
+  gl.VertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
+  gl.VertexArrayAttribBinding(vao, 0, 0);
+  gl.EnableVertexArrayAttrib(vao, 0);
+  // A complete framebuffer: EGL surfaceless has no default one, and draws need one.
+  gl.CreateRenderbuffers(1, &rb);
+  gl.NamedRenderbufferStorageMultisample(rb, 0, GL_RGBA8, 1, 1);
+  gl.CreateFramebuffers(1, &fbo);
+  gl.NamedFramebufferRenderbuffer(fbo, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+  gl.UseProgram(program);
+  gl.BindBufferBase(GL_UNIFORM_BUFFER, 1, buffers[0]);
+  gl.BindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, buffers[2]);
+  gl.BindVertexArray(vao);
+  gl.Enable(GL_RASTERIZER_DISCARD);
+  gl.BeginTransformFeedback(GL_POINTS);
+  gl.DrawArrays(GL_POINTS, 0, static_cast<GLsizei>(mesh.positions.size()));
+  gl.EndTransformFeedback();
+  std::vector<glm::vec4> gpu(mesh.positions.size());
+  gl.GetNamedBufferSubData(buffers[2], 0, gpu.size() * sizeof(glm::vec4), gpu.data());
+  ASSERT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
+
+  double worst = 0.0;
+  std::array<glm::vec4, kMaxCameras> rotations{};
+  for (int i = 0; i < s.n; ++i) rotations[i] = block.rotations[i];
+  std::array<PvCamera, kMaxCameras> cams = s.cameras;
+  for (size_t v = 0; v < mesh.positions.size(); ++v) {
+    const glm::vec3 p = mesh.positions[v];
+    const PvWeights w = camera_weights(s.cameras, s.influences, s.n, 0, p);
+    const glm::vec3 cpu = mode == 0 ? project_point(glsl::pv_blend_cameras(cams.data(), rotations.data(), w, s.n, 0), p)
+                                    : glsl::pv_blend_points(cams.data(), w, s.n, p);
+    worst = std::max<double>(worst, glm::length(glm::vec3(gpu[v]) - cpu));
+  }
+  EXPECT_LT(worst, 1e-4) << "largest CPU/GPU difference in canonical units";
+  // The cameras really disagree on these points, so agreement is not trivial.
+  const glm::vec3 p0 = mesh.positions[mesh.positions.size() / 3];
+  EXPECT_GT(glm::length(project_point(s.cameras[0], p0) - project_point(s.cameras[1], p0)), 0.1f);
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, SinghGpuTest, ::testing::Values(0, 1),
+                         [](const auto& param_info) { return param_info.param == 0 ? "camera" : "points"; });
+
+}  // namespace
+}  // namespace pv
