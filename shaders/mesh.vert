@@ -1,4 +1,5 @@
-// Mesh vertex program: projects every vertex with the frame's camera (projection.glsl) and passes
+// Mesh vertex program: projects every vertex with the frame's camera (projection.glsl) or Singh's
+// blend of cameras (singh.glsl), and passes
 // world-space position and normal to the fragment stage for lighting.
 
 layout(std140, binding = 0) uniform Frame {
@@ -7,6 +8,11 @@ layout(std140, binding = 0) uniform Frame {
   vec4 light_radiance[8];    // linear RGB color * intensity; w unused
   vec4 ambient;              // linear RGB ambient term
   ivec4 counts;              // x = number of lights in use
+};
+
+// Singh's exploratory cameras (singh.glsl); setup.x = 0 draws with `camera` alone.
+layout(std140, binding = 1) uniform Singh {
+  PvSingh singh;
 };
 
 layout(location = 0) in vec3 position;  // object space
@@ -22,5 +28,6 @@ void main() {
   vec4 p = model * vec4(position, 1.0f);
   world_position = vec3(p);
   world_normal = normal_matrix * normal;
-  gl_Position = pv_clip_from_world(camera, world_position);
+  gl_Position = singh.setup.x == 0 ? pv_clip_from_world(camera, world_position)
+                                   : pv_singh_clip(singh, world_position, 0.0f);
 }

@@ -101,3 +101,29 @@ PV_FN vec3 pv_blend_points(PvCamera cams[PV_MAX_CAMERAS], PvWeights w, int n, ve
   for (int i = 0; i < n; ++i) q += pv_weight_at(w, i) * pv_screen_from_clip(pv_clip_from_world(cams[i], p));
   return q;
 }
+
+// The uniform data of a Singh setup, as the vertex program's block "Singh" holds it.
+struct PvSingh {
+  PvCamera cameras[PV_MAX_CAMERAS];
+  PvInfluence influences[PV_MAX_CAMERAS];
+  vec4 rotations[PV_MAX_CAMERAS];  // camera_rotation() of each camera
+  ivec4 setup;                     // x = camera count (0: the linear camera alone), y = master, z = 0 camera | 1 points blend
+};
+
+// Normalised weights of every camera at a world point.
+PV_FN PvWeights pv_singh_weights(PvSingh s, vec3 p, float painted_value) {
+  PvWeights raw;
+  for (int i = 0; i < 4; ++i) raw.w[i] = vec4(0.0f);
+  for (int i = 0; i < s.setup.x; ++i) raw.w[i / 4][i % 4] = pv_raw_weight(s.cameras[i], s.influences[i], p, painted_value);
+  return pv_normalize_weights(raw, s.setup.x, s.setup.y);
+}
+
+// Clip coordinates of a world point under the Singh setup. The camera blend keeps the blended
+// camera's depth as w (GL clipping and perspective-correct interpolation still apply); the
+// point blend is already in screen space (w = 1).
+PV_FN vec4 pv_singh_clip(PvSingh s, vec3 p, float painted_value) {
+  PvWeights w = pv_singh_weights(s, p, painted_value);
+  if (s.setup.z == 0) return pv_clip_from_world(pv_blend_cameras(s.cameras, s.rotations, w, s.setup.x, s.setup.y), p);
+  vec3 q = pv_blend_points(s.cameras, w, s.setup.x, p);
+  return vec4(q.x, q.y, 2.0f * q.z - 1.0f, 1.0f);
+}

@@ -18,9 +18,11 @@ using namespace glm;
 namespace pv {
 
 using glsl::PvInfluence;
+using glsl::PvSingh;
 using glsl::PvWeights;
 inline constexpr int kMaxCameras = PV_MAX_CAMERAS;
 static_assert(sizeof(PvInfluence) == 4 * 16 && sizeof(PvWeights) == 4 * 16, "std140 layout");
+static_assert(sizeof(PvSingh) == kMaxCameras * (8 + 4 + 1) * 16 + 16, "std140 layout of the Singh block");
 
 // The unit quaternion (x, y, z, w) that turns camera space (x right, y up, -z forward) into
 // world space, from the camera's look-at basis.

@@ -30,6 +30,8 @@ MeshRenderer::MeshRenderer(GlContext& context) : gl_(context.gl()), target_(cont
   feedback_program_ = build_program(gl_, shaders::mesh_vert, nullptr, {"gl_Position"});
   gl_.CreateBuffers(1, &frame_ubo_);
   gl_.NamedBufferData(frame_ubo_, sizeof(FrameUniforms), nullptr, GL_DYNAMIC_DRAW);
+  gl_.CreateBuffers(1, &singh_ubo_);
+  set_singh(PvSingh{});
   check_gl(gl_, "renderer set-up");
 }
 
@@ -40,6 +42,7 @@ MeshRenderer::~MeshRenderer() {
     gl_.DeleteVertexArrays(1, &m.vao);
   }
   gl_.DeleteBuffers(1, &frame_ubo_);
+  gl_.DeleteBuffers(1, &singh_ubo_);
   gl_.DeleteProgram(program_);
   gl_.DeleteProgram(feedback_program_);
 }
@@ -70,6 +73,10 @@ int MeshRenderer::upload(const Mesh& mesh) {
   return static_cast<int>(meshes_.size()) - 1;
 }
 
+void MeshRenderer::set_singh(const PvSingh& singh) {
+  gl_.NamedBufferData(singh_ubo_, sizeof(PvSingh), &singh, GL_DYNAMIC_DRAW);
+}
+
 void MeshRenderer::set_frame_uniforms(const PvCamera& camera, const FrameLighting& lighting) {
   FrameUniforms u{};
   u.camera = camera;
@@ -82,6 +89,7 @@ void MeshRenderer::set_frame_uniforms(const PvCamera& camera, const FrameLightin
   u.counts = glm::ivec4(n, 0, 0, 0);
   gl_.NamedBufferSubData(frame_ubo_, 0, sizeof(u), &u);
   gl_.BindBufferBase(GL_UNIFORM_BUFFER, 0, frame_ubo_);
+  gl_.BindBufferBase(GL_UNIFORM_BUFFER, 1, singh_ubo_);
 }
 
 void MeshRenderer::set_draw_uniforms(GLuint program, const glm::mat4& model, const glm::vec3& color) {

@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include "camera/projection.h"
+#include "camera/singh.h"
 #include "gpu/context.h"
 #include "gpu/render_target.h"
 #include "image/image.h"
@@ -47,6 +48,8 @@ class MeshRenderer {
   MeshRenderer& operator=(const MeshRenderer&) = delete;
 
   int upload(const Mesh& mesh);  // returns the mesh id
+  // Singh's cameras for the following frames (setup.x = 0, the default: the linear camera).
+  void set_singh(const PvSingh& singh);
   Image render(const PvCamera& camera, const FrameLighting& lighting,
                const std::vector<DrawItem>& items, const FrameRequest& request);
   // gl_Position of every vertex of a mesh, as the vertex program computes it.
@@ -60,7 +63,7 @@ class MeshRenderer {
   void set_frame_uniforms(const PvCamera& camera, const FrameLighting& lighting);
   void set_draw_uniforms(GLuint program, const glm::mat4& model, const glm::vec3& color);
   const GlApi& gl_;
-  GLuint program_ = 0, feedback_program_ = 0, frame_ubo_ = 0;
+  GLuint program_ = 0, feedback_program_ = 0, frame_ubo_ = 0, singh_ubo_ = 0;
   std::vector<GpuMesh> meshes_;
   RenderTarget target_;
 };

@@ -10,7 +10,8 @@
 
 namespace pv {
 
-// Writes the header "mesh,vertex,x,y,z" and one row per vertex of every mesh, in scene order.
+// Writes the header "mesh,vertex,x,y,z" (plus w0..w{n-1}, the weight of each of Singh's n
+// cameras, when the scene has "cameras") and one row per vertex of every mesh, in scene order.
 void write_projected_vertices_csv(const Scene& scene, const std::vector<Mesh>& meshes, std::ostream& out);
 
 }  // namespace pv

@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "image/image_io.h"
+#include "render/singh_setup.h"
 
 namespace pv {
 
@@ -58,6 +59,7 @@ std::string frame_output_path(const std::string& pattern, int frame) {
 SceneRenderer::SceneRenderer(const Scene& scene, std::unique_ptr<GlContext> context)
     : scene_(scene), context_(std::move(context)) {
   renderer_ = std::make_unique<MeshRenderer>(*context_);
+  if (!scene_.cameras.empty()) renderer_->set_singh(singh_uniforms(scene_));
   const int box = renderer_->upload(make_box());
   const glm::mat4 tiny = glm::scale(glm::mat4(1.0f), glm::vec3(1e-3f));
   renderer_->render(scene_gpu_camera(scene_), scene_lighting(scene_), {{box, tiny, glm::vec3(0.5f)}},

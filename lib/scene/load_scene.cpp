@@ -10,6 +10,7 @@
 #include "scene/json_fields.h"
 #include "scene/scene.h"
 #include "scene/scene_hash.h"
+#include "scene/scene_readers.h"
 
 namespace pv {
 namespace {
@@ -44,6 +45,8 @@ OutputSettings read_output(JsonFields& f) {
   return o;
 }
 
+}  // namespace
+
 LinearCamera read_camera(JsonFields& f) {
   LinearCamera c;
   c.eye = f.vec3("eye", c.eye);
@@ -53,7 +56,6 @@ LinearCamera read_camera(JsonFields& f) {
   c.near = static_cast<float>(f.number("near", c.near));
   c.far = static_cast<float>(f.number("far", c.far));
   c.cop = f.vec2("cop", c.cop);
-  f.finish();
   if (!(c.fov_y > 0.0f && c.fov_y < 180.0f))
     f.fail("fov_y", "is " + std::to_string(c.fov_y) + "; expected degrees in (0, 180)");
   if (!(c.near > 0.0f)) f.fail("near", "is " + std::to_string(c.near) + "; expected a distance > 0");
@@ -65,6 +67,8 @@ LinearCamera read_camera(JsonFields& f) {
     f.fail("up", "is parallel to the view direction (center - eye); expected a direction across it");
   return c;
 }
+
+namespace {
 
 // ${NAME} in a path is replaced by the environment variable NAME (an unset one is an error).
 std::string expand_environment(const std::string& text, JsonFields& f, std::string_view key) {
@@ -191,7 +195,9 @@ Scene parse_scene(const Json& document, const std::string& file, const std::file
   if (const Json* c = root.get("camera")) {
     JsonFields f(*c, "/camera", file);
     scene.camera = read_camera(f);
+    f.finish();
   }
+  read_singh_cameras(root, scene);
   scene.meshes = read_list<MeshItem>(root, "meshes", [&](JsonFields& f) { return read_mesh(f, base_dir); });
   if (scene.meshes.empty()) root.fail("meshes", "expected an array of at least one mesh");
   if (root.has("lights")) scene.lights = read_list<Light>(root, "lights", read_light);

@@ -43,10 +43,33 @@ struct Light {
   float intensity = 1.0f;
 };
 
+// One of the drop-off influences of Singh's exploratory cameras: intensity * (1 - clamp(d/R))^k.
+struct Dropoff {
+  bool enabled = false;
+  float intensity = 1.0f;  // >= 0
+  float radius = 1.0f;     // > 0; world units (positional) or frustum half-widths (directional, 1 = the edge)
+  float decay = 1.0f;      // > 0
+};
+
+// An exploratory camera of Singh's non-linear perspective: a linear camera, its viewport, and
+// the influences that weigh it at each point (DESIGN.md, "Singh blend"; docs/CONVENTIONS.md).
+struct ExploratoryCamera {
+  LinearCamera camera;
+  Viewport viewport;
+  float base = 0.0f;       // constant raw weight, >= 0
+  Dropoff positional;      // around the camera's center of interest
+  Dropoff directional;     // from the view axis to the frustum's edge
+};
+
+enum class BlendMode { Camera, Points };
+
 struct Scene {
   std::string file;            // the scene file as given, for messages
   OutputSettings output;
-  LinearCamera camera;
+  LinearCamera camera;                   // the linear camera; with "cameras", the master one
+  std::vector<ExploratoryCamera> cameras;  // Singh's cameras (empty: one linear camera)
+  int master = 0;                          // index into cameras
+  BlendMode blend = BlendMode::Camera;     // Singh's interpolated camera, or blended points
   std::vector<MeshItem> meshes;
   std::vector<Light> lights;   // absent in the file: one headlight
   glm::vec3 ambient{0.08f};    // linear RGB

@@ -24,3 +24,11 @@ foreach(case bunny helix)
   set_tests_properties(backends_agree_${case} PROPERTIES FIXTURES_REQUIRED test_data TIMEOUT 300
                        ENVIRONMENT "POLYVIEW_DATA=${POLYVIEW_DATA_DIR}")
 endforeach()
+
+# Known answers that are pairs of scenes drawing the same picture (no stored reference needed).
+foreach(case singh_fig4_known_answer)
+  add_test(NAME known_answer_${case}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_scenes_agree.sh $<TARGET_FILE:polyview>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/${case} ${CMAKE_CURRENT_BINARY_DIR}/${case})
+  set_tests_properties(known_answer_${case} PROPERTIES TIMEOUT 300)
+endforeach()

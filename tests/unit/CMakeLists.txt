@@ -19,4 +19,4 @@ target_compile_definitions(test_cli PRIVATE POLYVIEW_BINARY="$<TARGET_FILE:polyv
 add_dependencies(test_cli polyview)
 pv_unit_test(test_schema SOURCES test_schema.cpp LIBS pv_scene)
 pv_unit_test(test_singh SOURCES test_singh.cpp LIBS pv_camera)
-pv_unit_test(test_singh_gpu SOURCES test_singh_gpu.cpp LIBS pv_gpu)
+pv_unit_test(test_singh_gpu SOURCES test_singh_gpu.cpp LIBS pv_render)

@@ -180,6 +180,48 @@ TEST(SceneRules, LightsAndTransforms) {
                   "/meshes/0/transform/matrix", "16 numbers");
 }
 
+// A Singh scene with `cameras_text` as its "cameras" value and `extra` root members.
+std::string singh(const std::string& cameras_text, const std::string& extra = "") {
+  return R"({"meshes": [{"procedural": "sphere"}], "cameras": )" + cameras_text + extra + "}";
+}
+
+const char* kTwoCameras = R"([{"eye": [1, 0, 5], "base": 1, "positional": {"intensity": 2, "radius": 3, "decay": 2}},
+                              {"eye": [-1, 0, 5], "directional": {"radius": 0.5}, "viewport": {"sx": -1, "z0": 0.2}}])";
+
+TEST(SceneSingh, CamerasLoadWithInfluencesAndViewports) {
+  const Scene s = parse(singh(kTwoCameras, R"(, "master": 1, "blend": "points")"));
+  ASSERT_EQ(s.cameras.size(), 2u);
+  EXPECT_EQ(s.master, 1);
+  EXPECT_EQ(s.blend, BlendMode::Points);
+  EXPECT_FLOAT_EQ(s.cameras[0].base, 1.0f);
+  EXPECT_TRUE(s.cameras[0].positional.enabled);
+  EXPECT_FLOAT_EQ(s.cameras[0].positional.radius, 3.0f);
+  EXPECT_FALSE(s.cameras[0].directional.enabled);
+  EXPECT_TRUE(s.cameras[1].directional.enabled);
+  EXPECT_FLOAT_EQ(s.cameras[1].directional.intensity, 1.0f);
+  EXPECT_FLOAT_EQ(s.cameras[1].viewport.sx, -1.0f);
+  EXPECT_FLOAT_EQ(s.cameras[1].viewport.z0, 0.2f);
+  EXPECT_FLOAT_EQ(s.camera.eye.x, -1.0f) << "the master camera is the scene's camera";
+}
+
+TEST(SceneSingh, BadCamerasAreRejectedWithTheirPointer) {
+  expect_rejected(singh("[]"), "/cameras", "1 to 16");
+  std::string seventeen = "[";
+  for (int i = 0; i < 17; ++i) seventeen += std::string(i ? "," : "") + R"({"eye": [0, 0, 5]})";
+  expect_rejected(singh(seventeen + "]"), "/cameras", "1 to 16");
+  expect_rejected(singh(R"([{"positional": {"radius": 0}}])"), "/cameras/0/positional/radius", "> 0");
+  expect_rejected(singh(R"([{"directional": {"radius": -1}}])"), "/cameras/0/directional/radius", "> 0");
+  expect_rejected(singh(R"([{"positional": {"intensity": -1}}])"), "/cameras/0/positional/intensity", ">= 0");
+  expect_rejected(singh(R"([{"base": -0.5}])"), "/cameras/0/base", ">= 0");
+  expect_rejected(singh(R"([{"viewport": {"sx": 0}}])"), "/cameras/0/viewport/sx", "non-zero");
+  expect_rejected(singh(R"([{"fov_y": 190}])"), "/cameras/0/fov_y", "(0, 180)");
+  expect_rejected(singh(R"([{"eye": [0, 0, 5], "radius": 2}])"), "/cameras/0/radius", "unknown key");
+  expect_rejected(singh(kTwoCameras, R"(, "master": 2)"), "/master", "[0, 1]");
+  expect_rejected(singh(kTwoCameras, R"(, "blend": "average")"), "/blend", "camera | points");
+  expect_rejected(singh(kTwoCameras, R"(, "camera": {})"), "/cameras", "cannot be combined");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "master": 0})", "/master", "needs \"cameras\"");
+}
+
 TEST(SceneFile, SyntaxErrorGivesLineAndColumn) {
   const auto path = std::filesystem::temp_directory_path() / "polyview_bad_syntax.json";
   std::ofstream(path) << "{\n  \"meshes\": [\n    {\"procedural\": \"sphere\",}\n  ]\n}\n";

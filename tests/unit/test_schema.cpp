@@ -35,7 +35,9 @@ void collect_schema_keys(const nlohmann::json& node, std::set<std::string>& keys
 
 // Every key the loader asks JsonFields for: the string literal passed to a getter or read_list.
 std::set<std::string> loader_keys() {
-  const std::string source = read_text(std::string(POLYVIEW_SOURCE_DIR) + "/lib/scene/load_scene.cpp");
+  std::string source;
+  for (const char* file : {"load_scene.cpp", "load_singh.cpp"})
+    source += read_text(std::string(POLYVIEW_SOURCE_DIR) + "/lib/scene/" + file);
   const std::regex getter(R"re(\.(number|integer|boolean|string|choice|vec2|vec3|vec4|has|get)\("([^"]+)")re");
   const std::regex list(R"re(read_list<\w+>\(\w+, "([^"]+)")re");
   std::set<std::string> keys;

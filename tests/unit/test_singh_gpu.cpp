@@ -7,6 +7,11 @@
 #include "gpu/context.h"
 #include "gpu/program.h"
 #include "mesh/mesh.h"
+#include "render/scene_renderer.h"
+#include "render/singh_setup.h"
+#include "scene/scene.h"
+
+#include <filesystem>
 
 namespace pv {
 namespace {
@@ -123,6 +128,37 @@ TEST_P(SinghGpuTest, VertexProgramMatchesCpuTwin) {
   // The cameras really disagree on these points, so agreement is not trivial.
   const glm::vec3 p0 = mesh.positions[mesh.positions.size() / 3];
   EXPECT_GT(glm::length(project_point(s.cameras[0], p0) - project_point(s.cameras[1], p0)), 0.1f);
+}
+
+// The renderer's own vertex program (shaders/mesh.vert) on every Singh scene in scenes/,
+// in both blend modes, against the CPU twin that `polyview project` uses.
+TEST(SinghScenes, MeshVertexProgramMatchesCpuTwin) {
+  int scenes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(POLYVIEW_SOURCE_DIR) + "/scenes")) {
+    if (entry.path().extension() != ".json" || entry.path().filename() == "schema.json") continue;
+    Scene scene = load_scene(entry.path());
+    if (scene.cameras.empty()) continue;
+    ++scenes;
+    const std::vector<Mesh> meshes = load_scene_meshes(scene);
+    for (BlendMode mode : {BlendMode::Camera, BlendMode::Points}) {
+      scene.blend = mode;
+      SceneRenderer renderer(scene, meshes, Backend::Auto);
+      const PvSingh singh = singh_uniforms(scene);
+      double worst = 0.0;
+      for (size_t m = 0; m < meshes.size(); ++m) {
+        const glm::mat4& model = scene.meshes[m].transform;
+        const auto clip = renderer.mesh_renderer().capture_clip_positions(renderer.mesh_ids()[m], model,
+                                                                          scene_gpu_camera(scene));
+        for (size_t v = 0; v < clip.size(); ++v) {
+          const glm::vec3 world(model * glm::vec4(meshes[m].positions[v], 1.0f));
+          const glm::vec3 cpu = glsl::pv_screen_from_clip(glsl::pv_singh_clip(singh, world, 0.0f));
+          worst = std::max<double>(worst, glm::length(glsl::pv_screen_from_clip(clip[v]) - cpu));
+        }
+      }
+      EXPECT_LT(worst, 1e-4) << entry.path() << (mode == BlendMode::Camera ? " camera" : " points");
+    }
+  }
+  EXPECT_GE(scenes, 1);
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, SinghGpuTest, ::testing::Values(0, 1),

@@ -1,0 +1,79 @@
+// Scene loading, Singh's section: exploratory cameras with viewports and influences.
+#include <string>
+
+#include "core/error.h"
+#include "scene/scene_readers.h"
+
+namespace pv {
+namespace {
+
+Viewport read_viewport(JsonFields& f) {
+  Viewport v;
+  v.sx = static_cast<float>(f.number("sx", v.sx));
+  v.sy = static_cast<float>(f.number("sy", v.sy));
+  v.tx = static_cast<float>(f.number("tx", v.tx));
+  v.ty = static_cast<float>(f.number("ty", v.ty));
+  v.z0 = static_cast<float>(f.number("z0", v.z0));
+  v.z1 = static_cast<float>(f.number("z1", v.z1));
+  f.finish();
+  if (v.sx == 0.0f) f.fail("sx", "is 0; expected a non-zero scale (negative mirrors)");
+  if (v.sy == 0.0f) f.fail("sy", "is 0; expected a non-zero scale (negative mirrors)");
+  return v;
+}
+
+Dropoff read_dropoff(JsonFields& f) {
+  Dropoff d;
+  d.enabled = true;
+  d.intensity = static_cast<float>(f.number("intensity", d.intensity));
+  d.radius = static_cast<float>(f.number("radius", d.radius));
+  d.decay = static_cast<float>(f.number("decay", d.decay));
+  f.finish();
+  if (d.intensity < 0.0f) f.fail("intensity", "is negative; expected >= 0");
+  if (!(d.radius > 0.0f)) f.fail("radius", "is " + std::to_string(d.radius) + "; expected > 0");
+  if (!(d.decay > 0.0f)) f.fail("decay", "is " + std::to_string(d.decay) + "; expected > 0");
+  return d;
+}
+
+ExploratoryCamera read_exploratory_camera(JsonFields& f) {
+  ExploratoryCamera e;
+  e.camera = read_camera(f);
+  if (const Json* v = f.get("viewport")) {
+    JsonFields vf(*v, f.pointer("viewport"), f.file());
+    e.viewport = read_viewport(vf);
+  }
+  e.base = static_cast<float>(f.number("base", e.base));
+  if (e.base < 0.0f) f.fail("base", "is negative; expected a weight >= 0");
+  if (const Json* d = f.get("positional")) {
+    JsonFields df(*d, f.pointer("positional"), f.file());
+    e.positional = read_dropoff(df);
+  }
+  if (const Json* d = f.get("directional")) {
+    JsonFields df(*d, f.pointer("directional"), f.file());
+    e.directional = read_dropoff(df);
+  }
+  f.finish();
+  return e;
+}
+
+}  // namespace
+
+void read_singh_cameras(JsonFields& root, Scene& scene) {
+  const Json* list = root.get("cameras");
+  const bool has_master = root.has("master"), has_blend = root.has("blend");
+  if (!list) {
+    if (has_master || has_blend) root.fail(has_master ? "master" : "blend", "needs \"cameras\"");
+    return;
+  }
+  if (root.has("camera")) root.fail("cameras", "cannot be combined with \"camera\"; the master of \"cameras\" is the camera");
+  if (!list->is_array() || list->empty() || list->size() > 16)
+    root.fail("cameras", "expected an array of 1 to 16 exploratory cameras");
+  for (size_t i = 0; i < list->size(); ++i) {
+    JsonFields f((*list)[i], json_pointer_append(root.pointer("cameras"), std::to_string(i)), root.file());
+    scene.cameras.push_back(read_exploratory_camera(f));
+  }
+  scene.master = root.integer("master", 0, 0, static_cast<int>(scene.cameras.size()) - 1);
+  scene.blend = root.choice("blend", "camera", {"camera", "points"}) == "points" ? BlendMode::Points : BlendMode::Camera;
+  scene.camera = scene.cameras[static_cast<size_t>(scene.master)].camera;
+}
+
+}  // namespace pv
