@@ -10,10 +10,13 @@ layout(std140, binding = 0) uniform Frame {
   ivec4 counts;              // x = number of lights in use
 };
 
-// Singh's exploratory cameras (singh.glsl); setup.x = 0 draws with `camera` alone.
+#if PV_SINGH
+// Singh's exploratory cameras (singh.glsl). A separate program: merely containing this code made
+// llvmpipe's vertex stage 5x slower for the linear camera too (docs/BENCHMARKS.md).
 layout(std140, binding = 1) uniform Singh {
   PvSingh singh;
 };
+#endif
 
 layout(location = 0) in vec3 position;  // object space
 layout(location = 1) in vec3 normal;    // object space
@@ -28,6 +31,9 @@ void main() {
   vec4 p = model * vec4(position, 1.0f);
   world_position = vec3(p);
   world_normal = normal_matrix * normal;
-  gl_Position = singh.setup.x == 0 ? pv_clip_from_world(camera, world_position)
-                                   : pv_singh_clip(singh, world_position, 0.0f);
+#if PV_SINGH
+  gl_Position = pv_singh_clip(singh, world_position, 0.0f);
+#else
+  gl_Position = pv_clip_from_world(camera, world_position);
+#endif
 }

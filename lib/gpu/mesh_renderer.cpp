@@ -25,9 +25,14 @@ void check_gl(const GlApi& gl, const char* stage) {
 
 }  // namespace
 
+MeshRenderer::Programs MeshRenderer::build_programs(bool singh) const {
+  const std::string defines = std::string("#define PV_SINGH ") + (singh ? "1" : "0");
+  return {build_program(gl_, shaders::mesh_vert, shaders::mesh_frag, {}, defines),
+          build_program(gl_, shaders::mesh_vert, nullptr, {"gl_Position"}, defines)};
+}
+
 MeshRenderer::MeshRenderer(GlContext& context) : gl_(context.gl()), target_(context.gl()) {
-  program_ = build_program(gl_, shaders::mesh_vert, shaders::mesh_frag);
-  feedback_program_ = build_program(gl_, shaders::mesh_vert, nullptr, {"gl_Position"});
+  linear_ = build_programs(false);
   gl_.CreateBuffers(1, &frame_ubo_);
   gl_.NamedBufferData(frame_ubo_, sizeof(FrameUniforms), nullptr, GL_DYNAMIC_DRAW);
   gl_.CreateBuffers(1, &singh_ubo_);
@@ -43,8 +48,10 @@ MeshRenderer::~MeshRenderer() {
   }
   gl_.DeleteBuffers(1, &frame_ubo_);
   gl_.DeleteBuffers(1, &singh_ubo_);
-  gl_.DeleteProgram(program_);
-  gl_.DeleteProgram(feedback_program_);
+  for (const Programs& p : {linear_, singh_}) {
+    if (p.draw) gl_.DeleteProgram(p.draw);
+    if (p.feedback) gl_.DeleteProgram(p.feedback);
+  }
 }
 
 int MeshRenderer::upload(const Mesh& mesh) {
@@ -75,6 +82,8 @@ int MeshRenderer::upload(const Mesh& mesh) {
 
 void MeshRenderer::set_singh(const PvSingh& singh) {
   gl_.NamedBufferData(singh_ubo_, sizeof(PvSingh), &singh, GL_DYNAMIC_DRAW);
+  use_singh_ = singh.setup.x > 0;
+  if (use_singh_ && !singh_.draw) singh_ = build_programs(true);
 }
 
 void MeshRenderer::set_frame_uniforms(const PvCamera& camera, const FrameLighting& lighting) {
@@ -112,10 +121,11 @@ Image MeshRenderer::render(const PvCamera& camera, const FrameLighting& lighting
   gl_.DepthFunc(GL_LESS);
   gl_.Enable(GL_MULTISAMPLE);
   gl_.CullFace(GL_BACK);
-  gl_.UseProgram(program_);
+  const GLuint program = (use_singh_ ? singh_ : linear_).draw;
+  gl_.UseProgram(program);
   for (const DrawItem& item : items) {
     const GpuMesh& m = meshes_.at(static_cast<size_t>(item.mesh));
-    set_draw_uniforms(program_, item.model, item.color);
+    set_draw_uniforms(program, item.model, item.color);
     if (item.cull_back_faces) gl_.Enable(GL_CULL_FACE);
     else gl_.Disable(GL_CULL_FACE);
     gl_.BindVertexArray(m.vao);
@@ -146,8 +156,9 @@ std::vector<glm::vec4> MeshRenderer::capture_clip_positions(int mesh, const glm:
   const float clear[4] = {0, 0, 0, 0};
   target_.begin({1, 1, 1, false}, clear);
   set_frame_uniforms(camera, FrameLighting{});
-  set_draw_uniforms(feedback_program_, model, glm::vec3(1.0f));
-  gl_.UseProgram(feedback_program_);
+  const GLuint program = (use_singh_ ? singh_ : linear_).feedback;
+  set_draw_uniforms(program, model, glm::vec3(1.0f));
+  gl_.UseProgram(program);
   gl_.BindVertexArray(m.vao);
   gl_.BindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, buffer);
   gl_.Enable(GL_RASTERIZER_DISCARD);

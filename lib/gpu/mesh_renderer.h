@@ -48,7 +48,8 @@ class MeshRenderer {
   MeshRenderer& operator=(const MeshRenderer&) = delete;
 
   int upload(const Mesh& mesh);  // returns the mesh id
-  // Singh's cameras for the following frames (setup.x = 0, the default: the linear camera).
+  // Singh's cameras for the following frames; setup.x = 0 (the default) draws with the linear
+  // camera. The first call with cameras builds the Singh programs.
   void set_singh(const PvSingh& singh);
   Image render(const PvCamera& camera, const FrameLighting& lighting,
                const std::vector<DrawItem>& items, const FrameRequest& request);
@@ -63,7 +64,13 @@ class MeshRenderer {
   void set_frame_uniforms(const PvCamera& camera, const FrameLighting& lighting);
   void set_draw_uniforms(GLuint program, const glm::mat4& model, const glm::vec3& color);
   const GlApi& gl_;
-  GLuint program_ = 0, feedback_program_ = 0, frame_ubo_ = 0, singh_ubo_ = 0;
+  struct Programs {
+    GLuint draw = 0, feedback = 0;
+  };
+  Programs build_programs(bool singh) const;
+  Programs linear_, singh_;
+  bool use_singh_ = false;
+  GLuint frame_ubo_ = 0, singh_ubo_ = 0;
   std::vector<GpuMesh> meshes_;
   RenderTarget target_;
 };

@@ -6,11 +6,12 @@
 namespace pv {
 namespace {
 
-GLuint compile_stage(const GlApi& gl, GLenum stage, const char* body, const char* stage_name) {
-  const char* parts[] = {"#version 450 core\n#define PV_FN\n", shaders::projection_glsl, "\n", shaders::singh_glsl,
-                         "\n#line 1 1\n", body};
+GLuint compile_stage(const GlApi& gl, GLenum stage, const char* body, const char* stage_name,
+                     const std::string& defines) {
+  const char* parts[] = {"#version 450 core\n#define PV_FN\n", defines.c_str(), "\n", shaders::projection_glsl, "\n",
+                         shaders::singh_glsl, "\n#line 1 1\n", body};
   const GLuint shader = gl.CreateShader(stage);
-  gl.ShaderSource(shader, 6, parts, nullptr);
+  gl.ShaderSource(shader, 8, parts, nullptr);
   gl.CompileShader(shader);
   GLint ok = GL_FALSE;
   gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -24,9 +25,9 @@ GLuint compile_stage(const GlApi& gl, GLenum stage, const char* body, const char
 }  // namespace
 
 GLuint build_program(const GlApi& gl, const char* vertex_source, const char* fragment_source,
-                     const std::vector<const char*>& feedback_varyings) {
-  const GLuint vs = compile_stage(gl, GL_VERTEX_SHADER, vertex_source, "vertex");
-  const GLuint fs = fragment_source ? compile_stage(gl, GL_FRAGMENT_SHADER, fragment_source, "fragment") : 0;
+                     const std::vector<const char*>& feedback_varyings, const std::string& defines) {
+  const GLuint vs = compile_stage(gl, GL_VERTEX_SHADER, vertex_source, "vertex", defines);
+  const GLuint fs = fragment_source ? compile_stage(gl, GL_FRAGMENT_SHADER, fragment_source, "fragment", defines) : 0;
   const GLuint program = gl.CreateProgram();
   gl.AttachShader(program, vs);
   if (fs) gl.AttachShader(program, fs);

@@ -12,7 +12,8 @@ namespace pv {
 // Builds "#version 450 core" + projection.glsl + singh.glsl + the stage source for each stage; throws
 // RuntimeFailure with the driver's log on a compile or link error. `feedback_varyings`, when
 // given, are captured by transform feedback (interleaved) and set before linking.
+// `defines` ("#define NAME VALUE" lines) go before the shared headers.
 GLuint build_program(const GlApi& gl, const char* vertex_source, const char* fragment_source,
-                     const std::vector<const char*>& feedback_varyings = {});
+                     const std::vector<const char*>& feedback_varyings = {}, const std::string& defines = "");
 
 }  // namespace pv
