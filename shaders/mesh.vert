@@ -10,13 +10,6 @@ layout(std140, binding = 0) uniform Frame {
   ivec4 counts;              // x = number of lights in use
 };
 
-#if PV_SINGH
-// Singh's exploratory cameras (singh.glsl). A separate program: merely containing this code made
-// llvmpipe's vertex stage 5x slower for the linear camera too (docs/BENCHMARKS.md).
-layout(std140, binding = 1) uniform Singh {
-  PvSingh singh;
-};
-#endif
 
 layout(location = 0) in vec3 position;  // object space
 layout(location = 1) in vec3 normal;    // object space
@@ -31,8 +24,8 @@ void main() {
   vec4 p = model * vec4(position, 1.0f);
   world_position = vec3(p);
   world_normal = normal_matrix * normal;
-#if PV_SINGH
-  gl_Position = pv_singh_clip(singh, world_position, 0.0f);
+#if PV_SINGH  // Singh's cameras (the block "Singh" of singh.glsl); a separate program, see mesh_renderer.cpp
+  gl_Position = pv_singh_clip(world_position, 0.0f);
 #else
   gl_Position = pv_clip_from_world(camera, world_position);
 #endif

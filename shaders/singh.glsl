@@ -20,6 +20,28 @@ struct PvWeights {
 
 PV_FN float pv_weight_at(PvWeights weights, int i) { return weights.w[i / 4][i % 4]; }
 
+// The uniform data of a Singh setup, as the vertex program's block "Singh" holds it.
+struct PvSingh {
+  PvCamera cameras[PV_MAX_CAMERAS];
+  PvInfluence influences[PV_MAX_CAMERAS];
+  vec4 rotations[PV_MAX_CAMERAS];  // camera_rotation() of each camera
+  ivec4 setup;                     // x = camera count (0: the linear camera alone), y = master, z = 0 camera | 1 points blend
+};
+
+// The functions below read the setup as `singh`: in GLSL the uniform block's instance (indexing a
+// uniform array is cheap, while copying 16-camera arrays into function parameters made Mesa take
+// 16 s to compile the program and 3x longer per vertex); in C++ a reference parameter.
+#ifdef __cplusplus
+#define PV_SINGH_PARAM const PvSingh &singh,
+#define PV_SINGH_ARG singh,
+#else
+#define PV_SINGH_PARAM
+#define PV_SINGH_ARG
+layout(std140, binding = 1) uniform Singh {
+  PvSingh singh;
+};
+#endif
+
 // Drop-off (1 - clamp(d / R, 0, 1))^k: 1 at the center, 0 from the radius on.
 PV_FN float pv_dropoff(float d, float radius, float decay) {
   float t = 1.0f - clamp(d / radius, 0.0f, 1.0f);
@@ -65,10 +87,9 @@ PV_FN vec3 pv_rotate(vec4 q, vec3 v) {
 
 // Singh's interpolated camera: eye and zoom, near, far, cop, viewport and depth range averaged
 // with the weights, the rotation by quaternion (each flipped to the master's hemisphere so the
-// blend takes the short way). rotations[i] turns camera space (x right, y up, -z forward) into
-// world space for camera i. The aspect is the image's, the same for every camera.
-PV_FN PvCamera pv_blend_cameras(PvCamera cams[PV_MAX_CAMERAS], vec4 rotations[PV_MAX_CAMERAS], PvWeights w,
-                                int n, int master) {
+// blend takes the short way). The aspect is the image's, the same for every camera.
+PV_FN PvCamera pv_blend_cameras(PV_SINGH_PARAM PvWeights w) {
+  int master = singh.setup.y;
   PvCamera b;
   b.eye = vec4(0.0f);
   b.lens = vec4(0.0f);
@@ -76,17 +97,17 @@ PV_FN PvCamera pv_blend_cameras(PvCamera cams[PV_MAX_CAMERAS], vec4 rotations[PV
   b.viewport = vec4(0.0f);
   b.depth_range = vec4(0.0f);
   vec4 q = vec4(0.0f);
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < singh.setup.x; ++i) {
     float wi = pv_weight_at(w, i);
-    b.eye += wi * cams[i].eye;
-    b.lens += wi * cams[i].lens;
-    b.cop += wi * cams[i].cop;
-    b.viewport += wi * cams[i].viewport;
-    b.depth_range += wi * cams[i].depth_range;
-    float s = dot(rotations[i], rotations[master]) < 0.0f ? -1.0f : 1.0f;
-    q += (wi * s) * rotations[i];
+    b.eye += wi * singh.cameras[i].eye;
+    b.lens += wi * singh.cameras[i].lens;
+    b.cop += wi * singh.cameras[i].cop;
+    b.viewport += wi * singh.cameras[i].viewport;
+    b.depth_range += wi * singh.cameras[i].depth_range;
+    float s = dot(singh.rotations[i], singh.rotations[master]) < 0.0f ? -1.0f : 1.0f;
+    q += (wi * s) * singh.rotations[i];
   }
-  b.lens.y = cams[master].lens.y;
+  b.lens.y = singh.cameras[master].lens.y;
   q = normalize(q);
   b.right = vec4(pv_rotate(q, vec3(1.0f, 0.0f, 0.0f)), 0.0f);
   b.up = vec4(pv_rotate(q, vec3(0.0f, 1.0f, 0.0f)), 0.0f);
@@ -96,34 +117,28 @@ PV_FN PvCamera pv_blend_cameras(PvCamera cams[PV_MAX_CAMERAS], vec4 rotations[PV
 
 // The `points` blend (the widgets paper's cheaper form): every camera projects the point, and the
 // canonical screen positions are averaged with the weights.
-PV_FN vec3 pv_blend_points(PvCamera cams[PV_MAX_CAMERAS], PvWeights w, int n, vec3 p) {
+PV_FN vec3 pv_blend_points(PV_SINGH_PARAM PvWeights w, vec3 p) {
   vec3 q = vec3(0.0f);
-  for (int i = 0; i < n; ++i) q += pv_weight_at(w, i) * pv_screen_from_clip(pv_clip_from_world(cams[i], p));
+  for (int i = 0; i < singh.setup.x; ++i)
+    q += pv_weight_at(w, i) * pv_screen_from_clip(pv_clip_from_world(singh.cameras[i], p));
   return q;
 }
 
-// The uniform data of a Singh setup, as the vertex program's block "Singh" holds it.
-struct PvSingh {
-  PvCamera cameras[PV_MAX_CAMERAS];
-  PvInfluence influences[PV_MAX_CAMERAS];
-  vec4 rotations[PV_MAX_CAMERAS];  // camera_rotation() of each camera
-  ivec4 setup;                     // x = camera count (0: the linear camera alone), y = master, z = 0 camera | 1 points blend
-};
-
 // Normalised weights of every camera at a world point.
-PV_FN PvWeights pv_singh_weights(PvSingh s, vec3 p, float painted_value) {
+PV_FN PvWeights pv_singh_weights(PV_SINGH_PARAM vec3 p, float painted_value) {
   PvWeights raw;
   for (int i = 0; i < 4; ++i) raw.w[i] = vec4(0.0f);
-  for (int i = 0; i < s.setup.x; ++i) raw.w[i / 4][i % 4] = pv_raw_weight(s.cameras[i], s.influences[i], p, painted_value);
-  return pv_normalize_weights(raw, s.setup.x, s.setup.y);
+  for (int i = 0; i < singh.setup.x; ++i)
+    raw.w[i / 4][i % 4] = pv_raw_weight(singh.cameras[i], singh.influences[i], p, painted_value);
+  return pv_normalize_weights(raw, singh.setup.x, singh.setup.y);
 }
 
 // Clip coordinates of a world point under the Singh setup. The camera blend keeps the blended
 // camera's depth as w (GL clipping and perspective-correct interpolation still apply); the
 // point blend is already in screen space (w = 1).
-PV_FN vec4 pv_singh_clip(PvSingh s, vec3 p, float painted_value) {
-  PvWeights w = pv_singh_weights(s, p, painted_value);
-  if (s.setup.z == 0) return pv_clip_from_world(pv_blend_cameras(s.cameras, s.rotations, w, s.setup.x, s.setup.y), p);
-  vec3 q = pv_blend_points(s.cameras, w, s.setup.x, p);
+PV_FN vec4 pv_singh_clip(PV_SINGH_PARAM vec3 p, float painted_value) {
+  PvWeights w = pv_singh_weights(PV_SINGH_ARG p, painted_value);
+  if (singh.setup.z == 0) return pv_clip_from_world(pv_blend_cameras(PV_SINGH_ARG w), p);
+  vec3 q = pv_blend_points(PV_SINGH_ARG w, p);
   return vec4(q.x, q.y, 2.0f * q.z - 1.0f, 1.0f);
 }

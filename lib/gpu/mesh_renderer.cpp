@@ -25,6 +25,8 @@ void check_gl(const GlApi& gl, const char* stage) {
 
 }  // namespace
 
+// Two programs from one source: with Singh's blend in main(), llvmpipe's vertex stage was 5x
+// slower even when the scene had one linear camera (docs/BENCHMARKS.md).
 MeshRenderer::Programs MeshRenderer::build_programs(bool singh) const {
   const std::string defines = std::string("#define PV_SINGH ") + (singh ? "1" : "0");
   return {build_program(gl_, shaders::mesh_vert, shaders::mesh_frag, {}, defines),

@@ -33,17 +33,16 @@ PvWeights weights_of(std::initializer_list<float> values) {
 }
 
 struct Rig {
-  std::array<PvCamera, kMaxCameras> cameras{};
-  std::array<glm::vec4, kMaxCameras> rotations{};
-  int n = 0;
+  PvSingh singh{};
   void add(const PvCamera& c) {
-    cameras[n] = c;
-    rotations[n] = camera_rotation(c);
-    ++n;
+    const int n = singh.setup.x++;
+    singh.cameras[n] = c;
+    singh.rotations[n] = camera_rotation(c);
   }
+  const PvCamera& camera(int i) const { return singh.cameras[i]; }
   glm::vec3 project(const PvWeights& w, glm::vec3 p, int master = 0) {
-    const PvCamera blended = glsl::pv_blend_cameras(cameras.data(), rotations.data(), w, n, master);
-    return project_point(blended, p);
+    singh.setup.y = master;
+    return project_point(glsl::pv_blend_cameras(singh, w), p);
   }
 };
 
@@ -64,8 +63,8 @@ TEST(SinghBlend, WeightOneOnCameraKIsCameraK) {
     PvWeights w{};
     w.w[0][k] = 1.0f;
     for (glm::vec3 p : kPoints) {
-      expect_near(rig.project(w, p), project_point(rig.cameras[k], p), 1e-5f);
-      expect_near(glsl::pv_blend_points(rig.cameras.data(), w, rig.n, p), project_point(rig.cameras[k], p), 1e-6f);
+      expect_near(rig.project(w, p), project_point(rig.camera(k), p), 1e-5f);
+      expect_near(glsl::pv_blend_points(rig.singh, w, p), project_point(rig.camera(k), p), 1e-6f);
     }
   }
 }
@@ -91,9 +90,9 @@ TEST(SinghBlend, QuaternionBlendTakesTheShortWay) {
   rig.add(camera_at({-3, 2, 4}, {0, 0, 0}, 40));
   const glm::vec3 expected = rig.project(weights_of({0.3f, 0.7f}), {0.2f, 0.1f, 0.3f});
   // q and -q are the same rotation: flipping one camera's sign must not change the blend.
-  rig.rotations[1] = -rig.rotations[1];
+  rig.singh.rotations[1] = -rig.singh.rotations[1];
   expect_near(rig.project(weights_of({0.3f, 0.7f}), {0.2f, 0.1f, 0.3f}), expected, 1e-5f);
-  rig.rotations[0] = -rig.rotations[0];
+  rig.singh.rotations[0] = -rig.singh.rotations[0];
   expect_near(rig.project(weights_of({0.3f, 0.7f}), {0.2f, 0.1f, 0.3f}, 1), expected, 1e-5f);
 }
 

@@ -16,33 +16,14 @@
 namespace pv {
 namespace {
 
-// A vertex program that outputs canonical screen space (x_s, y_s, z_s, 1) of each vertex.
+// A vertex program that outputs canonical screen space (x_s, y_s, z_s, 1) of each vertex, through
+// the block "Singh" that singh.glsl declares.
 const char* kVertex = R"(
-layout(std140, binding = 1) uniform Singh {
-  PvCamera cameras[PV_MAX_CAMERAS];
-  PvInfluence influences[PV_MAX_CAMERAS];
-  vec4 rotations[PV_MAX_CAMERAS];
-  ivec4 setup;  // x = camera count, y = master, z = 0 camera blend | 1 point blend
-};
 layout(location = 0) in vec3 position;
 void main() {
-  PvWeights raw;
-  for (int i = 0; i < 4; ++i) raw.w[i] = vec4(0.0f);
-  for (int i = 0; i < setup.x; ++i) raw.w[i / 4][i % 4] = pv_raw_weight(cameras[i], influences[i], position, 0.0f);
-  PvWeights w = pv_normalize_weights(raw, setup.x, setup.y);
-  vec3 s = setup.z == 0
-      ? pv_screen_from_clip(pv_clip_from_world(pv_blend_cameras(cameras, rotations, w, setup.x, setup.y), position))
-      : pv_blend_points(cameras, w, setup.x, position);
-  gl_Position = vec4(s, 1.0f);
+  gl_Position = vec4(pv_screen_from_clip(pv_singh_clip(position, 0.0f)), 1.0f);
 }
 )";
-
-struct SinghBlock {
-  PvCamera cameras[kMaxCameras];
-  PvInfluence influences[kMaxCameras];
-  glm::vec4 rotations[kMaxCameras];
-  glm::ivec4 setup;
-};
 
 struct CameraRig {
   std::array<PvCamera, kMaxCameras> cameras{};
@@ -78,7 +59,7 @@ TEST_P(SinghGpuTest, VertexProgramMatchesCpuTwin) {
   const GLuint program = build_program(gl, kVertex, nullptr, {"gl_Position"});
   const Mesh mesh = make_sphere(48, 24);
   const CameraRig s = three_cameras();
-  SinghBlock block{};
+  PvSingh block{};
   for (int i = 0; i < s.n; ++i) {
     block.cameras[i] = s.cameras[i];
     block.influences[i] = s.influences[i];
@@ -114,14 +95,12 @@ TEST_P(SinghGpuTest, VertexProgramMatchesCpuTwin) {
   ASSERT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
 
   double worst = 0.0;
-  std::array<glm::vec4, kMaxCameras> rotations{};
-  for (int i = 0; i < s.n; ++i) rotations[i] = block.rotations[i];
-  std::array<PvCamera, kMaxCameras> cams = s.cameras;
   for (size_t v = 0; v < mesh.positions.size(); ++v) {
     const glm::vec3 p = mesh.positions[v];
+    // The CPU twin taken apart: weights from camera_weights, then the blend of the mode.
     const PvWeights w = camera_weights(s.cameras, s.influences, s.n, 0, p);
-    const glm::vec3 cpu = mode == 0 ? project_point(glsl::pv_blend_cameras(cams.data(), rotations.data(), w, s.n, 0), p)
-                                    : glsl::pv_blend_points(cams.data(), w, s.n, p);
+    const glm::vec3 cpu = mode == 0 ? project_point(glsl::pv_blend_cameras(block, w), p)
+                                    : glsl::pv_blend_points(block, w, p);
     worst = std::max<double>(worst, glm::length(glm::vec3(gpu[v]) - cpu));
   }
   EXPECT_LT(worst, 1e-4) << "largest CPU/GPU difference in canonical units";
