@@ -3,6 +3,7 @@
 // scripts/benchmark.sh, which also times the one-shot process; figures go to docs/BENCHMARKS.md.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -67,12 +68,37 @@ void BM_WarmFrame(benchmark::State& state, Backend backend) {
   state.counters["triangles"] = static_cast<double>(mesh.indices.size() / 3);
 }
 
+// Singh's blend with 8 cameras round the dragon, positional and directional influence on each
+// (issue 3's benchmark), no MSAA, two-sided: compare with BM_WarmFrame/egl/samples:1/cull:0.
+void BM_WarmFrameSingh8(benchmark::State& state) {
+  const Mesh& mesh = dragon();
+  Scene scene = dragon_scene();
+  scene.output.samples = 1;
+  for (int i = 0; i < 8; ++i) {
+    const float a = 2.0f * 3.14159265f * static_cast<float>(i) / 8.0f;
+    ExploratoryCamera e;
+    e.camera = scene.camera;
+    e.camera.eye = glm::vec3(-0.01f + 0.3f * std::sin(a), 0.15f, 0.3f * std::cos(a));
+    e.base = 0.1f;
+    e.positional = {true, 1.0f, 0.08f, 2.0f};
+    e.directional = {true, 1.0f, 1.0f, 1.0f};
+    scene.cameras.push_back(e);
+  }
+  SceneRenderer renderer(scene, {mesh}, Backend::Egl);
+  renderer.render(0);
+  for (auto _ : state) {
+    Image image = renderer.render(0);
+    benchmark::DoNotOptimize(image.rgba.data());
+  }
+}
+
 BENCHMARK(BM_LoadDragon)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK_CAPTURE(BM_FirstFrame, egl, Backend::Egl)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK_CAPTURE(BM_FirstFrame, osmesa, Backend::OSMesa)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 // Args: samples per pixel, back-face culling (0 = two-sided, the default; 1 = "back_faces": "cull").
 BENCHMARK_CAPTURE(BM_WarmFrame, egl, Backend::Egl)->ArgNames({"samples", "cull"})->ArgsProduct({{1, 4}, {0, 1}})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_WarmFrameSingh8)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_WarmFrame, osmesa, Backend::OSMesa)->ArgNames({"samples", "cull"})->ArgsProduct({{1, 4}, {0, 1}})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
