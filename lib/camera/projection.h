@@ -1,5 +1,5 @@
-// polyview camera: the CPU twin of the vertex program's projection, compiled from the very same
-// source (shaders/projection.glsl) with GLM standing in for GLSL's types and functions.
+// polyview camera: the CPU twin of the vertex program, compiled from the very same sources
+// (shaders/projection.glsl, shaders/singh.glsl) with GLM standing in for GLSL's types and functions.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -8,6 +8,7 @@
 namespace pv::glsl {
 using namespace glm;
 #include "projection.glsl"
+#include "singh.glsl"
 }  // namespace pv::glsl
 #undef PV_FN
 

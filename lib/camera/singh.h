@@ -1,5 +1,5 @@
-// polyview camera: the CPU twin of Singh's blend (shaders/singh.glsl, compiled here with GLM),
-// and the helpers that prepare its inputs from linear cameras.
+// polyview camera: Singh's blend on the CPU (shaders/singh.glsl, compiled into pv::glsl by
+// camera/projection.h), and the helpers that prepare its inputs from linear cameras.
 #pragma once
 
 #include <array>
@@ -7,13 +7,6 @@
 #include <glm/glm.hpp>
 
 #include "camera/camera.h"
-
-#define PV_FN inline
-namespace pv::glsl {
-using namespace glm;
-#include "singh.glsl"
-}  // namespace pv::glsl
-#undef PV_FN
 
 namespace pv {
 
