@@ -1,6 +1,6 @@
 // polyview shared math of Singh's non-linear perspective ("A Fresh Perspective", GI 2002):
 // per-point camera weights from influences, and the blended camera or blended points.
-// Compiled as GLSL after projection.glsl and as C++ with GLM (lib/camera/singh.h), like it.
+// Compiled as GLSL after projection.glsl and as C++ with GLM (lib/camera/projection.h), like it.
 
 #define PV_MAX_CAMERAS 16
 
