@@ -15,11 +15,11 @@ struct ValidateParams {
 
 int run_validate(const ValidateParams& p) {
   const Scene scene = load_scene(p.scene);
+  // Meshes first: "ok" is printed only when everything loaded.
+  const std::vector<Mesh> meshes = p.skip_meshes ? std::vector<Mesh>{} : load_scene_meshes(scene);
   std::printf("%s: ok (%zu meshes, %dx%d, scene hash %s)\n", p.scene.c_str(), scene.meshes.size(),
               scene.output.width, scene.output.height, scene.hash.c_str());
-  if (p.skip_meshes) return kExitOk;
   // Per mesh: counts and world-space bounds, which is what one needs to aim a camera.
-  const std::vector<Mesh> meshes = load_scene_meshes(scene);
   for (size_t i = 0; i < meshes.size(); ++i) {
     glm::vec3 lo(INFINITY), hi(-INFINITY);
     for (const glm::vec3& v : meshes[i].positions) {

@@ -10,5 +10,6 @@ add_library(pv_mesh STATIC
   mesh_normals.cpp
   procedural.cpp
   procedural_tube.cpp
+  subdivide.cpp
   procedural_mug.cpp)
 target_link_libraries(pv_mesh PUBLIC pv_core PRIVATE TinyGLTF::TinyGLTF assimp::assimp ZLIB::ZLIB polyview_warnings)

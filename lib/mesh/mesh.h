@@ -33,6 +33,12 @@ struct Bounds {
 };
 Bounds mesh_bounds(const Mesh& mesh);
 
+// Uniform subdivision, `levels` times: each triangle becomes four through its edge midpoints
+// (shared between neighbours). The original vertices keep their indices; each level appends one
+// vertex per edge, with the normalised mean of its end normals. Straight edges between
+// non-linearly projected vertices bend wrongly on coarse meshes; this is the remedy.
+Mesh subdivide_uniform(const Mesh& mesh, int levels);
+
 // Built-in procedural meshes, centred at the origin.
 Mesh make_sphere(int segments = 64, int rings = 32);  // radius 1
 Mesh make_box();                                      // the cube [-1, 1]^3, flat normals per face

@@ -2,11 +2,31 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <cmath>
+
 #include "core/error.h"
 #include "image/image_io.h"
 #include "render/singh_setup.h"
 
 namespace pv {
+
+namespace {
+
+// The most triangles a mesh may have after subdivision: 4^levels grows fast, and a typo must not
+// exhaust memory (64M triangles take about 2.3 GB as positions, normals and indices).
+constexpr double kMaxSubdividedTriangles = 64.0 * 1024 * 1024;
+
+void subdivide_as_asked(Mesh& mesh, const MeshItem& item, size_t index, const std::string& scene_file) {
+  if (item.subdivide == 0) return;
+  const double triangles = static_cast<double>(mesh.indices.size() / 3) * std::pow(4.0, item.subdivide);
+  if (triangles > kMaxSubdividedTriangles)
+    throw InputError(scene_file, "/meshes/" + std::to_string(index) + "/subdivide",
+                     "would make " + std::to_string(static_cast<long long>(triangles)) +
+                         " triangles; the limit is 67108864 (lower the level)");
+  mesh = subdivide_uniform(mesh, item.subdivide);
+}
+
+}  // namespace
 
 std::vector<Mesh> load_scene_meshes(const Scene& scene) {
   std::vector<Mesh> meshes;
@@ -24,6 +44,7 @@ std::vector<Mesh> load_scene_meshes(const Scene& scene) {
         throw InputError(e.file(), e.where(), e.message() + " (mesh /meshes/" + std::to_string(i) + " of " + scene.file + ")");
       }
     }
+    subdivide_as_asked(meshes.back(), item, i, scene.file);
   }
   return meshes;
 }

@@ -135,6 +135,7 @@ MeshItem read_mesh(JsonFields& f, const std::filesystem::path& base_dir) {
   }
   m.color = f.vec3("color", m.color);
   m.cull_back_faces = f.choice("back_faces", "draw", {"draw", "cull"}) == "cull";
+  m.subdivide = f.integer("subdivide", 0, 0, 8);
   if (const Json* t = f.get("transform")) {
     JsonFields tf(*t, f.pointer("transform"), f.file());
     m.transform = read_transform(tf);

@@ -32,6 +32,7 @@ struct MeshItem {
   glm::mat4 transform{1.0f};   // object -> world: translate * rotate * scale, or "matrix"
   glm::vec3 color{0.8f};       // linear RGB base color
   bool cull_back_faces = false;  // "back_faces": "draw" (default, two-sided) | "cull" (closed meshes, ~2x faster)
+  int subdivide = 0;             // uniform subdivision levels (each: 4x the triangles), 0..8
 };
 
 enum class LightType { Directional, Headlight };

@@ -122,6 +122,19 @@ TEST_F(CliTest, ValidateChecksWithoutRendering) {
   EXPECT_EQ(run("validate " + bad.string()).code, 2);
 }
 
+TEST_F(CliTest, SubdivisionMultipliesTrianglesAndIsBounded) {
+  const fs::path plain = write("plain.json", R"({"meshes": [{"procedural": "box"}]})");
+  const fs::path twice = write("twice.json", R"({"meshes": [{"procedural": "box", "subdivide": 2}]})");
+  EXPECT_NE(run("validate " + plain.string()).output.find(" 12 triangles"), std::string::npos);
+  EXPECT_NE(run("validate " + twice.string()).output.find(" 192 triangles"), std::string::npos);
+  // The helix (26,492 triangles) at 8 levels would be 1.7 billion: refused, located, exit 2.
+  const fs::path huge = write("huge.json", R"({"meshes": [{"procedural": "helix", "subdivide": 8}]})");
+  const RunResult r = run("validate " + huge.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("/meshes/0/subdivide: would make"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("ok"), std::string::npos) << "no \"ok\" before the failure: " << r.output;
+}
+
 TEST_F(CliTest, OutputExtensionMustBeAnImageFormat) {
   const fs::path scene = write("good.json", kGood);
   const RunResult r = run("render " + scene.string() + " -o " + (dir_ / "out.jpg").string());
