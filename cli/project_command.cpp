@@ -1,4 +1,4 @@
-// polyview project SCENE -o FILE.csv: the projected vertices (canonical screen space) by the CPU twin.
+// polyview project SCENE -o FILE.{csv,ply,svg}: the projected vertices (canonical screen space) by the CPU twin.
 #include <cstdio>
 #include <fstream>
 
@@ -24,11 +24,15 @@ int run_project(const ProjectParams& p) {
     return kExitOk;
   }
   const std::filesystem::path out(p.output);
-  if (out.extension() != ".csv") throw InputError("-o", "", "\"" + p.output + "\" is not a .csv file");
+  const std::string ext = out.extension().string();
+  if (ext != ".csv" && ext != ".ply" && ext != ".svg")
+    throw InputError("-o", "", "\"" + p.output + "\" is not a .csv, .ply or .svg file");
   const std::filesystem::path tmp = out.string() + ".tmp";
   {
     std::ofstream file(tmp, std::ios::binary);
-    write_projected_vertices_csv(scene, meshes, file);
+    if (ext == ".csv") write_projected_vertices_csv(scene, meshes, file);
+    else if (ext == ".ply") write_projected_ply(scene, meshes, file);
+    else write_projected_svg(scene, meshes, file);
     file.close();
     if (!file) {
       std::filesystem::remove(tmp);
@@ -44,9 +48,9 @@ int run_project(const ProjectParams& p) {
 
 Runner add_project_command(CLI::App& app) {
   auto params = std::make_shared<ProjectParams>();
-  CLI::App* cmd = app.add_subcommand("project", "Write every vertex's projected position (CSV: mesh,vertex,x,y,z)");
+  CLI::App* cmd = app.add_subcommand("project", "Projected vertices: .csv (mesh,vertex,x,y,z[,w0..]), .ply (the projected mesh) or .svg (vector drawing)");
   cmd->add_option("scene", params->scene, "Scene file (JSON)")->required();
-  cmd->add_option("-o,--output", params->output, "Output .csv file, or - for standard output")->required();
+  cmd->add_option("-o,--output", params->output, "Output .csv, .ply or .svg file, or - for CSV on standard output")->required();
   cmd->add_option("--frame", params->frame, "Frame number")->check(CLI::NonNegativeNumber);
   return [params] { return run_project(*params); };
 }

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <string>
 
+#include "mesh/mesh.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -133,6 +135,44 @@ TEST_F(CliTest, SubdivisionMultipliesTrianglesAndIsBounded) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("/meshes/0/subdivide: would make"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("ok"), std::string::npos) << "no \"ok\" before the failure: " << r.output;
+}
+
+TEST_F(CliTest, ProjectPlyIsTheProjectedMeshAndLoadsBack) {
+  const fs::path scene = write("two.json", R"({"meshes": [{"procedural": "box"}, {"procedural": "sphere",
+      "transform": {"translate": [0, 0, -2]}}]})");
+  const fs::path ply = dir_ / "projected.ply";
+  ASSERT_EQ(run("project " + scene.string() + " -o " + ply.string()).code, 0);
+  // polyview's own strict PLY reader takes it back: same counts, screen-space bounds.
+  const fs::path back = write("back.json", R"({"meshes": [{"file": "projected.ply"}]})");
+  const RunResult r = run("validate " + back.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const pv::Mesh box = pv::make_box(), sphere = pv::make_sphere();
+  const std::string counts = std::to_string(box.positions.size() + sphere.positions.size()) + " vertices, " +
+                             std::to_string((box.indices.size() + sphere.indices.size()) / 3) + " triangles";
+  EXPECT_NE(r.output.find(counts), std::string::npos) << r.output;
+}
+
+TEST_F(CliTest, ProjectSvgDrawsFarTrianglesFirst) {
+  // A blue box behind a red one, both in view: every blue polygon precedes every red one.
+  const fs::path scene = write("boxes.json", R"({"output": {"width": 200, "height": 100},
+      "meshes": [{"procedural": "box", "color": [1, 0, 0], "transform": {"translate": [0.3, 0, 1], "scale": 0.5}},
+                 {"procedural": "box", "color": [0, 0, 1], "transform": {"translate": [0, 0, -2]}}],
+      "lights": [], "ambient": [1, 1, 1]})");
+  const fs::path svg = dir_ / "boxes.svg";
+  ASSERT_EQ(run("project " + scene.string() + " -o " + svg.string()).code, 0);
+  std::ifstream in(svg);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(text.rfind("<?xml", 0), 0u);
+  size_t polygons = 0, last_blue = 0, first_red = std::string::npos;
+  for (size_t at = text.find("<polygon"); at != std::string::npos; at = text.find("<polygon", at + 1)) {
+    ++polygons;
+    const std::string element = text.substr(at, text.find("/>", at) - at);
+    if (element.find("fill=\"#0000ff\"") != std::string::npos) last_blue = at;
+    if (element.find("fill=\"#ff0000\"") != std::string::npos && first_red == std::string::npos) first_red = at;
+  }
+  EXPECT_EQ(polygons, 24u);  // 2 boxes x 12 triangles, all in front of the camera
+  ASSERT_NE(first_red, std::string::npos);
+  EXPECT_LT(last_blue, first_red);
 }
 
 TEST_F(CliTest, OutputExtensionMustBeAnImageFormat) {
