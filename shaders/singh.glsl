@@ -125,19 +125,20 @@ PV_FN vec3 pv_blend_points(PV_SINGH_PARAM PvWeights w, vec3 p) {
 }
 
 // Normalised weights of every camera at a world point.
-PV_FN PvWeights pv_singh_weights(PV_SINGH_PARAM vec3 p, float painted_value) {
+// Painted weights (one value per vertex per camera) are not wired in yet: each camera gets 0.
+PV_FN PvWeights pv_singh_weights(PV_SINGH_PARAM vec3 p) {
   PvWeights raw;
   for (int i = 0; i < 4; ++i) raw.w[i] = vec4(0.0f);
   for (int i = 0; i < singh.setup.x; ++i)
-    raw.w[i / 4][i % 4] = pv_raw_weight(singh.cameras[i], singh.influences[i], p, painted_value);
+    raw.w[i / 4][i % 4] = pv_raw_weight(singh.cameras[i], singh.influences[i], p, 0.0f);
   return pv_normalize_weights(raw, singh.setup.x, singh.setup.y);
 }
 
 // Clip coordinates of a world point under the Singh setup. The camera blend keeps the blended
 // camera's depth as w (GL clipping and perspective-correct interpolation still apply); the
 // point blend is already in screen space (w = 1).
-PV_FN vec4 pv_singh_clip(PV_SINGH_PARAM vec3 p, float painted_value) {
-  PvWeights w = pv_singh_weights(PV_SINGH_ARG p, painted_value);
+PV_FN vec4 pv_singh_clip(PV_SINGH_PARAM vec3 p) {
+  PvWeights w = pv_singh_weights(PV_SINGH_ARG p);
   if (singh.setup.z == 0) return pv_clip_from_world(pv_blend_cameras(PV_SINGH_ARG w), p);
   vec3 q = pv_blend_points(PV_SINGH_ARG w, p);
   return vec4(q.x, q.y, 2.0f * q.z - 1.0f, 1.0f);

@@ -33,7 +33,8 @@ MeshRenderer::Programs MeshRenderer::build_programs(bool singh) const {
           build_program(gl_, shaders::mesh_vert, nullptr, {"gl_Position"}, defines)};
 }
 
-MeshRenderer::MeshRenderer(GlContext& context) : gl_(context.gl()), target_(context.gl()) {
+MeshRenderer::MeshRenderer(GlContext& context)
+    : gl_(context.gl()), target_(context.gl()), feedback_target_(context.gl()) {
   linear_ = build_programs(false);
   gl_.CreateBuffers(1, &frame_ubo_);
   gl_.NamedBufferData(frame_ubo_, sizeof(FrameUniforms), nullptr, GL_DYNAMIC_DRAW);
@@ -156,7 +157,7 @@ std::vector<glm::vec4> MeshRenderer::capture_clip_positions(int mesh, const glm:
   gl_.NamedBufferData(buffer, m.vertex_count * sizeof(glm::vec4), nullptr, GL_STATIC_READ);
   // Draws need a complete framebuffer even with rasterization off (EGL surfaceless has none).
   const float clear[4] = {0, 0, 0, 0};
-  target_.begin({1, 1, 1, false}, clear);
+  feedback_target_.begin({1, 1, 1, false}, clear);
   set_frame_uniforms(camera, FrameLighting{});
   const GLuint program = (use_singh_ ? singh_ : linear_).feedback;
   set_draw_uniforms(program, model, glm::vec3(1.0f));

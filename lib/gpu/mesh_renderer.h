@@ -72,7 +72,8 @@ class MeshRenderer {
   bool use_singh_ = false;
   GLuint frame_ubo_ = 0, singh_ubo_ = 0;
   std::vector<GpuMesh> meshes_;
-  RenderTarget target_;
+  RenderTarget target_;           // frames, kept at the frame size between renders
+  RenderTarget feedback_target_;  // 1x1: transform feedback still needs a complete framebuffer
 };
 
 }  // namespace pv

@@ -4,6 +4,7 @@
 
 #include <limits>
 #include <string>
+#include <string_view>
 
 namespace pv {
 
@@ -27,7 +28,14 @@ struct CompareResult {
   double warn_percent = 0.0, fail_percent = 0.0;
 };
 
-std::string_view verdict_name(CompareVerdict verdict);
+inline std::string_view verdict_name(CompareVerdict verdict) {
+  switch (verdict) {
+    case CompareVerdict::Pass: return "pass";
+    case CompareVerdict::Warn: return "warn";
+    case CompareVerdict::Fail: return "fail";
+  }
+  return "fail";
+}
 
 // Compares the files; a size or channel-count mismatch or an unreadable file is a Fail with a
 // message. When `diff_path` is given, writes |A - B| * diff_scale (alpha set to 1) there.

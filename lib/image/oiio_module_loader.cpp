@@ -85,13 +85,4 @@ CompareResult compare_images(const std::string& a, const std::string& b, const C
   return image_module().compare_images(a, b, t, diff_path, diff_scale);
 }
 
-std::string_view verdict_name(CompareVerdict verdict) {
-  switch (verdict) {
-    case CompareVerdict::Pass: return "pass";
-    case CompareVerdict::Warn: return "warn";
-    case CompareVerdict::Fail: return "fail";
-  }
-  return "fail";
-}
-
 }  // namespace pv

@@ -45,4 +45,10 @@ Mesh make_box();                                      // the cube [-1, 1]^3, fla
 Mesh make_helix();        // the widgets paper's helix: a tube wound round the y axis (about 13k vertices)
 Mesh make_knotted_mug();  // the widgets paper's mug: a knotted tube inside, a knotted handle
 
+// The one name table of the built-in meshes ("sphere", "box", "helix", "knotted_mug"), shared by
+// the scene loader's validation and make_procedural_mesh.
+const std::vector<std::string>& procedural_mesh_names();
+// The built-in mesh of that name with its default parameters; an unknown name gives an empty mesh.
+Mesh make_procedural_mesh(const std::string& name);
+
 }  // namespace pv

@@ -78,4 +78,17 @@ Mesh make_helix() {
   return mesh_detail::sweep_tube(spec);
 }
 
+const std::vector<std::string>& procedural_mesh_names() {
+  static const std::vector<std::string> names = {"sphere", "box", "helix", "knotted_mug"};
+  return names;
+}
+
+Mesh make_procedural_mesh(const std::string& name) {
+  if (name == "sphere") return make_sphere();
+  if (name == "box") return make_box();
+  if (name == "helix") return make_helix();
+  if (name == "knotted_mug") return make_knotted_mug();
+  return {};
+}
+
 }  // namespace pv

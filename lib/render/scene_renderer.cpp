@@ -32,11 +32,9 @@ std::vector<Mesh> load_scene_meshes(const Scene& scene) {
   std::vector<Mesh> meshes;
   for (size_t i = 0; i < scene.meshes.size(); ++i) {
     const MeshItem& item = scene.meshes[i];
-    if (item.procedural == "sphere") meshes.push_back(make_sphere());
-    else if (item.procedural == "box") meshes.push_back(make_box());
-    else if (item.procedural == "helix") meshes.push_back(make_helix());
-    else if (item.procedural == "knotted_mug") meshes.push_back(make_knotted_mug());
-    else {
+    if (!item.procedural.empty()) {
+      meshes.push_back(make_procedural_mesh(item.procedural));
+    } else {
       try {
         meshes.push_back(load_mesh_file(item.file));
       } catch (const InputError& e) {

@@ -44,7 +44,6 @@ class SceneRenderer {
   Image render(int frame);
   // Writes a rendered frame to `path` atomically, with the scene's metadata.
   void write(int frame, const Image& image, const std::filesystem::path& path) const;
-  void render_to_file(int frame, const std::filesystem::path& path) { write(frame, render(frame), path); }
   const ContextInfo& context_info() const { return context_->info(); }
   MeshRenderer& mesh_renderer() { return *renderer_; }
   const std::vector<int>& mesh_ids() const { return mesh_ids_; }

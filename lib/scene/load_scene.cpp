@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
+#include "mesh/mesh.h"
 #include "scene/json_fields.h"
 #include "scene/scene.h"
 #include "scene/scene_hash.h"
@@ -14,8 +15,6 @@
 
 namespace pv {
 namespace {
-
-const std::vector<std::string> kProcedurals = {"sphere", "box", "helix", "knotted_mug"};
 
 std::string lower_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -131,7 +130,7 @@ MeshItem read_mesh(JsonFields& f, const std::filesystem::path& base_dir) {
     if (!std::filesystem::is_regular_file(p)) f.fail("file", "file not found: " + p.string());
     m.file = p.lexically_normal().string();
   } else {
-    m.procedural = f.choice("procedural", "", kProcedurals);
+    m.procedural = f.choice("procedural", "", procedural_mesh_names());
   }
   m.color = f.vec3("color", m.color);
   m.cull_back_faces = f.choice("back_faces", "draw", {"draw", "cull"}) == "cull";
