@@ -11,11 +11,19 @@
 
 namespace pv {
 
+// A named scalar per vertex, read from the mesh file (a PLY vertex property other than the
+// position and normal, a glTF custom attribute "_NAME"); Singh's painted weights come from these.
+struct VertexScalar {
+  std::string name;           // as the file spells it
+  std::vector<float> values;  // one per position
+};
+
 // An indexed triangle mesh in its own (object) space.
 struct Mesh {
   std::vector<glm::vec3> positions;  // object space
   std::vector<glm::vec3> normals;    // object space, unit length, one per position
   std::vector<uint32_t> indices;     // three per triangle, each < positions.size()
+  std::vector<VertexScalar> scalars; // per-vertex scalars; subdivision interpolates them
 };
 
 // Reads a mesh file; the format comes from the extension (.gltf .glb .ply .obj .off .stl, each
