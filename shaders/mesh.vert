@@ -25,7 +25,7 @@ void main() {
   world_position = vec3(p);
   world_normal = normal_matrix * normal;
 #if PV_SINGH  // Singh's cameras (the block "Singh" of singh.glsl); a separate program, see mesh_renderer.cpp
-  gl_Position = pv_singh_clip(world_position);
+  gl_Position = pv_singh_clip(world_position, pv_zero_weights());
 #else
   gl_Position = pv_clip_from_world(camera, world_position);
 #endif

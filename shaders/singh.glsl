@@ -20,6 +20,13 @@ struct PvWeights {
 
 PV_FN float pv_weight_at(PvWeights weights, int i) { return weights.w[i / 4][i % 4]; }
 
+// All sixteen weights zero (no painted values).
+PV_FN PvWeights pv_zero_weights() {
+  PvWeights z;
+  for (int i = 0; i < 4; ++i) z.w[i] = vec4(0.0f);
+  return z;
+}
+
 // The uniform data of a Singh setup, as the vertex program's block "Singh" holds it.
 struct PvSingh {
   PvCamera cameras[PV_MAX_CAMERAS];
@@ -124,21 +131,21 @@ PV_FN vec3 pv_blend_points(PV_SINGH_PARAM PvWeights w, vec3 p) {
   return q;
 }
 
-// Normalised weights of every camera at a world point.
-// Painted weights (one value per vertex per camera) are not wired in yet: each camera gets 0.
-PV_FN PvWeights pv_singh_weights(PV_SINGH_PARAM vec3 p) {
+// Normalised weights of every camera at a world point whose painted value for camera i is
+// painted.w[i / 4][i % 4] (zero where nothing is painted).
+PV_FN PvWeights pv_singh_weights(PV_SINGH_PARAM vec3 p, PvWeights painted) {
   PvWeights raw;
   for (int i = 0; i < 4; ++i) raw.w[i] = vec4(0.0f);
   for (int i = 0; i < singh.setup.x; ++i)
-    raw.w[i / 4][i % 4] = pv_raw_weight(singh.cameras[i], singh.influences[i], p, 0.0f);
+    raw.w[i / 4][i % 4] = pv_raw_weight(singh.cameras[i], singh.influences[i], p, pv_weight_at(painted, i));
   return pv_normalize_weights(raw, singh.setup.x, singh.setup.y);
 }
 
 // Clip coordinates of a world point under the Singh setup. The camera blend keeps the blended
 // camera's depth as w (GL clipping and perspective-correct interpolation still apply); the
 // point blend is already in screen space (w = 1).
-PV_FN vec4 pv_singh_clip(PV_SINGH_PARAM vec3 p) {
-  PvWeights w = pv_singh_weights(PV_SINGH_ARG p);
+PV_FN vec4 pv_singh_clip(PV_SINGH_PARAM vec3 p, PvWeights painted) {
+  PvWeights w = pv_singh_weights(PV_SINGH_ARG p, painted);
   if (singh.setup.z == 0) return pv_clip_from_world(pv_blend_cameras(PV_SINGH_ARG w), p);
   vec3 q = pv_blend_points(PV_SINGH_ARG w, p);
   return vec4(q.x, q.y, 2.0f * q.z - 1.0f, 1.0f);

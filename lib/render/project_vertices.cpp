@@ -18,7 +18,7 @@ std::vector<ProjectedMesh> project_scene(const Scene& scene, const std::vector<M
       // The vertex program's own functions: the linear camera, or Singh's blend.
       out[m].world.push_back(world);
       out[m].screen.push_back(singh.setup.x == 0 ? project_point(camera, world)
-                                                 : glsl::pv_screen_from_clip(glsl::pv_singh_clip(singh, world)));
+                                                 : glsl::pv_screen_from_clip(glsl::pv_singh_clip(singh, world, glsl::pv_zero_weights())));
     }
   }
   return out;
@@ -39,7 +39,7 @@ void write_projected_vertices_csv(const Scene& scene, const std::vector<Mesh>& m
       std::snprintf(field, sizeof(field), "%zu,%zu,%.9g,%.9g,%.9g", m, v, s.x, s.y, s.z);
       out << field;
       if (n > 0) {
-        const PvWeights w = glsl::pv_singh_weights(singh, projected[m].world[v]);
+        const PvWeights w = glsl::pv_singh_weights(singh, projected[m].world[v], glsl::pv_zero_weights());
         for (int i = 0; i < n; ++i) {
           std::snprintf(field, sizeof(field), ",%.9g", glsl::pv_weight_at(w, i));
           out << field;

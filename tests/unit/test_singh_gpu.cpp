@@ -21,7 +21,7 @@ namespace {
 const char* kVertex = R"(
 layout(location = 0) in vec3 position;
 void main() {
-  gl_Position = vec4(pv_screen_from_clip(pv_singh_clip(position)), 1.0f);
+  gl_Position = vec4(pv_screen_from_clip(pv_singh_clip(position, pv_zero_weights())), 1.0f);
 }
 )";
 
@@ -130,7 +130,7 @@ TEST(SinghScenes, MeshVertexProgramMatchesCpuTwin) {
                                                                           scene_gpu_camera(scene));
         for (size_t v = 0; v < clip.size(); ++v) {
           const glm::vec3 world(model * glm::vec4(meshes[m].positions[v], 1.0f));
-          const glm::vec3 cpu = glsl::pv_screen_from_clip(glsl::pv_singh_clip(singh, world));
+          const glm::vec3 cpu = glsl::pv_screen_from_clip(glsl::pv_singh_clip(singh, world, glsl::pv_zero_weights()));
           worst = std::max<double>(worst, glm::length(glsl::pv_screen_from_clip(clip[v]) - cpu));
         }
       }
