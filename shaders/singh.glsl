@@ -49,6 +49,16 @@ layout(std140, binding = 1) uniform Singh {
 };
 #endif
 
+// The camera count and blend mode, read from the block; a vertex program built for one setup
+// defines them as literals, so Mesa unrolls the camera loops and keeps the weights in registers
+// (indexing them by a run-time count made llvmpipe's vertex stage several times slower).
+#ifndef PV_SINGH_COUNT
+#define PV_SINGH_COUNT singh.setup.x
+#endif
+#ifndef PV_SINGH_BLEND
+#define PV_SINGH_BLEND singh.setup.z
+#endif
+
 // Drop-off (1 - clamp(d / R, 0, 1))^k: 1 at the center, 0 from the radius on.
 PV_FN float pv_dropoff(float d, float radius, float decay) {
   float t = 1.0f - clamp(d / radius, 0.0f, 1.0f);
@@ -78,11 +88,8 @@ PV_FN PvWeights pv_normalize_weights(PvWeights raw, int n, int master) {
   for (int i = 0; i < n; ++i) sum += pv_weight_at(raw, i);
   PvWeights w;
   for (int i = 0; i < 4; ++i) w.w[i] = vec4(0.0f);
-  if (sum < 1e-6f) {
-    w.w[master / 4][master % 4] = 1.0f;
-    return w;
-  }
-  for (int i = 0; i < n; ++i) w.w[i / 4][i % 4] = pv_weight_at(raw, i) / sum;
+  bool fallback = sum < 1e-6f;  // the master alone
+  for (int i = 0; i < n; ++i) w.w[i / 4][i % 4] = fallback ? (i == master ? 1.0f : 0.0f) : pv_weight_at(raw, i) / sum;
   return w;
 }
 
@@ -104,7 +111,7 @@ PV_FN PvCamera pv_blend_cameras(PV_SINGH_PARAM PvWeights w) {
   b.viewport = vec4(0.0f);
   b.depth_range = vec4(0.0f);
   vec4 q = vec4(0.0f);
-  for (int i = 0; i < singh.setup.x; ++i) {
+  for (int i = 0; i < PV_SINGH_COUNT; ++i) {
     float wi = pv_weight_at(w, i);
     b.eye += wi * singh.cameras[i].eye;
     b.lens += wi * singh.cameras[i].lens;
@@ -126,7 +133,7 @@ PV_FN PvCamera pv_blend_cameras(PV_SINGH_PARAM PvWeights w) {
 // canonical screen positions are averaged with the weights.
 PV_FN vec3 pv_blend_points(PV_SINGH_PARAM PvWeights w, vec3 p) {
   vec3 q = vec3(0.0f);
-  for (int i = 0; i < singh.setup.x; ++i)
+  for (int i = 0; i < PV_SINGH_COUNT; ++i)
     q += pv_weight_at(w, i) * pv_screen_from_clip(pv_clip_from_world(singh.cameras[i], p));
   return q;
 }
@@ -136,9 +143,9 @@ PV_FN vec3 pv_blend_points(PV_SINGH_PARAM PvWeights w, vec3 p) {
 PV_FN PvWeights pv_singh_weights(PV_SINGH_PARAM vec3 p, PvWeights painted) {
   PvWeights raw;
   for (int i = 0; i < 4; ++i) raw.w[i] = vec4(0.0f);
-  for (int i = 0; i < singh.setup.x; ++i)
+  for (int i = 0; i < PV_SINGH_COUNT; ++i)
     raw.w[i / 4][i % 4] = pv_raw_weight(singh.cameras[i], singh.influences[i], p, pv_weight_at(painted, i));
-  return pv_normalize_weights(raw, singh.setup.x, singh.setup.y);
+  return pv_normalize_weights(raw, PV_SINGH_COUNT, singh.setup.y);
 }
 
 // Clip coordinates of a world point under the Singh setup. The camera blend keeps the blended
@@ -146,7 +153,7 @@ PV_FN PvWeights pv_singh_weights(PV_SINGH_PARAM vec3 p, PvWeights painted) {
 // point blend is already in screen space (w = 1).
 PV_FN vec4 pv_singh_clip(PV_SINGH_PARAM vec3 p, PvWeights painted) {
   PvWeights w = pv_singh_weights(PV_SINGH_ARG p, painted);
-  if (singh.setup.z == 0) return pv_clip_from_world(pv_blend_cameras(PV_SINGH_ARG w), p);
+  if (PV_SINGH_BLEND == 0) return pv_clip_from_world(pv_blend_cameras(PV_SINGH_ARG w), p);
   vec3 q = pv_blend_points(PV_SINGH_ARG w, p);
   return vec4(q.x, q.y, 2.0f * q.z - 1.0f, 1.0f);
 }

@@ -25,17 +25,17 @@ void check_gl(const GlApi& gl, const char* stage) {
 
 }  // namespace
 
-// Two programs from one source: with Singh's blend in main(), llvmpipe's vertex stage was 5x
+// Separate programs from one source: with Singh's blend in main(), llvmpipe's vertex stage was 5x
 // slower even when the scene had one linear camera (docs/BENCHMARKS.md).
-MeshRenderer::Programs MeshRenderer::build_programs(bool singh) const {
-  const std::string defines = std::string("#define PV_SINGH ") + (singh ? "1" : "0");
+MeshRenderer::Programs MeshRenderer::build_programs(const std::string& singh_defines) const {
+  const std::string defines = singh_defines.empty() ? "#define PV_SINGH 0\n" : "#define PV_SINGH 1\n" + singh_defines;
   return {build_program(gl_, shaders::mesh_vert, shaders::mesh_frag, {}, defines),
           build_program(gl_, shaders::mesh_vert, nullptr, {"gl_Position"}, defines)};
 }
 
 MeshRenderer::MeshRenderer(GlContext& context)
     : gl_(context.gl()), target_(context.gl()), feedback_target_(context.gl()) {
-  linear_ = build_programs(false);
+  linear_ = build_programs("");
   gl_.CreateBuffers(1, &frame_ubo_);
   gl_.NamedBufferData(frame_ubo_, sizeof(FrameUniforms), nullptr, GL_DYNAMIC_DRAW);
   gl_.CreateBuffers(1, &singh_ubo_);
@@ -51,9 +51,11 @@ MeshRenderer::~MeshRenderer() {
   }
   gl_.DeleteBuffers(1, &frame_ubo_);
   gl_.DeleteBuffers(1, &singh_ubo_);
-  for (const Programs& p : {linear_, singh_}) {
-    if (p.draw) gl_.DeleteProgram(p.draw);
-    if (p.feedback) gl_.DeleteProgram(p.feedback);
+  gl_.DeleteProgram(linear_.draw);
+  gl_.DeleteProgram(linear_.feedback);
+  for (const auto& [defines, p] : singh_programs_) {
+    gl_.DeleteProgram(p.draw);
+    gl_.DeleteProgram(p.feedback);
   }
 }
 
@@ -85,8 +87,15 @@ int MeshRenderer::upload(const Mesh& mesh) {
 
 void MeshRenderer::set_singh(const PvSingh& singh) {
   gl_.NamedBufferData(singh_ubo_, sizeof(PvSingh), &singh, GL_DYNAMIC_DRAW);
-  use_singh_ = singh.setup.x > 0;
-  if (use_singh_ && !singh_.draw) singh_ = build_programs(true);
+  if (singh.setup.x <= 0) {
+    current_ = &linear_;
+    return;
+  }
+  const std::string defines = "#define PV_SINGH_COUNT " + std::to_string(singh.setup.x) +
+                              "\n#define PV_SINGH_BLEND " + std::to_string(singh.setup.z) + "\n";
+  auto it = singh_programs_.find(defines);
+  if (it == singh_programs_.end()) it = singh_programs_.emplace(defines, build_programs(defines)).first;
+  current_ = &it->second;
 }
 
 void MeshRenderer::set_frame_uniforms(const PvCamera& camera, const FrameLighting& lighting) {
@@ -124,7 +133,7 @@ Image MeshRenderer::render(const PvCamera& camera, const FrameLighting& lighting
   gl_.DepthFunc(GL_LESS);
   gl_.Enable(GL_MULTISAMPLE);
   gl_.CullFace(GL_BACK);
-  const GLuint program = (use_singh_ ? singh_ : linear_).draw;
+  const GLuint program = current_->draw;
   gl_.UseProgram(program);
   for (const DrawItem& item : items) {
     const GpuMesh& m = meshes_.at(static_cast<size_t>(item.mesh));
@@ -159,7 +168,7 @@ std::vector<glm::vec4> MeshRenderer::capture_clip_positions(int mesh, const glm:
   const float clear[4] = {0, 0, 0, 0};
   feedback_target_.begin({1, 1, 1, false}, clear);
   set_frame_uniforms(camera, FrameLighting{});
-  const GLuint program = (use_singh_ ? singh_ : linear_).feedback;
+  const GLuint program = current_->feedback;
   set_draw_uniforms(program, model, glm::vec3(1.0f));
   gl_.UseProgram(program);
   gl_.BindVertexArray(m.vao);

@@ -2,6 +2,8 @@
 // also captures the vertex program's clip positions (transform feedback) to check the CPU twin.
 #pragma once
 
+#include <map>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -49,7 +51,7 @@ class MeshRenderer {
 
   int upload(const Mesh& mesh);  // returns the mesh id
   // Singh's cameras for the following frames; setup.x = 0 (the default) draws with the linear
-  // camera. The first call with cameras builds the Singh programs.
+  // camera. The first call for a camera count and blend mode builds their programs.
   void set_singh(const PvSingh& singh);
   Image render(const PvCamera& camera, const FrameLighting& lighting,
                const std::vector<DrawItem>& items, const FrameRequest& request);
@@ -67,9 +69,11 @@ class MeshRenderer {
   struct Programs {
     GLuint draw = 0, feedback = 0;
   };
-  Programs build_programs(bool singh) const;
-  Programs linear_, singh_;
-  bool use_singh_ = false;
+  // defines: "" for the linear camera, else Singh's count and blend mode as literals.
+  Programs build_programs(const std::string& defines) const;
+  Programs linear_;
+  std::map<std::string, Programs> singh_programs_;  // by their defines; built on first use
+  const Programs* current_ = &linear_;
   GLuint frame_ubo_ = 0, singh_ubo_ = 0;
   std::vector<GpuMesh> meshes_;
   RenderTarget target_;           // frames, kept at the frame size between renders
