@@ -32,3 +32,26 @@ foreach(case singh_fig4_known_answer)
                    ${CMAKE_CURRENT_SOURCE_DIR}/${case} ${CMAKE_CURRENT_BINARY_DIR}/${case})
   set_tests_properties(known_answer_${case} PROPERTIES TIMEOUT 300)
 endforeach()
+
+# Singh's depth remap (a viewport's z0, z1) changes what occludes what: at one pixel the visible
+# surface, told by its mesh's colour (8-bit sRGB as stored in the PNG), must change between two
+# scenes that differ only in one camera's depth range.
+#   name | scene before | scene after | x | y | colour before | colour after
+set(pixel_flips
+    "singh_fig9_depth_flip|singh_fig9_head_panorama|singh_fig9_depth_flip|242|206|0.73,0.67,0.61|0.76,0.26,0.22")
+foreach(flip IN LISTS pixel_flips)
+  string(REPLACE "|" ";" flip "${flip}")
+  list(GET flip 0 name)
+  list(GET flip 1 before)
+  list(GET flip 2 after)
+  list(GET flip 3 x)
+  list(GET flip 4 y)
+  list(GET flip 5 rgb_before)
+  list(GET flip 6 rgb_after)
+  add_test(NAME pixel_flip_${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_pixel_flip.sh $<TARGET_FILE:polyview>
+                   ${PROJECT_SOURCE_DIR}/scenes/${before}.json ${PROJECT_SOURCE_DIR}/scenes/${after}.json
+                   ${x} ${y} ${rgb_before} ${rgb_after} ${CMAKE_CURRENT_BINARY_DIR}/pixel_flip_${name})
+  set_tests_properties(pixel_flip_${name} PROPERTIES FIXTURES_REQUIRED test_data TIMEOUT 300
+                       ENVIRONMENT "POLYVIEW_DATA=${POLYVIEW_DATA_DIR}")
+endforeach()
