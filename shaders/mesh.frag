@@ -1,5 +1,10 @@
 // Mesh fragment program: two-sided Lambert lighting in linear RGB with an ambient term and a
 // faint Blinn-Phong highlight; writes premultiplied color with alpha 1 (coverage comes from MSAA).
+// Singh frames may also write (defines set by mesh_renderer.cpp; attachments by render_target.cpp):
+//   PV_OUT_DEPTH     location 1, R32UI: the bits of the view depth along the master's axis (an
+//                    integer target resolves to one sample, so edges never average depths)
+//   PV_OUT_DOMINANT  location 2, R32I: the index of the largest interpolated weight
+//   PV_OUT_WEIGHTS   locations 3..6, RGBA32F: the interpolated weights, four cameras each
 
 layout(std140, binding = 0) uniform Frame {
   PvCamera camera;
@@ -12,12 +17,29 @@ layout(std140, binding = 0) uniform Frame {
 uniform vec4 base_color;  // linear RGB; a unused
 
 in vec3 world_position;
+in vec3 shading_position;
 in vec3 world_normal;
-out vec4 frag_color;
+layout(location = 0) out vec4 frag_color;
+
+#if PV_OUT_DOMINANT || PV_OUT_WEIGHTS
+in vec4 singh_weights[4];
+#endif
+#if PV_OUT_DEPTH
+layout(location = 1) out uint depth_bits;
+#endif
+#if PV_OUT_DOMINANT
+layout(location = 2) out int dominant;
+#endif
+#if PV_OUT_WEIGHTS
+layout(location = 3) out vec4 weights0;
+layout(location = 4) out vec4 weights1;
+layout(location = 5) out vec4 weights2;
+layout(location = 6) out vec4 weights3;
+#endif
 
 void main() {
   vec3 n = normalize(world_normal);
-  vec3 to_eye = normalize(vec3(camera.eye) - world_position);
+  vec3 to_eye = normalize(vec3(camera.eye) - shading_position);
   // Two-sided: turn the normal towards the viewer (mirroring viewports flip the winding).
   if (dot(n, to_eye) < 0.0f) n = -n;
   vec3 color = vec3(base_color) * vec3(ambient);
@@ -28,4 +50,24 @@ void main() {
     color += vec3(light_radiance[i]) * (vec3(base_color) * diffuse + 0.08f * specular);
   }
   frag_color = vec4(color, 1.0f);
+#if PV_OUT_DEPTH
+  depth_bits = floatBitsToUint(dot(world_position - vec3(camera.eye), vec3(camera.forward)));
+#endif
+#if PV_OUT_DOMINANT
+  dominant = 0;
+  float best = singh_weights[0].x;
+  for (int i = 1; i < PV_SINGH_COUNT; ++i) {
+    float wi = singh_weights[i / 4][i % 4];
+    if (wi > best) {
+      best = wi;
+      dominant = i;
+    }
+  }
+#endif
+#if PV_OUT_WEIGHTS
+  weights0 = singh_weights[0];
+  weights1 = singh_weights[1];
+  weights2 = singh_weights[2];
+  weights3 = singh_weights[3];
+#endif
 }

@@ -99,18 +99,28 @@ PV_FN vec3 pv_rotate(vec4 q, vec3 v) {
   return v + 2.0f * cross(u, cross(u, v) + q.w * v);
 }
 
+// The blended rotation: normalize(sum w_i s_i q_i), each q_i flipped to the master's hemisphere
+// (s_i = sign(q_i . q_master)) so the blend takes the short way.
+PV_FN vec4 pv_blend_rotation(PV_SINGH_PARAM PvWeights w) {
+  vec4 q_master = singh.rotations[singh.setup.y];
+  vec4 q = vec4(0.0f);
+  for (int i = 0; i < PV_SINGH_COUNT; ++i) {
+    float s = dot(singh.rotations[i], q_master) < 0.0f ? -1.0f : 1.0f;
+    q += (pv_weight_at(w, i) * s) * singh.rotations[i];
+  }
+  return normalize(q);
+}
+
 // Singh's interpolated camera: eye and zoom, near, far, cop, viewport and depth range averaged
-// with the weights, the rotation by quaternion (each flipped to the master's hemisphere so the
-// blend takes the short way). The aspect is the image's, the same for every camera.
+// with the weights, the rotation by quaternion (pv_blend_rotation). The aspect is the image's,
+// the same for every camera.
 PV_FN PvCamera pv_blend_cameras(PV_SINGH_PARAM PvWeights w) {
-  int master = singh.setup.y;
   PvCamera b;
   b.eye = vec4(0.0f);
   b.lens = vec4(0.0f);
   b.cop = vec4(0.0f);
   b.viewport = vec4(0.0f);
   b.depth_range = vec4(0.0f);
-  vec4 q = vec4(0.0f);
   for (int i = 0; i < PV_SINGH_COUNT; ++i) {
     float wi = pv_weight_at(w, i);
     b.eye += wi * singh.cameras[i].eye;
@@ -118,15 +128,27 @@ PV_FN PvCamera pv_blend_cameras(PV_SINGH_PARAM PvWeights w) {
     b.cop += wi * singh.cameras[i].cop;
     b.viewport += wi * singh.cameras[i].viewport;
     b.depth_range += wi * singh.cameras[i].depth_range;
-    float s = dot(singh.rotations[i], singh.rotations[master]) < 0.0f ? -1.0f : 1.0f;
-    q += (wi * s) * singh.rotations[i];
   }
-  b.lens.y = singh.cameras[master].lens.y;
-  q = normalize(q);
+  b.lens.y = singh.cameras[singh.setup.y].lens.y;
+  vec4 q = pv_blend_rotation(PV_SINGH_ARG w);
   b.right = vec4(pv_rotate(q, vec3(1.0f, 0.0f, 0.0f)), 0.0f);
   b.up = vec4(pv_rotate(q, vec3(0.0f, 1.0f, 0.0f)), 0.0f);
   b.forward = vec4(pv_rotate(q, vec3(0.0f, 0.0f, -1.0f)), 0.0f);
   return b;
+}
+
+// The blended eye, sum w_i eye_i (the `camera` blend's eye; used for lighting in both modes).
+PV_FN vec3 pv_blend_eye(PV_SINGH_PARAM PvWeights w) {
+  vec3 e = vec3(0.0f);
+  for (int i = 0; i < PV_SINGH_COUNT; ++i) e += pv_weight_at(w, i) * vec3(singh.cameras[i].eye);
+  return e;
+}
+
+// Singh's `blended` lighting: a world vector as the vertex's blended camera (rotation q_blend)
+// sees it, put where the master camera would see it the same way: q_master * conj(q_blend) * v.
+PV_FN vec3 pv_blended_lighting_vector(PV_SINGH_PARAM vec4 q_blend, vec3 v) {
+  vec4 conj = vec4(-q_blend.x, -q_blend.y, -q_blend.z, q_blend.w);
+  return pv_rotate(singh.rotations[singh.setup.y], pv_rotate(conj, v));
 }
 
 // The `points` blend (the widgets paper's cheaper form): every camera projects the point, and the
@@ -151,9 +173,12 @@ PV_FN PvWeights pv_singh_weights(PV_SINGH_PARAM vec3 p, PvWeights painted) {
 // Clip coordinates of a world point under the Singh setup. The camera blend keeps the blended
 // camera's depth as w (GL clipping and perspective-correct interpolation still apply); the
 // point blend is already in screen space (w = 1).
-PV_FN vec4 pv_singh_clip(PV_SINGH_PARAM vec3 p, PvWeights painted) {
-  PvWeights w = pv_singh_weights(PV_SINGH_ARG p, painted);
+PV_FN vec4 pv_singh_clip_weighted(PV_SINGH_PARAM PvWeights w, vec3 p) {
   if (PV_SINGH_BLEND == 0) return pv_clip_from_world(pv_blend_cameras(PV_SINGH_ARG w), p);
   vec3 q = pv_blend_points(PV_SINGH_ARG w, p);
   return vec4(q.x, q.y, 2.0f * q.z - 1.0f, 1.0f);
+}
+
+PV_FN vec4 pv_singh_clip(PV_SINGH_PARAM vec3 p, PvWeights painted) {
+  return pv_singh_clip_weighted(PV_SINGH_ARG pv_singh_weights(PV_SINGH_ARG p, painted), p);
 }

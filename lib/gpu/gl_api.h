@@ -35,7 +35,10 @@ namespace pv {
   X(NAMEDFRAMEBUFFERRENDERBUFFER, NamedFramebufferRenderbuffer)                                 \
   X(CHECKNAMEDFRAMEBUFFERSTATUS, CheckNamedFramebufferStatus) X(BINDFRAMEBUFFER, BindFramebuffer) \
   X(BLITNAMEDFRAMEBUFFER, BlitNamedFramebuffer) X(CLEARNAMEDFRAMEBUFFERFV, ClearNamedFramebufferfv) \
-  X(NAMEDFRAMEBUFFERREADBUFFER, NamedFramebufferReadBuffer)
+  X(NAMEDFRAMEBUFFERREADBUFFER, NamedFramebufferReadBuffer)                                     \
+  X(NAMEDFRAMEBUFFERDRAWBUFFERS, NamedFramebufferDrawBuffers)                                   \
+  X(CLEARNAMEDFRAMEBUFFERIV, ClearNamedFramebufferiv) X(CLEARNAMEDFRAMEBUFFERUIV, ClearNamedFramebufferuiv) \
+  X(VERTEXATTRIB4F, VertexAttrib4f)
 
 struct GlApi {
 #define PV_GL_MEMBER(type, name) PFNGL##type##PROC name = nullptr;

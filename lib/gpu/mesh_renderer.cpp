@@ -23,19 +23,41 @@ void check_gl(const GlApi& gl, const char* stage) {
   if (error != GL_NO_ERROR) throw RuntimeFailure(std::string("GL error ") + std::to_string(error) + " in " + stage);
 }
 
+// Defines of one program (shaders/mesh.vert, mesh.frag). Separate programs from one source:
+// with Singh's blend in main(), llvmpipe's vertex stage was 5x slower even when the scene had one
+// linear camera, and a run-time camera count kept Mesa from unrolling the camera loops
+// (docs/BENCHMARKS.md).
+std::string program_defines(const PvSingh& singh, const SinghOptions& options, const FrameRequest& request) {
+  const bool on = singh.setup.x > 0;
+  auto define = [](const char* name, int value) { return std::string("#define ") + name + " " + std::to_string(value) + "\n"; };
+  std::string d = define("PV_SINGH", on);
+  d += define("PV_SINGH_PAINTED", on && options.painted);
+  d += define("PV_SINGH_BLENDED_LIGHTING", on && options.blended_lighting);
+  d += define("PV_SINGH_WEIGHTS", on && (request.singh_weights || request.singh_dominant));
+  d += define("PV_OUT_DEPTH", on && request.read_depth);
+  d += define("PV_OUT_DOMINANT", on && request.singh_dominant);
+  d += define("PV_OUT_WEIGHTS", on && request.singh_weights);
+  if (on) d += define("PV_SINGH_COUNT", singh.setup.x) + define("PV_SINGH_BLEND", singh.setup.z);
+  return d;
+}
+
 }  // namespace
 
-// Separate programs from one source: with Singh's blend in main(), llvmpipe's vertex stage was 5x
-// slower even when the scene had one linear camera (docs/BENCHMARKS.md).
-MeshRenderer::Programs MeshRenderer::build_programs(const std::string& singh_defines) const {
-  const std::string defines = singh_defines.empty() ? "#define PV_SINGH 0\n" : "#define PV_SINGH 1\n" + singh_defines;
-  return {build_program(gl_, shaders::mesh_vert, shaders::mesh_frag, {}, defines),
-          build_program(gl_, shaders::mesh_vert, nullptr, {"gl_Position"}, defines)};
+const MeshRenderer::Programs& MeshRenderer::programs(const FrameRequest& request) {
+  const std::string defines = program_defines(singh_, singh_options_, request);
+  auto it = programs_.find(defines);
+  if (it == programs_.end()) {
+    Programs p{build_program(gl_, shaders::mesh_vert, shaders::mesh_frag, {}, defines),
+               build_program(gl_, shaders::mesh_vert, nullptr, {"gl_Position"}, defines)};
+    it = programs_.emplace(defines, p).first;
+  }
+  return it->second;
 }
 
 MeshRenderer::MeshRenderer(GlContext& context)
     : gl_(context.gl()), target_(context.gl()), feedback_target_(context.gl()) {
-  linear_ = build_programs("");
+  // Disabled attributes read these (painted values of a mesh without any: 0, not GL's (0,0,0,1)).
+  for (GLuint attrib = 2; attrib < 6; ++attrib) gl_.VertexAttrib4f(attrib, 0.0f, 0.0f, 0.0f, 0.0f);
   gl_.CreateBuffers(1, &frame_ubo_);
   gl_.NamedBufferData(frame_ubo_, sizeof(FrameUniforms), nullptr, GL_DYNAMIC_DRAW);
   gl_.CreateBuffers(1, &singh_ubo_);
@@ -45,21 +67,22 @@ MeshRenderer::MeshRenderer(GlContext& context)
 
 MeshRenderer::~MeshRenderer() {
   for (GpuMesh& m : meshes_) {
-    const GLuint buffers[] = {m.positions, m.normals, m.indices};
-    gl_.DeleteBuffers(3, buffers);
+    const GLuint buffers[] = {m.positions, m.normals, m.indices, m.painted};
+    gl_.DeleteBuffers(m.painted ? 4 : 3, buffers);
     gl_.DeleteVertexArrays(1, &m.vao);
   }
   gl_.DeleteBuffers(1, &frame_ubo_);
   gl_.DeleteBuffers(1, &singh_ubo_);
-  gl_.DeleteProgram(linear_.draw);
-  gl_.DeleteProgram(linear_.feedback);
-  for (const auto& [defines, p] : singh_programs_) {
+  for (const auto& [defines, p] : programs_) {
     gl_.DeleteProgram(p.draw);
     gl_.DeleteProgram(p.feedback);
   }
 }
 
-int MeshRenderer::upload(const Mesh& mesh) {
+int MeshRenderer::upload(const Mesh& mesh, const std::vector<PvWeights>& painted) {
+  if (!painted.empty() && painted.size() != mesh.positions.size())
+    throw RuntimeFailure("painted values for " + std::to_string(painted.size()) + " vertices, the mesh has " +
+                         std::to_string(mesh.positions.size()));
   GpuMesh m;
   m.vertex_count = static_cast<GLsizei>(mesh.positions.size());
   m.index_count = static_cast<GLsizei>(mesh.indices.size());
@@ -79,23 +102,27 @@ int MeshRenderer::upload(const Mesh& mesh) {
     gl_.VertexArrayAttribBinding(m.vao, attrib, attrib);
     gl_.EnableVertexArrayAttrib(m.vao, attrib);
   }
+  if (!painted.empty()) {
+    // Four vec4 attributes (cameras 0-3, 4-7, 8-11, 12-15) from one buffer of PvWeights.
+    gl_.CreateBuffers(1, &m.painted);
+    gl_.NamedBufferData(m.painted, painted.size() * sizeof(PvWeights), painted.data(), GL_STATIC_DRAW);
+    gl_.VertexArrayVertexBuffer(m.vao, 2, m.painted, 0, sizeof(PvWeights));
+    for (GLuint attrib = 2; attrib < 6; ++attrib) {
+      gl_.VertexArrayAttribFormat(m.vao, attrib, 4, GL_FLOAT, GL_FALSE, (attrib - 2) * sizeof(glm::vec4));
+      gl_.VertexArrayAttribBinding(m.vao, attrib, 2);
+      gl_.EnableVertexArrayAttrib(m.vao, attrib);
+    }
+  }
   gl_.VertexArrayElementBuffer(m.vao, m.indices);
   check_gl(gl_, "mesh upload");
   meshes_.push_back(m);
   return static_cast<int>(meshes_.size()) - 1;
 }
 
-void MeshRenderer::set_singh(const PvSingh& singh) {
+void MeshRenderer::set_singh(const PvSingh& singh, const SinghOptions& options) {
   gl_.NamedBufferData(singh_ubo_, sizeof(PvSingh), &singh, GL_DYNAMIC_DRAW);
-  if (singh.setup.x <= 0) {
-    current_ = &linear_;
-    return;
-  }
-  const std::string defines = "#define PV_SINGH_COUNT " + std::to_string(singh.setup.x) +
-                              "\n#define PV_SINGH_BLEND " + std::to_string(singh.setup.z) + "\n";
-  auto it = singh_programs_.find(defines);
-  if (it == singh_programs_.end()) it = singh_programs_.emplace(defines, build_programs(defines)).first;
-  current_ = &it->second;
+  singh_ = singh;
+  singh_options_ = options;
 }
 
 void MeshRenderer::set_frame_uniforms(const PvCamera& camera, const FrameLighting& lighting) {
@@ -127,13 +154,19 @@ void MeshRenderer::set_draw_uniforms(GLuint program, const glm::mat4& model, con
 
 Image MeshRenderer::render(const PvCamera& camera, const FrameLighting& lighting,
                            const std::vector<DrawItem>& items, const FrameRequest& request) {
-  target_.begin(request.target, &request.background[0]);
+  const bool singh = singh_.setup.x > 0;
+  TargetFormat format = request.target;
+  format.depth_bits = singh && request.read_depth;
+  format.depth_clear = camera.lens.w;  // the background reports the far distance
+  format.dominant = singh && request.singh_dominant;
+  format.weights = singh && request.singh_weights;
+  target_.begin(format, &request.background[0]);
   set_frame_uniforms(camera, lighting);
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LESS);
   gl_.Enable(GL_MULTISAMPLE);
   gl_.CullFace(GL_BACK);
-  const GLuint program = current_->draw;
+  const GLuint program = programs(request).draw;
   gl_.UseProgram(program);
   for (const DrawItem& item : items) {
     const GpuMesh& m = meshes_.at(static_cast<size_t>(item.mesh));
@@ -145,9 +178,10 @@ Image MeshRenderer::render(const PvCamera& camera, const FrameLighting& lighting
   }
   check_gl(gl_, "drawing");
   Image image;
-  std::vector<float> screen_depth;
-  target_.read(image, request.read_depth ? &screen_depth : nullptr);
-  if (request.read_depth) {
+  TargetReadback extras;
+  target_.read(image, request.read_depth && !singh, extras);
+  if (request.read_depth && !singh) {
+    const std::vector<float>& screen_depth = extras.screen_depth;
     image.depth.resize(screen_depth.size());
     const float far = camera.lens.w;
     for (size_t i = 0; i < screen_depth.size(); ++i) {
@@ -155,7 +189,25 @@ Image MeshRenderer::render(const PvCamera& camera, const FrameLighting& lighting
       image.depth[i] = screen_depth[i] >= 1.0f ? far : glsl::pv_view_depth_from_screen(camera, screen_depth[i]);
     }
   }
+  if (singh) read_singh_outputs(extras, image);
   return image;
+}
+
+// Singh's depth can't be inverted from z_s (each vertex has its own camera and depth range), so
+// the fragment stage writes the depth along the master's axis; weights and the dominant camera
+// become named channels.
+void MeshRenderer::read_singh_outputs(const TargetReadback& extras, Image& image) const {
+  image.depth = extras.view_depth;
+  if (!extras.weights[0].empty()) {
+    for (int i = 0; i < singh_.setup.x; ++i) {
+      const std::vector<float>& rgba = extras.weights[i / 4];
+      ImageChannel c{"singh.w" + std::to_string(i), std::vector<float>(rgba.size() / 4)};
+      for (size_t p = 0; p < c.values.size(); ++p) c.values[p] = rgba[p * 4 + static_cast<size_t>(i % 4)];
+      image.channels.push_back(std::move(c));
+    }
+  }
+  if (!extras.dominant.empty())
+    image.channels.push_back({"singh.dominant", std::vector<float>(extras.dominant.begin(), extras.dominant.end())});
 }
 
 std::vector<glm::vec4> MeshRenderer::capture_clip_positions(int mesh, const glm::mat4& model,
@@ -168,7 +220,7 @@ std::vector<glm::vec4> MeshRenderer::capture_clip_positions(int mesh, const glm:
   const float clear[4] = {0, 0, 0, 0};
   feedback_target_.begin({1, 1, 1, false}, clear);
   set_frame_uniforms(camera, FrameLighting{});
-  const GLuint program = current_->feedback;
+  const GLuint program = programs(FrameRequest{}).feedback;
   set_draw_uniforms(program, model, glm::vec3(1.0f));
   gl_.UseProgram(program);
   gl_.BindVertexArray(m.vao);

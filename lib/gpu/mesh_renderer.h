@@ -39,7 +39,15 @@ struct DrawItem {
 struct FrameRequest {
   TargetFormat target;
   glm::vec4 background{0.0f};  // linear RGBA, premultiplied; alpha 0 = transparent
-  bool read_depth = false;     // fill Image::depth with view depth
+  bool read_depth = false;     // fill Image::depth with view depth (Singh: along the master's axis)
+  bool singh_weights = false;  // Singh frames: Image::channels "singh.w0".. (interpolated weights times coverage)
+  bool singh_dominant = false; // Singh frames: Image::channels "singh.dominant" (largest weight's index, -1 = none)
+};
+
+// Choices of a Singh setup that change its vertex program.
+struct SinghOptions {
+  bool painted = false;           // read per-vertex painted values (upload's `painted`)
+  bool blended_lighting = false;  // Singh's lighting: normals as each vertex's blended camera sees them
 };
 
 class MeshRenderer {
@@ -49,10 +57,11 @@ class MeshRenderer {
   MeshRenderer(const MeshRenderer&) = delete;
   MeshRenderer& operator=(const MeshRenderer&) = delete;
 
-  int upload(const Mesh& mesh);  // returns the mesh id
+  // Returns the mesh id. `painted`: per vertex, each Singh camera's painted value (or empty: 0).
+  int upload(const Mesh& mesh, const std::vector<PvWeights>& painted = {});
   // Singh's cameras for the following frames; setup.x = 0 (the default) draws with the linear
   // camera. The first call for a camera count and blend mode builds their programs.
-  void set_singh(const PvSingh& singh);
+  void set_singh(const PvSingh& singh, const SinghOptions& options = {});
   Image render(const PvCamera& camera, const FrameLighting& lighting,
                const std::vector<DrawItem>& items, const FrameRequest& request);
   // gl_Position of every vertex of a mesh, as the vertex program computes it.
@@ -60,7 +69,7 @@ class MeshRenderer {
 
  private:
   struct GpuMesh {
-    GLuint vao = 0, positions = 0, normals = 0, indices = 0;
+    GLuint vao = 0, positions = 0, normals = 0, indices = 0, painted = 0;
     GLsizei vertex_count = 0, index_count = 0;
   };
   void set_frame_uniforms(const PvCamera& camera, const FrameLighting& lighting);
@@ -69,11 +78,12 @@ class MeshRenderer {
   struct Programs {
     GLuint draw = 0, feedback = 0;
   };
-  // defines: "" for the linear camera, else Singh's count and blend mode as literals.
-  Programs build_programs(const std::string& defines) const;
-  Programs linear_;
-  std::map<std::string, Programs> singh_programs_;  // by their defines; built on first use
-  const Programs* current_ = &linear_;
+  // The programs of the current setup and these outputs, built on first use.
+  const Programs& programs(const FrameRequest& request);
+  void read_singh_outputs(const TargetReadback& extras, Image& image) const;
+  std::map<std::string, Programs> programs_;  // by their defines
+  PvSingh singh_{};
+  SinghOptions singh_options_;
   GLuint frame_ubo_ = 0, singh_ubo_ = 0;
   std::vector<GpuMesh> meshes_;
   RenderTarget target_;           // frames, kept at the frame size between renders

@@ -50,13 +50,16 @@ std::vector<Code> png_pixels(const Image& image) {
   return out;
 }
 
-// EXR pixels: R G B A (+ Z) interleaved.
+// EXR pixels: R G B A (+ Z) (+ the extra channels) interleaved.
 std::vector<float> exr_pixels(const Image& image, int channels) {
   if (channels == 4) return image.rgba;
-  std::vector<float> out(static_cast<size_t>(image.width) * image.height * 5);
-  for (size_t p = 0, n = out.size() / 5; p < n; ++p) {
-    std::copy_n(&image.rgba[p * 4], 4, &out[p * 5]);
-    out[p * 5 + 4] = image.depth[p];
+  const size_t n = static_cast<size_t>(image.width) * image.height, stride = static_cast<size_t>(channels);
+  std::vector<float> out(n * stride);
+  for (size_t p = 0; p < n; ++p) {
+    std::copy_n(&image.rgba[p * 4], 4, &out[p * stride]);
+    size_t c = 4;
+    if (!image.depth.empty()) out[p * stride + c++] = image.depth[p];
+    for (const ImageChannel& extra : image.channels) out[p * stride + c++] = extra.values[p];
   }
   return out;
 }
@@ -74,15 +77,20 @@ std::string matrix_text(const glm::mat4& m) {
 
 OIIO::ImageSpec make_spec(const Image& image, ImageFormat format, int bit_depth, const ImageMetadata& m) {
   const bool exr = format == ImageFormat::Exr;
-  const int channels = exr && !image.depth.empty() ? 5 : 4;
+  const size_t pixels = static_cast<size_t>(image.width) * image.height;
+  for (const ImageChannel& extra : image.channels)
+    if (extra.values.size() != pixels) throw RuntimeFailure("image channel " + extra.name + " has the wrong size");
+  const int channels = !exr ? 4 : 4 + (image.depth.empty() ? 0 : 1) + static_cast<int>(image.channels.size());
   const OIIO::TypeDesc type = !exr ? (bit_depth == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8)
                                    : (bit_depth == 32 ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF);
   OIIO::ImageSpec spec(image.width, image.height, channels, type);
   spec.channelnames = {"R", "G", "B", "A"};
-  if (channels == 5) {
+  if (exr && !image.depth.empty()) {
     spec.channelnames.push_back("Z");
     spec.z_channel = 4;
   }
+  if (exr)
+    for (const ImageChannel& extra : image.channels) spec.channelnames.push_back(extra.name);
   spec.alpha_channel = 3;
   spec.attribute("Software", std::string("polyview ") + kPolyviewVersion);
   spec.attribute("DateTime", "");  // an empty value stops OpenEXR stamping the time: same inputs, same bytes

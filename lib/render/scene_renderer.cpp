@@ -3,9 +3,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <functional>
 
 #include "core/error.h"
 #include "image/image_io.h"
+#include "render/painted_weights.h"
 #include "render/singh_setup.h"
 
 namespace pv {
@@ -26,6 +28,22 @@ void subdivide_as_asked(Mesh& mesh, const MeshItem& item, size_t index, const st
   mesh = subdivide_uniform(mesh, item.subdivide);
 }
 
+// Object space -> pixels under the scene's projection, for adaptive subdivision; NaN behind the
+// camera. Painted values are left out: the bend is measured with the influences that vary with position.
+std::function<glm::vec2(const glm::vec3&)> pixel_projection(const Scene& scene, const glm::mat4& model) {
+  const PvCamera camera = scene_gpu_camera(scene);
+  const PvSingh singh = singh_uniforms(scene);
+  const glm::vec2 size(scene.output.width, scene.output.height);
+  return [=](const glm::vec3& p) {
+    const glm::vec3 world(model * glm::vec4(p, 1.0f));
+    const glm::vec4 clip = singh.setup.x == 0 ? glsl::pv_clip_from_world(camera, world)
+                                              : glsl::pv_singh_clip(singh, world, glsl::pv_zero_weights());
+    if (!(clip.w > 0.0f)) return glm::vec2(std::nanf(""));
+    const glm::vec3 s = glsl::pv_screen_from_clip(clip);
+    return glm::vec2(0.5f * (s.x + 1.0f) * size.x, 0.5f * (1.0f - s.y) * size.y);
+  };
+}
+
 }  // namespace
 
 std::vector<Mesh> load_scene_meshes(const Scene& scene) {
@@ -42,8 +60,17 @@ std::vector<Mesh> load_scene_meshes(const Scene& scene) {
         throw InputError(e.file(), e.where(), e.message() + " (mesh /meshes/" + std::to_string(i) + " of " + scene.file + ")");
       }
     }
-    subdivide_as_asked(meshes.back(), item, i, scene.file);
   }
+  // Weights files count the vertices as loaded, so they attach before any subdivision.
+  attach_painted_files(scene, meshes);
+  for (size_t i = 0; i < scene.meshes.size(); ++i) {
+    const MeshItem& item = scene.meshes[i];
+    subdivide_as_asked(meshes[i], item, i, scene.file);
+    if (item.adaptive_tolerance > 0.0f)
+      meshes[i] = subdivide_adaptive(meshes[i], pixel_projection(scene, item.transform), item.adaptive_tolerance,
+                                     item.adaptive_max_levels, static_cast<size_t>(kMaxSubdividedTriangles));
+  }
+  check_painted_values(scene, meshes);
   return meshes;
 }
 
@@ -78,15 +105,17 @@ std::string frame_output_path(const std::string& pattern, int frame) {
 SceneRenderer::SceneRenderer(const Scene& scene, std::unique_ptr<GlContext> context)
     : scene_(scene), context_(std::move(context)) {
   renderer_ = std::make_unique<MeshRenderer>(*context_);
-  if (!scene_.cameras.empty()) renderer_->set_singh(singh_uniforms(scene_));
-  const int box = renderer_->upload(make_box());
+  if (!scene_.cameras.empty())
+    renderer_->set_singh(singh_uniforms(scene_), {scene_paints(scene_), scene_.lighting == SinghLighting::Blended});
+  Mesh box_mesh = make_box();
+  const int box = renderer_->upload(box_mesh, painted_values(scene_, box_mesh));
   const glm::mat4 tiny = glm::scale(glm::mat4(1.0f), glm::vec3(1e-3f));
   renderer_->render(scene_gpu_camera(scene_), scene_lighting(scene_), {{box, tiny, glm::vec3(0.5f)}},
                     frame_request());
 }
 
 void SceneRenderer::upload(const std::vector<Mesh>& meshes) {
-  for (const Mesh& mesh : meshes) mesh_ids_.push_back(renderer_->upload(mesh));
+  for (const Mesh& mesh : meshes) mesh_ids_.push_back(renderer_->upload(mesh, painted_values(scene_, mesh)));
 }
 
 FrameRequest SceneRenderer::frame_request() const {
@@ -96,6 +125,8 @@ FrameRequest SceneRenderer::frame_request() const {
                     o.format == ImageFormat::Exr && o.bit_depth == 32};
   request.background = glm::vec4(glm::vec3(o.background) * o.background.a, o.background.a);  // premultiplied
   request.read_depth = o.format == ImageFormat::Exr;
+  request.singh_weights = o.aov_weights;
+  request.singh_dominant = o.aov_dominant;
   return request;
 }
 

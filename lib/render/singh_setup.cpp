@@ -20,6 +20,7 @@ PvSingh singh_uniforms(const Scene& scene) {
     s.influences[i].center = glm::vec4(e.camera.center, e.base);
     s.influences[i].positional = dropoff_vector(e.positional);
     s.influences[i].directional = dropoff_vector(e.directional);
+    s.influences[i].painted = glm::vec4(e.painted.intensity, 0.0f, 0.0f, e.painted.enabled ? 1.0f : 0.0f);
   }
   s.setup = glm::ivec4(n, scene.master, scene.blend == BlendMode::Points ? 1 : 0, 0);
   return s;

@@ -31,6 +31,16 @@ OutputSettings read_output(JsonFields& f) {
   o.path = f.string("path", o.path);
   const bool format_given = f.has("format");
   o.format = f.choice("format", "png", {"png", "exr"}) == "exr" ? ImageFormat::Exr : ImageFormat::Png;
+  if (const Json* aovs = f.get("aovs")) {
+    if (!aovs->is_array()) f.fail("aovs", "expected an array of \"weights\" and/or \"dominant\"");
+    for (size_t i = 0; i < aovs->size(); ++i) {
+      const std::string at = json_pointer_append(f.pointer("aovs"), std::to_string(i));
+      const Json& a = (*aovs)[i];
+      if (a == "weights") o.aov_weights = true;
+      else if (a == "dominant") o.aov_dominant = true;
+      else throw InputError(f.file(), at, "expected \"weights\" or \"dominant\"");
+    }
+  }
   const bool depth_given = f.has("bit_depth");
   o.bit_depth = f.integer("bit_depth", 0, 8, 32);
   check_output_path(o, format_given, f.file(), f.pointer());
@@ -120,21 +130,36 @@ glm::mat4 read_transform(JsonFields& f) {
   return glm::translate(glm::mat4(1.0f), translate) * rotate * glm::scale(glm::mat4(1.0f), scale);
 }
 
+}  // namespace
+
+std::string read_input_file(JsonFields& f, std::string_view key, const std::filesystem::path& base_dir) {
+  std::filesystem::path p = expand_environment(f.string(key, ""), f, key);
+  if (p.is_relative()) p = base_dir / p;
+  if (!std::filesystem::is_regular_file(p)) f.fail(key, "file not found: " + p.string());
+  return p.lexically_normal().string();
+}
+
+namespace {
+
 MeshItem read_mesh(JsonFields& f, const std::filesystem::path& base_dir) {
   MeshItem m;
   const bool has_file = f.has("file"), has_procedural = f.has("procedural");
   if (has_file == has_procedural) f.fail(has_file ? "procedural" : "file", "expected exactly one of \"file\" or \"procedural\"");
   if (has_file) {
-    std::filesystem::path p = expand_environment(f.string("file", ""), f, "file");
-    if (p.is_relative()) p = base_dir / p;
-    if (!std::filesystem::is_regular_file(p)) f.fail("file", "file not found: " + p.string());
-    m.file = p.lexically_normal().string();
+    m.file = read_input_file(f, "file", base_dir);
   } else {
     m.procedural = f.choice("procedural", "", procedural_mesh_names());
   }
   m.color = f.vec3("color", m.color);
   m.cull_back_faces = f.choice("back_faces", "draw", {"draw", "cull"}) == "cull";
   m.subdivide = f.integer("subdivide", 0, 0, 8);
+  if (const Json* a = f.get("subdivide_adaptive")) {
+    JsonFields af(*a, f.pointer("subdivide_adaptive"), f.file());
+    m.adaptive_tolerance = static_cast<float>(af.number("tolerance", 0.5));
+    if (!(m.adaptive_tolerance > 0.0f)) af.fail("tolerance", "is not positive; expected pixels > 0");
+    m.adaptive_max_levels = af.integer("max_levels", m.adaptive_max_levels, 1, 8);
+    af.finish();
+  }
   if (const Json* t = f.get("transform")) {
     JsonFields tf(*t, f.pointer("transform"), f.file());
     m.transform = read_transform(tf);
@@ -182,6 +207,8 @@ void check_output_path(OutputSettings& o, bool format_given, const std::string& 
   if (format_given && from_ext != o.format)
     throw InputError(file, pointer + "/format", "disagrees with the extension of \"" + o.path + "\"");
   o.format = from_ext;
+  if ((o.aov_weights || o.aov_dominant) && o.format != ImageFormat::Exr)
+    throw InputError(file, pointer + "/aovs", "needs an EXR output; \"" + o.path + "\" is PNG");
 }
 
 Scene parse_scene(const Json& document, const std::string& file, const std::filesystem::path& base_dir) {
@@ -197,7 +224,7 @@ Scene parse_scene(const Json& document, const std::string& file, const std::file
     scene.camera = read_camera(f);
     f.finish();
   }
-  read_singh_cameras(root, scene);
+  read_singh_cameras(root, scene, base_dir);
   scene.meshes = read_list<MeshItem>(root, "meshes", [&](JsonFields& f) { return read_mesh(f, base_dir); });
   if (scene.meshes.empty()) root.fail("meshes", "expected an array of at least one mesh");
   if (root.has("lights")) scene.lights = read_list<Light>(root, "lights", read_light);

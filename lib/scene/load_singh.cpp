@@ -34,7 +34,25 @@ Dropoff read_dropoff(JsonFields& f) {
   return d;
 }
 
-ExploratoryCamera read_exploratory_camera(JsonFields& f) {
+Painted read_painted(JsonFields& f, const std::filesystem::path& base_dir) {
+  Painted p;
+  p.enabled = true;
+  p.intensity = static_cast<float>(f.number("intensity", p.intensity));
+  if (p.intensity < 0.0f) f.fail("intensity", "is negative; expected >= 0");
+  const bool has_attribute = f.has("attribute"), has_file = f.has("file");
+  if (has_attribute == has_file)
+    f.fail(has_file ? "attribute" : "file", "expected exactly one of \"attribute\" (a mesh vertex scalar) or \"file\" (a weights file)");
+  if (has_attribute) {
+    p.attribute = f.string("attribute", "");
+    if (p.attribute.empty()) f.fail("attribute", "is empty; expected the name of a vertex scalar of the meshes");
+  } else {
+    p.file = read_input_file(f, "file", base_dir);
+  }
+  f.finish();
+  return p;
+}
+
+ExploratoryCamera read_exploratory_camera(JsonFields& f, const std::filesystem::path& base_dir) {
   ExploratoryCamera e;
   e.camera = read_camera(f);
   if (const Json* v = f.get("viewport")) {
@@ -51,17 +69,22 @@ ExploratoryCamera read_exploratory_camera(JsonFields& f) {
     JsonFields df(*d, f.pointer("directional"), f.file());
     e.directional = read_dropoff(df);
   }
+  if (const Json* d = f.get("painted")) {
+    JsonFields pf(*d, f.pointer("painted"), f.file());
+    e.painted = read_painted(pf, base_dir);
+  }
   f.finish();
   return e;
 }
 
 }  // namespace
 
-void read_singh_cameras(JsonFields& root, Scene& scene) {
+void read_singh_cameras(JsonFields& root, Scene& scene, const std::filesystem::path& base_dir) {
   const Json* list = root.get("cameras");
-  const bool has_master = root.has("master"), has_blend = root.has("blend");
   if (!list) {
-    if (has_master || has_blend) root.fail(has_master ? "master" : "blend", "needs \"cameras\"");
+    for (const char* key : {"master", "blend", "lighting"})
+      if (root.has(key)) root.fail(key, "needs \"cameras\"");
+    if (scene.output.aov_weights || scene.output.aov_dominant) root.fail("output", "has \"aovs\", which need \"cameras\"");
     return;
   }
   if (root.has("camera")) root.fail("cameras", "cannot be combined with \"camera\"; the master of \"cameras\" is the camera");
@@ -69,10 +92,11 @@ void read_singh_cameras(JsonFields& root, Scene& scene) {
     root.fail("cameras", "expected an array of 1 to 16 exploratory cameras");
   for (size_t i = 0; i < list->size(); ++i) {
     JsonFields f((*list)[i], json_pointer_append(root.pointer("cameras"), std::to_string(i)), root.file());
-    scene.cameras.push_back(read_exploratory_camera(f));
+    scene.cameras.push_back(read_exploratory_camera(f, base_dir));
   }
   scene.master = root.integer("master", 0, 0, static_cast<int>(scene.cameras.size()) - 1);
   scene.blend = root.choice("blend", "camera", {"camera", "points"}) == "points" ? BlendMode::Points : BlendMode::Camera;
+  scene.lighting = root.choice("lighting", "world", {"world", "blended"}) == "blended" ? SinghLighting::Blended : SinghLighting::World;
   scene.camera = scene.cameras[static_cast<size_t>(scene.master)].camera;
 }
 

@@ -24,6 +24,9 @@ struct OutputSettings {
   ImageFormat format = ImageFormat::Png;    // from "format", else from the path's extension
   int bit_depth = 8;                        // PNG: 8 | 16; EXR: 16 (half) | 32 (float)
   std::string path = "out/frame_####.png";  // relative to the working directory; '#' run = frame number
+  // "aovs": extra EXR channels of Singh scenes, so a user can see which camera drew what.
+  bool aov_weights = false;   // "weights": singh.w0..w{n-1}, each camera's interpolated weight
+  bool aov_dominant = false;  // "dominant": singh.dominant, the index of the largest weight (-1: background)
 };
 
 struct MeshItem {
@@ -33,6 +36,10 @@ struct MeshItem {
   glm::vec3 color{0.8f};       // linear RGB base color
   bool cull_back_faces = false;  // "back_faces": "draw" (default, two-sided) | "cull" (closed meshes, ~2x faster)
   int subdivide = 0;             // uniform subdivision levels (each: 4x the triangles), 0..8
+  // "subdivide_adaptive": after the uniform levels, split the triangles whose edges bend under
+  // Singh's projection by more than tolerance pixels (edge midpoint against projected midpoint).
+  float adaptive_tolerance = 0.0f;  // pixels, > 0; 0 = off
+  int adaptive_max_levels = 4;      // passes, 1..8
 };
 
 enum class LightType { Directional, Headlight };
@@ -52,6 +59,16 @@ struct Dropoff {
   float decay = 1.0f;      // > 0
 };
 
+// Singh's painted influence: intensity * the vertex's painted value for the camera, taken from
+// a per-vertex scalar of the meshes ("attribute") or a weights file ("file": one value per vertex
+// of all meshes in scene order, as loaded, before subdivision).
+struct Painted {
+  bool enabled = false;
+  float intensity = 1.0f;  // >= 0
+  std::string attribute;   // a mesh's VertexScalar name (meshes without it paint 0)
+  std::string file;        // resolved path; exactly one of attribute and file
+};
+
 // An exploratory camera of Singh's non-linear perspective: a linear camera, its viewport, and
 // the influences that weigh it at each point (DESIGN.md, "Singh blend"; docs/CONVENTIONS.md).
 struct ExploratoryCamera {
@@ -60,9 +77,13 @@ struct ExploratoryCamera {
   float base = 0.0f;       // constant raw weight, >= 0
   Dropoff positional;      // around the camera's center of interest
   Dropoff directional;     // from the view axis to the frustum's edge
+  Painted painted;         // per-vertex values painted for this camera
 };
 
 enum class BlendMode { Camera, Points };
+// How Singh scenes are lit: normals in world space seen from the master (the widgets paper), or
+// each vertex's local frame as its blended camera sees it (Singh's choice).
+enum class SinghLighting { World, Blended };
 
 struct Scene {
   std::string file;            // the scene file as given, for messages
@@ -71,6 +92,7 @@ struct Scene {
   std::vector<ExploratoryCamera> cameras;  // Singh's cameras (empty: one linear camera)
   int master = 0;                          // index into cameras
   BlendMode blend = BlendMode::Camera;     // Singh's interpolated camera, or blended points
+  SinghLighting lighting = SinghLighting::World;
   std::vector<MeshItem> meshes;
   std::vector<Light> lights;   // absent in the file: one headlight
   glm::vec3 ambient{0.08f};    // linear RGB

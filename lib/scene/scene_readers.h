@@ -9,7 +9,11 @@ namespace pv {
 // The fields of a linear camera in `f` (the caller calls f.finish()), validated.
 LinearCamera read_camera(JsonFields& f);
 
-// Singh's "cameras", "master" and "blend" of the root object, validated (load_singh.cpp).
-void read_singh_cameras(JsonFields& root, Scene& scene);
+// The input file named at `key` (${VAR} expanded, relative to base_dir), which must exist.
+std::string read_input_file(JsonFields& f, std::string_view key, const std::filesystem::path& base_dir);
+
+// Singh's "cameras", "master", "blend" and "lighting" of the root object, and the output's
+// "aovs" that need them, validated (load_singh.cpp).
+void read_singh_cameras(JsonFields& root, Scene& scene, const std::filesystem::path& base_dir);
 
 }  // namespace pv

@@ -222,6 +222,39 @@ TEST(SceneSingh, BadCamerasAreRejectedWithTheirPointer) {
   expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "master": 0})", "/master", "needs \"cameras\"");
 }
 
+TEST(SceneSingh, PaintedLightingAovsAndAdaptiveSubdivisionLoad) {
+  const Scene s = parse(R"({"meshes": [{"procedural": "sphere", "subdivide_adaptive": {"tolerance": 0.25, "max_levels": 3}}],
+    "output": {"path": "o.exr", "aovs": ["weights", "dominant"]}, "lighting": "blended",
+    "cameras": [{"painted": {"intensity": 2, "attribute": "paint"}}, {"eye": [1, 0, 5]}]})");
+  EXPECT_TRUE(s.cameras[0].painted.enabled);
+  EXPECT_FLOAT_EQ(s.cameras[0].painted.intensity, 2.0f);
+  EXPECT_EQ(s.cameras[0].painted.attribute, "paint");
+  EXPECT_FALSE(s.cameras[1].painted.enabled);
+  EXPECT_EQ(s.lighting, SinghLighting::Blended);
+  EXPECT_TRUE(s.output.aov_weights && s.output.aov_dominant);
+  EXPECT_FLOAT_EQ(s.meshes[0].adaptive_tolerance, 0.25f);
+  EXPECT_EQ(s.meshes[0].adaptive_max_levels, 3);
+}
+
+TEST(SceneSingh, BadPaintedLightingAovsAreRejected) {
+  expect_rejected(singh(R"([{"painted": {"intensity": -1, "attribute": "a"}}])"), "/cameras/0/painted/intensity", ">= 0");
+  expect_rejected(singh(R"([{"painted": {"intensity": 1}}])"), "/cameras/0/painted/file", "exactly one of");
+  expect_rejected(singh(R"([{"painted": {"attribute": "a", "file": "w.txt"}}])"), "/cameras/0/painted/attribute",
+                  "exactly one of");
+  expect_rejected(singh(R"([{"painted": {"file": "no/such/weights.txt"}}])"), "/cameras/0/painted/file", "not found");
+  expect_rejected(singh(kTwoCameras, R"(, "lighting": "headlight")"), "/lighting", "world | blended");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "lighting": "blended"})", "/lighting", "needs \"cameras\"");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "output": {"path": "o.exr", "aovs": ["weights"]}})", "/output",
+                  "need \"cameras\"");
+  expect_rejected(singh(kTwoCameras, R"(, "output": {"path": "o.png", "aovs": ["dominant"]})"), "/output/aovs", "EXR");
+  expect_rejected(singh(kTwoCameras, R"(, "output": {"path": "o.exr", "aovs": ["normals"]})"), "/output/aovs/0",
+                  "\"weights\" or \"dominant\"");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere", "subdivide_adaptive": {"tolerance": 0}}]})",
+                  "/meshes/0/subdivide_adaptive/tolerance", "> 0");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere", "subdivide_adaptive": {"max_levels": 9}}]})",
+                  "/meshes/0/subdivide_adaptive/max_levels", "[1, 8]");
+}
+
 TEST(SceneFile, SyntaxErrorGivesLineAndColumn) {
   const auto path = std::filesystem::temp_directory_path() / "polyview_bad_syntax.json";
   std::ofstream(path) << "{\n  \"meshes\": [\n    {\"procedural\": \"sphere\",}\n  ]\n}\n";

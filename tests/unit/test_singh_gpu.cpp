@@ -7,6 +7,7 @@
 #include "gpu/context.h"
 #include "gpu/program.h"
 #include "mesh/mesh.h"
+#include "render/painted_weights.h"
 #include "render/scene_renderer.h"
 #include "render/singh_setup.h"
 #include "scene/scene.h"
@@ -126,11 +127,13 @@ TEST(SinghScenes, MeshVertexProgramMatchesCpuTwin) {
       double worst = 0.0;
       for (size_t m = 0; m < meshes.size(); ++m) {
         const glm::mat4& model = scene.meshes[m].transform;
+        const std::vector<PvWeights> painted = painted_values(scene, meshes[m]);
         const auto clip = renderer.mesh_renderer().capture_clip_positions(renderer.mesh_ids()[m], model,
                                                                           scene_gpu_camera(scene));
         for (size_t v = 0; v < clip.size(); ++v) {
           const glm::vec3 world(model * glm::vec4(meshes[m].positions[v], 1.0f));
-          const glm::vec3 cpu = glsl::pv_screen_from_clip(glsl::pv_singh_clip(singh, world, glsl::pv_zero_weights()));
+          const PvWeights paint = painted.empty() ? glsl::pv_zero_weights() : painted[v];
+          const glm::vec3 cpu = glsl::pv_screen_from_clip(glsl::pv_singh_clip(singh, world, paint));
           worst = std::max<double>(worst, glm::length(glsl::pv_screen_from_clip(clip[v]) - cpu));
         }
       }
