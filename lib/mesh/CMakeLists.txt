@@ -11,5 +11,7 @@ add_library(pv_mesh STATIC
   procedural.cpp
   procedural_tube.cpp
   subdivide.cpp
+  edge_midpoint.cpp
+  weights_file.cpp
   procedural_mug.cpp)
 target_link_libraries(pv_mesh PUBLIC pv_core PRIVATE TinyGLTF::TinyGLTF assimp::assimp ZLIB::ZLIB polyview_warnings)

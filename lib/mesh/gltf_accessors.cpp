@@ -83,21 +83,39 @@ const tinygltf::Accessor& get_accessor(const tinygltf::Model& model, int accesso
   return model.accessors[accessor];
 }
 
-// glTF 2.0 §3.6.2.3: a sparse accessor overrides `count` elements at the given indices.
-void apply_sparse(const tinygltf::Model& model, const tinygltf::Accessor& acc, std::vector<glm::vec3>& out,
-                  const std::string& where, const std::string& file) {
+// glTF 2.0 §3.6.2.3: a sparse accessor overrides `count` elements at the given indices;
+// `write(target, bytes)` stores one value of `value_size` bytes at element `target` < `size`.
+template <class Write>
+void apply_sparse(const tinygltf::Model& model, const tinygltf::Accessor& acc, std::size_t size, std::size_t value_size,
+                  Write write, const std::string& where, const std::string& file) {
   const auto& sp = acc.sparse;
   if (sp.count < 0 || !is_index_type(sp.indices.componentType) || sp.indices.byteOffset < 0 || sp.values.byteOffset < 0)
     throw InputError(file, where + "/sparse", "cannot read mesh: invalid sparse accessor");
   const auto n = static_cast<std::size_t>(sp.count);
   const ElementSpan idx = checked_span(model, sp.indices.bufferView, sp.indices.byteOffset, n,
                                        component_size(sp.indices.componentType), false, where + "/sparse/indices", file);
-  const ElementSpan val = checked_span(model, sp.values.bufferView, sp.values.byteOffset, n, sizeof(glm::vec3), false,
+  const ElementSpan val = checked_span(model, sp.values.bufferView, sp.values.byteOffset, n, value_size, false,
                                        where + "/sparse/values", file);
   for (std::size_t i = 0; i < n; ++i) {
     const uint32_t target = read_unsigned(idx.data + i * idx.stride, sp.indices.componentType);
-    if (target >= out.size()) throw InputError(file, where + "/sparse/indices", "cannot read mesh: index out of range");
-    std::memcpy(&out[target], val.data + i * val.stride, sizeof(glm::vec3));
+    if (target >= size) throw InputError(file, where + "/sparse/indices", "cannot read mesh: index out of range");
+    write(target, val.data + i * val.stride);
+  }
+}
+
+// Without a bufferView the elements start as zeros (§3.6.2.1); bound the count, since no
+// buffer size limits it then.
+void check_count_without_view(const tinygltf::Accessor& acc, const std::string& where, const std::string& file) {
+  if (acc.bufferView < 0 && acc.count > (std::size_t{1} << 28))
+    throw InputError(file, where, "cannot read mesh: accessor count too large");
+}
+
+// One scalar of a custom attribute: normalized integers map to [0, 1] (glTF 2.0 §3.11).
+float read_attribute_scalar(const unsigned char* p, int component_type) {
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return static_cast<float>(*p) / 255.0f;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t v; std::memcpy(&v, p, 2); return static_cast<float>(v) / 65535.0f; }
+    default: { float v; std::memcpy(&v, p, 4); return v; }
   }
 }
 
@@ -109,14 +127,38 @@ std::vector<glm::vec3> read_vec3_accessor(const tinygltf::Model& model, int acce
   // Quantised attributes (KHR_mesh_quantization) are rejected with the extension; core glTF has float VEC3 only.
   if (acc.type != TINYGLTF_TYPE_VEC3 || acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
     throw InputError(file, where, "cannot read mesh: expected a float VEC3 accessor");
-  // Without a bufferView the elements start as zeros (§3.6.2.1); bound the count, since no
-  // buffer size limits it then.
-  if (acc.bufferView < 0 && acc.count > (std::size_t{1} << 28))
-    throw InputError(file, where, "cannot read mesh: accessor count too large");
+  check_count_without_view(acc, where, file);
   const ElementSpan span = acc.bufferView >= 0 ? accessor_span(model, acc, 3, true, where, file) : ElementSpan{};
   std::vector<glm::vec3> out(acc.count, glm::vec3(0.0f));
   for (std::size_t i = 0; i < span.count; ++i) std::memcpy(&out[i], span.data + i * span.stride, sizeof(glm::vec3));
-  if (acc.sparse.isSparse) apply_sparse(model, acc, out, where, file);
+  if (acc.sparse.isSparse)
+    apply_sparse(model, acc, out.size(), sizeof(glm::vec3),
+                 [&](uint32_t t, const unsigned char* b) { std::memcpy(&out[t], b, sizeof(glm::vec3)); }, where, file);
+  return out;
+}
+
+bool is_scalar_attribute_accessor(const tinygltf::Model& model, int accessor) {
+  if (accessor < 0 || static_cast<std::size_t>(accessor) >= model.accessors.size()) return true;  // diagnosed on reading
+  const tinygltf::Accessor& acc = model.accessors[accessor];
+  const int t = acc.componentType;
+  return acc.type == TINYGLTF_TYPE_SCALAR &&
+         (t == TINYGLTF_COMPONENT_TYPE_FLOAT ||
+          (acc.normalized && (t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)));
+}
+
+std::vector<float> read_scalar_accessor(const tinygltf::Model& model, int accessor, const std::string& file) {
+  const tinygltf::Accessor& acc = get_accessor(model, accessor, file);
+  const std::string where = accessor_where(accessor);
+  if (!is_scalar_attribute_accessor(model, accessor))
+    throw InputError(file, where, "cannot read mesh: expected a float or normalized unsigned byte/short SCALAR accessor");
+  check_count_without_view(acc, where, file);
+  const ElementSpan span = acc.bufferView >= 0 ? accessor_span(model, acc, 1, true, where, file) : ElementSpan{};
+  std::vector<float> out(acc.count, 0.0f);
+  for (std::size_t i = 0; i < span.count; ++i) out[i] = read_attribute_scalar(span.data + i * span.stride, acc.componentType);
+  if (acc.sparse.isSparse)
+    apply_sparse(model, acc, out.size(), component_size(acc.componentType),
+                 [&](uint32_t t, const unsigned char* b) { out[t] = read_attribute_scalar(b, acc.componentType); }, where,
+                 file);
   return out;
 }
 

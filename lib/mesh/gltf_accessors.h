@@ -14,6 +14,14 @@ namespace pv::mesh_detail {
 // A float VEC3 accessor (POSITION, NORMAL), sparse substitution applied.
 std::vector<glm::vec3> read_vec3_accessor(const tinygltf::Model& model, int accessor, const std::string& file);
 
+// Whether a custom attribute's accessor is one we read as a scalar: SCALAR of FLOAT, or of
+// normalized UNSIGNED_BYTE / UNSIGNED_SHORT. An accessor index out of range counts as one, so
+// that reading it reports the error.
+bool is_scalar_attribute_accessor(const tinygltf::Model& model, int accessor);
+
+// Such an accessor as floats (normalized integers mapped to [0, 1]), sparse substitution applied.
+std::vector<float> read_scalar_accessor(const tinygltf::Model& model, int accessor, const std::string& file);
+
 // An unsigned SCALAR accessor (indices: UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT).
 std::vector<uint32_t> read_index_accessor(const tinygltf::Model& model, int accessor, const std::string& file);
 

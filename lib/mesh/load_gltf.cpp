@@ -68,6 +68,24 @@ std::vector<uint32_t> triangle_corners(int mode, const std::vector<uint32_t>& v,
   return out;
 }
 
+// The custom attributes ("_NAME", glTF 2.0 §3.7.2.1) that are scalars we can read, in name
+// order; others (vectors, plain integers) are not per-vertex weights and are left out.
+std::vector<VertexScalar> read_custom_scalars(const tinygltf::Model& model, const tinygltf::Primitive& prim,
+                                              std::size_t vertex_count, const std::string& where,
+                                              const std::string& file) {
+  std::vector<VertexScalar> scalars;
+  for (const auto& [name, accessor] : prim.attributes) {
+    if (name.empty() || name[0] != '_' || !is_scalar_attribute_accessor(model, accessor)) continue;
+    std::vector<float> values = read_scalar_accessor(model, accessor, file);
+    if (values.size() != vertex_count)  // §3.7.2.1: every attribute has POSITION's count
+      throw InputError(file, where + "/attributes/" + name,
+                       "cannot read mesh: " + std::to_string(values.size()) + " values for " +
+                           std::to_string(vertex_count) + " vertices (POSITION's count)");
+    scalars.push_back({name, std::move(values)});
+  }
+  return scalars;
+}
+
 // One triangle primitive as a Mesh in its node's space.
 Mesh read_primitive(const tinygltf::Model& model, const tinygltf::Primitive& prim, const std::string& where,
                     const std::string& file) {
@@ -79,6 +97,7 @@ Mesh read_primitive(const tinygltf::Model& model, const tinygltf::Primitive& pri
     part.normals = read_vec3_accessor(model, normal->second, file);
     if (part.normals.size() != part.positions.size()) part.normals.clear();  // unusable: computed instead
   }
+  part.scalars = read_custom_scalars(model, prim, part.positions.size(), where, file);
   std::vector<uint32_t> corners;
   if (prim.indices >= 0) {
     corners = read_index_accessor(model, prim.indices, file);
@@ -105,7 +124,9 @@ void append_gltf_mesh(const tinygltf::Model& model, int mesh, const glm::dmat4& 
     if (mode >= TINYGLTF_MODE_POINTS && mode <= TINYGLTF_MODE_LINE_STRIP) continue;  // points and lines: nothing to shade
     if (mode > TINYGLTF_MODE_TRIANGLE_FAN || mode < 0)
       throw InputError(file, where + "/mode", "cannot read mesh: invalid primitive mode " + std::to_string(mode));
-    append_transformed(out, read_primitive(model, prims[p], where, file), world);
+    const Mesh part = read_primitive(model, prims[p], where, file);
+    check_same_scalars(out, part, file, where);  // merged primitives must agree: no values are invented
+    append_transformed(out, part, world);
   }
 }
 

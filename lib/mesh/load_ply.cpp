@@ -7,6 +7,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <iterator>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -111,6 +113,14 @@ class BinaryValues {
   bool swap_;
 };
 
+// double to float without undefined behaviour: beyond float's range is infinity (caught later
+// for positions; a scalar's user decides).
+float to_float(double v) {
+  constexpr double kMax = std::numeric_limits<float>::max();
+  return v > kMax ? std::numeric_limits<float>::infinity() : v < -kMax ? -std::numeric_limits<float>::infinity()
+                                                                          : static_cast<float>(v);
+}
+
 int find_property(const PlyElement& e, std::initializer_list<const char*> names, bool list) {
   for (std::size_t k = 0; k < e.properties.size(); ++k)
     for (const char* n : names)
@@ -151,6 +161,23 @@ void read_rows(const PlyElement& e, Values& in, const std::string& file, OnScala
   }
 }
 
+// Every scalar vertex property but the position and normal becomes a VertexScalar (as float,
+// named as the file spells it); `slot[k]` is property k's scalar, or -1. Lists are skipped.
+std::vector<int> add_vertex_scalars(const PlyElement& e, Mesh& mesh, const std::string& file) {
+  static const std::string geometry[] = {"x", "y", "z", "nx", "ny", "nz"};
+  std::vector<int> slot(e.properties.size(), -1);
+  for (std::size_t k = 0; k < e.properties.size(); ++k) {
+    const PlyProperty& p = e.properties[k];
+    if (p.is_list || std::find(std::begin(geometry), std::end(geometry), p.name) != std::end(geometry)) continue;
+    for (const VertexScalar& s : mesh.scalars)
+      if (s.name == p.name)  // two values under one name: which would a painted weight mean?
+        throw InputError(file, "element vertex", "cannot read mesh: PLY vertex property '" + p.name + "' declared twice");
+    slot[k] = static_cast<int>(mesh.scalars.size());
+    mesh.scalars.push_back({p.name, std::vector<float>(e.count, 0.0f)});
+  }
+  return slot;
+}
+
 template <class Values>
 void read_vertices(const PlyElement& e, Values& in, Mesh& mesh, const std::string& file) {
   const int axis[3] = {find_property(e, {"x"}, false), find_property(e, {"y"}, false), find_property(e, {"z"}, false)};
@@ -161,12 +188,18 @@ void read_vertices(const PlyElement& e, Values& in, Mesh& mesh, const std::strin
   const bool has_normals = normal[0] >= 0 && normal[1] >= 0 && normal[2] >= 0;
   mesh.positions.resize(e.count);
   if (has_normals) mesh.normals.resize(e.count);
+  mesh.scalars.clear();
+  const std::vector<int> slot = add_vertex_scalars(e, mesh, file);
   read_rows(
       e, in, file,
       [&](std::size_t row, std::size_t k, double v) {
+        if (slot[k] >= 0) {
+          mesh.scalars[slot[k]].values[row] = to_float(v);
+          return;
+        }
         for (int c = 0; c < 3; ++c) {
-          if (axis[c] == static_cast<int>(k)) mesh.positions[row][c] = static_cast<float>(v);
-          if (has_normals && normal[c] == static_cast<int>(k)) mesh.normals[row][c] = static_cast<float>(v);
+          if (axis[c] == static_cast<int>(k)) mesh.positions[row][c] = to_float(v);
+          if (has_normals && normal[c] == static_cast<int>(k)) mesh.normals[row][c] = to_float(v);
         }
       },
       [](std::size_t, std::size_t, const std::vector<double>&) {});

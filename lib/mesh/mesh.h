@@ -28,6 +28,11 @@ struct Mesh {
 
 // Reads a mesh file; the format comes from the extension (.gltf .glb .ply .obj .off .stl, each
 // optionally followed by .gz). glTF node transforms are applied. Missing normals are computed.
+// Scalars: every PLY vertex property but x y z nx ny nz (list properties skipped; values as
+// stored, converted to float, not normalised), and every glTF custom attribute "_NAME" that is a
+// SCALAR of FLOAT or normalized UNSIGNED_BYTE/SHORT (mapped to [0, 1]); others are left out.
+// Merged glTF primitives must all carry the same such attributes. OBJ, OFF and STL give none.
+// Scalar values are not checked for NaN or infinity: the user of a scalar checks it.
 // Throws InputError naming the file and what failed for a missing, corrupt or truncated file.
 Mesh load_mesh_file(const std::filesystem::path& path);
 
@@ -43,8 +48,9 @@ Bounds mesh_bounds(const Mesh& mesh);
 
 // Uniform subdivision, `levels` times: each triangle becomes four through its edge midpoints
 // (shared between neighbours). The original vertices keep their indices; each level appends one
-// vertex per edge, with the normalised mean of its end normals. Straight edges between
-// non-linearly projected vertices bend wrongly on coarse meshes; this is the remedy.
+// vertex per edge, with the normalised mean of its end normals and the mean of its end scalars.
+// Straight edges between non-linearly projected vertices bend wrongly on coarse meshes; this is
+// the remedy. Throws std::invalid_argument for a mesh whose arrays disagree in length.
 Mesh subdivide_uniform(const Mesh& mesh, int levels);
 
 // Built-in procedural meshes, centred at the origin.

@@ -1,11 +1,55 @@
 // Merging mesh parts under a transform, and the checks that end every loader.
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "mesh/mesh_build.h"
 
 namespace pv::mesh_detail {
+
+namespace {
+
+const VertexScalar* find_scalar(const Mesh& mesh, const std::string& name) {
+  for (const VertexScalar& s : mesh.scalars)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+// Part's scalar values after out's `base` vertices, matched by name; the first part with
+// vertices sets the names. A gap is a caller's bug here: loaders diagnose it beforehand.
+void append_scalars(Mesh& out, const Mesh& part, std::size_t base) {
+  for (const VertexScalar& s : part.scalars)
+    if (s.values.size() != part.positions.size())
+      throw std::invalid_argument("append_transformed: scalar " + s.name + " has " + std::to_string(s.values.size()) +
+                                  " values for " + std::to_string(part.positions.size()) + " vertices");
+  if (base == 0) {
+    out.scalars = part.scalars;
+    return;
+  }
+  if (part.positions.empty()) return;
+  if (out.scalars.size() != part.scalars.size())
+    throw std::invalid_argument("append_transformed: parts with different scalars");
+  for (VertexScalar& s : out.scalars) {
+    const VertexScalar* from = find_scalar(part, s.name);
+    if (!from) throw std::invalid_argument("append_transformed: part lacks scalar " + s.name);
+    s.values.insert(s.values.end(), from->values.begin(), from->values.end());
+  }
+}
+
+}  // namespace
+
+void check_same_scalars(const Mesh& out, const Mesh& part, const std::string& file, const std::string& where) {
+  if (out.positions.empty() || part.positions.empty()) return;
+  for (const VertexScalar& s : out.scalars)
+    if (!find_scalar(part, s.name))
+      throw InputError(file, where, "cannot read mesh: no vertex attribute " + s.name +
+                                        " here, which earlier primitives have (merged primitives must carry the same attributes)");
+  for (const VertexScalar& s : part.scalars)
+    if (!find_scalar(out, s.name))
+      throw InputError(file, where, "cannot read mesh: vertex attribute " + s.name +
+                                        " here, which earlier primitives lack (merged primitives must carry the same attributes)");
+}
 
 void append_mesh(Mesh& out, const Mesh& part) {
   append_transformed(out, part, glm::dmat4(1.0));
@@ -13,6 +57,7 @@ void append_mesh(Mesh& out, const Mesh& part) {
 
 void append_transformed(Mesh& out, const Mesh& part, const glm::dmat4& transform) {
   const auto base = static_cast<uint32_t>(out.positions.size());
+  append_scalars(out, part, base);
   // Normals transform by the inverse transpose so that they stay perpendicular under
   // non-uniform scale; they are renormalised in finish_loaded_mesh.
   const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(transform)));
@@ -49,6 +94,11 @@ void check_geometry(const Mesh& mesh, const std::string& file) {
       throw InputError(file, "triangle " + std::to_string(i / 3),
                        "cannot read mesh: vertex index " + std::to_string(mesh.indices[i]) + " out of range (" +
                            std::to_string(mesh.positions.size()) + " vertices)");
+  for (const VertexScalar& s : mesh.scalars)  // an internal invariant, checked as cheaply as the indices
+    if (s.values.size() != mesh.positions.size())
+      throw InputError(file, "vertex attribute " + s.name,
+                       "cannot read mesh: " + std::to_string(s.values.size()) + " values for " +
+                           std::to_string(mesh.positions.size()) + " vertices");
 }
 
 }  // namespace
@@ -66,7 +116,7 @@ void finish_loaded_mesh(Mesh& mesh, const std::string& file) {
     any_bad = any_bad || !ok;
   }
   if (!any_bad) return;
-  Mesh computed{mesh.positions, {}, mesh.indices};
+  Mesh computed{mesh.positions, {}, mesh.indices, {}};
   compute_normals(computed);
   for (std::size_t v = 0; v < mesh.normals.size(); ++v)
     if (mesh.normals[v] == glm::vec3(0.0f)) mesh.normals[v] = computed.normals[v];

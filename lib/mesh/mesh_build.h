@@ -12,7 +12,14 @@ namespace pv::mesh_detail {
 
 // Appends `part` to `out`, positions by `transform` and normals by its inverse transpose.
 // A mirroring transform (negative determinant) reverses the winding so that faces stay CCW.
+// Scalars are matched by name: while `out` has no vertices it takes part's scalars; after that
+// both must carry the same names (loaders call check_same_scalars first, for a diagnostic), else
+// std::invalid_argument.
 void append_transformed(Mesh& out, const Mesh& part, const glm::dmat4& transform);
+
+// Throws InputError at `where` naming the first scalar that `part` or `out` has and the other
+// lacks; a part merged into an empty `out` always passes. Values are never invented for a gap.
+void check_same_scalars(const Mesh& out, const Mesh& part, const std::string& file, const std::string& where);
 
 // Appends `part` unchanged (indices offset past out's vertices).
 void append_mesh(Mesh& out, const Mesh& part);

@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <unordered_map>
 
+#include "mesh/edge_midpoint.h"
 #include "mesh/mesh.h"
 
 namespace pv {
@@ -13,18 +14,17 @@ Mesh subdivide_once(const Mesh& in) {
   Mesh out;
   out.positions = in.positions;
   out.normals = in.normals;
+  out.scalars = in.scalars;
   out.indices.reserve(in.indices.size() * 4);
   std::unordered_map<uint64_t, uint32_t> midpoints;
   midpoints.reserve(in.indices.size());
   auto midpoint = [&](uint32_t a, uint32_t b) {
     const uint64_t key = a < b ? (uint64_t{a} << 32) | b : (uint64_t{b} << 32) | a;
-    auto [it, inserted] = midpoints.try_emplace(key, static_cast<uint32_t>(out.positions.size()));
-    if (inserted) {
-      out.positions.push_back(0.5f * (in.positions[a] + in.positions[b]));
-      const glm::vec3 n = in.normals[a] + in.normals[b];
-      out.normals.push_back(glm::length(n) > 1e-12f ? glm::normalize(n) : in.normals[a]);
-    }
-    return it->second;
+    const auto found = midpoints.find(key);
+    if (found != midpoints.end()) return found->second;
+    const uint32_t m = mesh_detail::append_edge_midpoint(out, a, b);
+    midpoints.emplace(key, m);
+    return m;
   };
   for (size_t t = 0; t + 2 < in.indices.size(); t += 3) {
     const uint32_t a = in.indices[t], b = in.indices[t + 1], c = in.indices[t + 2];
@@ -37,6 +37,7 @@ Mesh subdivide_once(const Mesh& in) {
 }  // namespace
 
 Mesh subdivide_uniform(const Mesh& mesh, int levels) {
+  mesh_detail::check_vertex_arrays(mesh, "subdivide_uniform");
   Mesh out = mesh;
   for (int i = 0; i < levels; ++i) out = subdivide_once(out);
   return out;

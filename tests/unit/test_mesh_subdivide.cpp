@@ -40,5 +40,21 @@ TEST(Subdivide, LeavesThePolyhedronUnchanged) {
   EXPECT_NEAR(test::signed_volume(subdivide_uniform(sphere, 2)), volume, 1e-5 * volume);
 }
 
+TEST(Subdivide, InterpolatesScalarsAtMidpoints) {
+  Mesh sphere = make_sphere(16, 8);
+  VertexScalar s{"paint", {}};
+  for (size_t v = 0; v < sphere.positions.size(); ++v) s.values.push_back(static_cast<float>(v % 7));
+  sphere.scalars.push_back(s);
+  const Mesh once = subdivide_uniform(sphere, 1);
+  ASSERT_EQ(once.scalars.size(), 1u);
+  EXPECT_EQ(once.scalars[0].name, "paint");
+  ASSERT_EQ(once.scalars[0].values.size(), once.positions.size());
+  for (size_t v = 0; v < sphere.positions.size(); ++v) EXPECT_EQ(once.scalars[0].values[v], s.values[v]);
+  // In (a, ab, ca), the first child of the first triangle, ab and ca carry the means of their ends.
+  const uint32_t a = sphere.indices[0], b = sphere.indices[1], c = sphere.indices[2];
+  EXPECT_EQ(once.scalars[0].values[once.indices[1]], 0.5f * (s.values[a] + s.values[b]));
+  EXPECT_EQ(once.scalars[0].values[once.indices[2]], 0.5f * (s.values[c] + s.values[a]));
+}
+
 }  // namespace
 }  // namespace pv
