@@ -11,6 +11,7 @@ add_library(pv_mesh STATIC
   procedural.cpp
   procedural_tube.cpp
   subdivide.cpp
+  subdivide_adaptive.cpp
   edge_midpoint.cpp
   weights_file.cpp
   procedural_mug.cpp)

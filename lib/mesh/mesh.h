@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,30 @@ Bounds mesh_bounds(const Mesh& mesh);
 // Straight edges between non-linearly projected vertices bend wrongly on coarse meshes; this is
 // the remedy. Throws std::invalid_argument for a mesh whose arrays disagree in length.
 Mesh subdivide_uniform(const Mesh& mesh, int levels);
+
+// Adaptive subdivision for a non-linear projection. `to_pixels` maps an object-space point to
+// pixels. Each pass decides once per edge, for every triangle on it (so no T-junctions or cracks):
+//  1. an edge (a, b) is marked when |to_pixels((a + b) / 2) - (to_pixels(a) + to_pixels(b)) / 2|
+//     exceeds tolerance_px: the chord the rasteriser draws misses the edge's image;
+//  2. closure: a triangle with a marked edge also marks its longest edge in object space, if 3 allows
+//     (Rivara's longest-edge refinement), repeated until nothing changes. Without it an edge
+//     that passes step 1 by symmetry is never split, and bisecting its neighbours makes slivers
+//     whose error stops shrinking;
+//  3. an edge is never marked when an end or its midpoint projects to a non-finite point, or its
+//     ends lie at the same position.
+// Edges are identified by their ends' positions, so seams of repeated vertices (make_box's
+// corners) split alike on both sides; each side still gets its own midpoint vertex.
+// A triangle with 1 or 2 marked edges is bisected from the midpoint of its longest marked edge
+// to the opposite corner, then (2) its half holding the other marked edge likewise: 2 or 3
+// children; with 3 it becomes the 4 triangles of subdivide_uniform. Children keep the parent's
+// winding. Passes repeat until none marks an edge or `max_levels` passes ran; a pass that would
+// make more than max_triangles triangles is not made (the mesh of the pass before is returned).
+// New vertices are appended (originals keep their indices), with mean positions and scalars and
+// normalised mean normals. With no edge marked the mesh is returned unchanged. Throws
+// std::invalid_argument like subdivide_uniform, and for a tolerance_px that is not positive and
+// finite; max_levels <= 0 makes no pass.
+Mesh subdivide_adaptive(const Mesh& mesh, const std::function<glm::vec2(const glm::vec3&)>& to_pixels,
+                        float tolerance_px, int max_levels, size_t max_triangles);
 
 // Built-in procedural meshes, centred at the origin.
 Mesh make_sphere(int segments = 64, int rings = 32);  // radius 1
