@@ -36,9 +36,10 @@ endforeach()
 # Singh's depth remap (a viewport's z0, z1) changes what occludes what: at one pixel the visible
 # surface, told by its mesh's colour (8-bit sRGB as stored in the PNG), must change between two
 # scenes that differ only in one camera's depth range.
-#   name | scene before | scene after | x | y | colour before | colour after
+#   name | scene before | scene after | x | y | colour before | colour after (the pixel's r,g,b)
 set(pixel_flips
-    "singh_fig9_depth_flip|singh_fig9_head_panorama|singh_fig9_depth_flip|242|206|0.73,0.67,0.61|0.76,0.26,0.22")
+    "singh_fig9_depth_flip|singh_fig9_head_panorama|singh_fig9_depth_flip|242|206|0.73,0.67,0.61|0.76,0.26,0.22"
+    "singh_case2_cube_inside_out|singh_case2_cube|singh_case2_cube_inside_out|240|160|0.88,0.23,0.81|0.56,0.78,0.27")
 foreach(flip IN LISTS pixel_flips)
   string(REPLACE "|" ";" flip "${flip}")
   list(GET flip 0 name)
