@@ -1,49 +1,71 @@
 #include "render/project_vertices.h"
 
 #include <cstdio>
+#include <span>
 
+#include "render/cpu_projection.h"
 #include "render/scene_renderer.h"
 #include "render/singh_setup.h"
 
 namespace pv {
+namespace {
+
+// Per vertex of mesh `m`, each camera's painted value (PvWeights::w[i / 4][i % 4]), or empty for
+// none. Not wired in yet: Singh's painted influence sees zero, as pv_zero_weights() gives.
+// This is the one place to plumb the painted values in; everything below passes them on.
+std::vector<PvWeights> mesh_painted_values(const Scene& /*scene*/, const std::vector<Mesh>& /*meshes*/, size_t /*m*/) {
+  return {};
+}
+
+// Mesh m's vertices in world space and through the CPU twin (the vertex program's math, batched:
+// the linear camera, or Singh's blend), and each vertex's Singh weights when asked for.
+ProjectedMesh project_mesh(const Scene& scene, const std::vector<Mesh>& meshes, size_t m, const PvCamera& camera,
+                           const PvSingh& singh, std::vector<PvWeights>* weights) {
+  const glm::mat4& model = scene.meshes[m].transform;
+  ProjectedMesh out;
+  out.world.reserve(meshes[m].positions.size());
+  for (const glm::vec3& p : meshes[m].positions) out.world.push_back(glm::vec3(model * glm::vec4(p, 1.0f)));
+  out.screen.resize(out.world.size());
+  const std::vector<PvWeights> painted = mesh_painted_values(scene, meshes, m);
+  std::span<PvWeights> weights_out;
+  if (weights != nullptr) {
+    weights->resize(out.world.size());
+    weights_out = *weights;
+  }
+  project_points(camera, singh, out.world, painted, out.screen, weights_out);
+  return out;
+}
+
+}  // namespace
 
 std::vector<ProjectedMesh> project_scene(const Scene& scene, const std::vector<Mesh>& meshes) {
   const PvCamera camera = scene_gpu_camera(scene);
   const PvSingh singh = singh_uniforms(scene);
-  std::vector<ProjectedMesh> out(meshes.size());
-  for (size_t m = 0; m < meshes.size(); ++m) {
-    const glm::mat4& model = scene.meshes[m].transform;
-    for (const glm::vec3& p : meshes[m].positions) {
-      const glm::vec3 world(model * glm::vec4(p, 1.0f));
-      // The vertex program's own functions: the linear camera, or Singh's blend.
-      out[m].world.push_back(world);
-      out[m].screen.push_back(singh.setup.x == 0 ? project_point(camera, world)
-                                                 : glsl::pv_screen_from_clip(glsl::pv_singh_clip(singh, world, glsl::pv_zero_weights())));
-    }
-  }
+  std::vector<ProjectedMesh> out;
+  out.reserve(meshes.size());
+  for (size_t m = 0; m < meshes.size(); ++m) out.push_back(project_mesh(scene, meshes, m, camera, singh, nullptr));
   return out;
 }
 
 void write_projected_vertices_csv(const Scene& scene, const std::vector<Mesh>& meshes, std::ostream& out) {
+  const PvCamera camera = scene_gpu_camera(scene);
   const PvSingh singh = singh_uniforms(scene);
   const int n = singh.setup.x;
   out << "mesh,vertex,x,y,z";
   for (int i = 0; i < n; ++i) out << ",w" << i;
   out << "\n";
   char field[128];
-  const std::vector<ProjectedMesh> projected = project_scene(scene, meshes);
-  for (size_t m = 0; m < projected.size(); ++m) {
-    for (size_t v = 0; v < projected[m].screen.size(); ++v) {
-      const glm::vec3 s = projected[m].screen[v];
+  std::vector<PvWeights> weights;
+  for (size_t m = 0; m < meshes.size(); ++m) {
+    const ProjectedMesh projected = project_mesh(scene, meshes, m, camera, singh, n > 0 ? &weights : nullptr);
+    for (size_t v = 0; v < projected.screen.size(); ++v) {
+      const glm::vec3 s = projected.screen[v];
       // %.9g round-trips a float exactly.
       std::snprintf(field, sizeof(field), "%zu,%zu,%.9g,%.9g,%.9g", m, v, s.x, s.y, s.z);
       out << field;
-      if (n > 0) {
-        const PvWeights w = glsl::pv_singh_weights(singh, projected[m].world[v], glsl::pv_zero_weights());
-        for (int i = 0; i < n; ++i) {
-          std::snprintf(field, sizeof(field), ",%.9g", glsl::pv_weight_at(w, i));
-          out << field;
-        }
+      for (int i = 0; i < n; ++i) {
+        std::snprintf(field, sizeof(field), ",%.9g", glsl::pv_weight_at(weights[v], i));
+        out << field;
       }
       out << "\n";
     }

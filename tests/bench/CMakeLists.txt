@@ -1,2 +1,2 @@
-add_executable(bench_render bench_render.cpp)
+add_executable(bench_render bench_render.cpp bench_project.cpp)
 target_link_libraries(bench_render PRIVATE pv_render benchmark::benchmark polyview_warnings)
