@@ -4,18 +4,12 @@
 #include <span>
 
 #include "render/cpu_projection.h"
+#include "render/painted_weights.h"
 #include "render/scene_renderer.h"
 #include "render/singh_setup.h"
 
 namespace pv {
 namespace {
-
-// Per vertex of mesh `m`, each camera's painted value (PvWeights::w[i / 4][i % 4]), or empty for
-// none. Not wired in yet: Singh's painted influence sees zero, as pv_zero_weights() gives.
-// This is the one place to plumb the painted values in; everything below passes them on.
-std::vector<PvWeights> mesh_painted_values(const Scene& /*scene*/, const std::vector<Mesh>& /*meshes*/, size_t /*m*/) {
-  return {};
-}
 
 // Mesh m's vertices in world space and through the CPU twin (the vertex program's math, batched:
 // the linear camera, or Singh's blend), and each vertex's Singh weights when asked for.
@@ -26,7 +20,7 @@ ProjectedMesh project_mesh(const Scene& scene, const std::vector<Mesh>& meshes, 
   out.world.reserve(meshes[m].positions.size());
   for (const glm::vec3& p : meshes[m].positions) out.world.push_back(glm::vec3(model * glm::vec4(p, 1.0f)));
   out.screen.resize(out.world.size());
-  const std::vector<PvWeights> painted = mesh_painted_values(scene, meshes, m);
+  const std::vector<PvWeights> painted = painted_values(scene, meshes[m]);
   std::span<PvWeights> weights_out;
   if (weights != nullptr) {
     weights->resize(out.world.size());

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "render/painted_weights.h"
+#include "render/project_vertices.h"
 #include "render/scene_renderer.h"
 #include "render/singh_setup.h"
 #include "scene/scene.h"
@@ -79,6 +80,11 @@ TEST(SinghPainted, VaryingPaintMatchesTheCpuTwin) {
     w1_max = std::max<double>(w1_max, w1);
   }
   EXPECT_LT(worst, 1e-4);
+  // `polyview project`'s batched twin sees the same paint.
+  const std::vector<ProjectedMesh> projected = project_scene(scene, meshes);
+  double worst_project = 0.0;
+  for (size_t v = 0; v < gpu.size(); ++v) worst_project = std::max<double>(worst_project, glm::length(gpu[v] - projected[0].screen[v]));
+  EXPECT_LT(worst_project, 1e-4);
   EXPECT_LT(w1_min, 0.1);  // the paint really varies the weights
   EXPECT_GT(w1_max, 0.7);
 }
