@@ -92,6 +92,37 @@ TEST_F(CliTest, BadScenesExitTwoWithALocatedMessage) {
   expect_bad_scene("{\"meshes\": [\n", "line 2, column 1");
 }
 
+// Issue 3's bad input list, each through the program: exit 2, the scene and the pointer, no image.
+TEST_F(CliTest, BadSinghScenesExitTwoWithThePointer) {
+  const std::string mesh = R"({"meshes": [{"procedural": "sphere"}], )";
+  std::string seventeen;
+  for (int i = 0; i < 17; ++i) seventeen += std::string(i ? "," : "") + "{}";
+  expect_bad_scene(mesh + R"("cameras": []})", "/cameras");
+  expect_bad_scene(mesh + R"("cameras": [)" + seventeen + "]}", "/cameras");
+  expect_bad_scene(mesh + R"("cameras": [{"positional": {"radius": 0}}]})", "/cameras/0/positional/radius");
+  expect_bad_scene(mesh + R"("cameras": [{"directional": {"intensity": -2}}]})", "/cameras/0/directional/intensity");
+  expect_bad_scene(mesh + R"("cameras": [{}, {}], "master": 2})", "/master");
+  // JSON has no NaN; a number that overflows to infinity stops the parser, which names the file.
+  const fs::path overflow = write("overflow.json", mesh + R"("cameras": [{"eye": [0, 1e999, 5]}]})");
+  const RunResult r = run("validate " + overflow.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(r.output.rfind(overflow.string() + ": ", 0), 0u) << r.output;
+  expect_bad_scene(mesh + R"("cameras": [{}, {"painted": {"attribute": "paint"}}]})", "/cameras/1/painted/attribute");
+}
+
+TEST_F(CliTest, WeightsFileOfTheWrongLengthExitsTwo) {
+  const fs::path weights = write("w.txt", "0.5\n1\n");
+  const fs::path scene = write("scene.json", R"({"meshes": [{"procedural": "box"}],
+    "cameras": [{}, {"eye": [3, 0, 3], "painted": {"file": "w.txt"}}]})");
+  const fs::path image = dir_ / "out.png";
+  const RunResult r = run("render " + scene.string() + " -o " + image.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(r.output.rfind(weights.string() + ": ", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("24"), std::string::npos) << "names the vertex count: " << r.output;
+  EXPECT_NE(r.output.find("/cameras/1/painted/file of " + scene.string()), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(image));
+}
+
 TEST_F(CliTest, CorruptMeshExitsTwoNamingTheFile) {
   const fs::path mesh = write("broken.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n1\n");
   const fs::path scene = write("scene.json", R"({"meshes": [{"file": "broken.ply"}]})");
