@@ -99,13 +99,29 @@ PV_FN vec3 pv_rotate(vec4 q, vec3 v) {
   return v + 2.0f * cross(u, cross(u, v) + q.w * v);
 }
 
-// The blended rotation: normalize(sum w_i s_i q_i), each q_i flipped to the master's hemisphere
-// (s_i = sign(q_i . q_master)) so the blend takes the short way.
+// The rotation of the camera with the largest weight (the first of equals): the hemisphere the
+// blend aligns to. Aligning to the master alone blends the long way round for rigs of cameras
+// turned every way (Case study II's cube): there the camera opposite the master has a dot
+// product of about 0 with it, and rounding picked the sign.
+PV_FN vec4 pv_dominant_rotation(PV_SINGH_PARAM PvWeights w) {
+  vec4 q = singh.rotations[0];
+  float best = pv_weight_at(w, 0);
+  for (int i = 1; i < PV_SINGH_COUNT; ++i) {
+    if (pv_weight_at(w, i) > best) {
+      best = pv_weight_at(w, i);
+      q = singh.rotations[i];
+    }
+  }
+  return q;
+}
+
+// The blended rotation: normalize(sum w_i s_i q_i), each q_i flipped to the hemisphere of the
+// point's dominant camera (s_i = sign(q_i . q_dominant)) so the blend takes the short way.
 PV_FN vec4 pv_blend_rotation(PV_SINGH_PARAM PvWeights w) {
-  vec4 q_master = singh.rotations[singh.setup.y];
+  vec4 q_ref = pv_dominant_rotation(PV_SINGH_ARG w);
   vec4 q = vec4(0.0f);
   for (int i = 0; i < PV_SINGH_COUNT; ++i) {
-    float s = dot(singh.rotations[i], q_master) < 0.0f ? -1.0f : 1.0f;
+    float s = dot(singh.rotations[i], q_ref) < 0.0f ? -1.0f : 1.0f;
     q += (pv_weight_at(w, i) * s) * singh.rotations[i];
   }
   return normalize(q);

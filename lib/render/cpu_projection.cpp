@@ -188,10 +188,20 @@ void blend_cameras(Block& b, const PvSingh& singh, glm::vec3* out, int m) {
                    b.vsy, b.vtx, b.vty, b.z0, b.z1, b.qx, b.qy, b.qz, b.qw};
   for (float* s : sums) std::fill(s, s + kBlock, 0.0f);
   const int master = singh.setup.y;
+  // pv_dominant_rotation: per point the camera of the largest weight (first of equals), and the
+  // sign of each camera's rotation against it (the short way).
+  int dominant[kBlock];
+  for (int j = 0; j < kBlock; ++j) {
+    dominant[j] = 0;
+    for (int i = 1; i < singh.setup.x; ++i)
+      if (b.w[i][j] > b.w[dominant[j]][j]) dominant[j] = i;
+  }
+  float sign[kMaxCameras][kMaxCameras];
+  for (int i = 0; i < singh.setup.x; ++i)
+    for (int k = 0; k < singh.setup.x; ++k) sign[i][k] = glm::dot(singh.rotations[i], singh.rotations[k]) < 0.0f ? -1.0f : 1.0f;
   for (int i = 0; i < singh.setup.x; ++i) {
     const PvCamera& c = singh.cameras[i];
     const glm::vec4 r = singh.rotations[i];
-    const float s = glm::dot(r, singh.rotations[master]) < 0.0f ? -1.0f : 1.0f;  // the short way
     const float ex = c.eye.x, ey = c.eye.y, ez = c.eye.z;
     const float zoom = c.lens.x, n = c.lens.z, f = c.lens.w, copx = c.cop.x, copy = c.cop.y;
     const float vsx = c.viewport.x, vsy = c.viewport.y, vtx = c.viewport.z, vty = c.viewport.w;
@@ -204,7 +214,7 @@ void blend_cameras(Block& b, const PvSingh& singh, glm::vec3* out, int m) {
       b.copx[j] += wi * copx, b.copy[j] += wi * copy;
       b.vsx[j] += wi * vsx, b.vsy[j] += wi * vsy, b.vtx[j] += wi * vtx, b.vty[j] += wi * vty;
       b.z0[j] += wi * z0, b.z1[j] += wi * z1;
-      const float ws = wi * s;
+      const float ws = wi * sign[i][dominant[j]];
       b.qx[j] += ws * r.x, b.qy[j] += ws * r.y, b.qz[j] += ws * r.z, b.qw[j] += ws * r.w;
     }
   }

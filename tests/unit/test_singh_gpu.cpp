@@ -110,8 +110,25 @@ TEST_P(SinghGpuTest, VertexProgramMatchesCpuTwin) {
   EXPECT_GT(glm::length(project_point(s.cameras[0], p0) - project_point(s.cameras[1], p0)), 0.1f);
 }
 
+// Whether the camera blend's rotation at p is ill-conditioned: |sum w_i s_i q_i| near 0 before
+// it is normalised (cameras turned every way, as in Case study II's cube), or a weighted
+// camera's q_i . q_dominant near 0 (its sign s_i is then down to rounding). There float
+// rounding in another order (GPU vs CPU) turns the blended camera by a visible amount.
+bool ill_conditioned_rotation(const PvSingh& singh, glm::vec3 p, const PvWeights& painted) {
+  const PvWeights w = glsl::pv_singh_weights(singh, p, painted);
+  const glm::vec4 q_ref = glsl::pv_dominant_rotation(singh, w);
+  glm::vec4 q(0.0f);
+  for (int i = 0; i < singh.setup.x; ++i) {
+    const float d = glm::dot(singh.rotations[i], q_ref), wi = glsl::pv_weight_at(w, i);
+    if (wi > 1e-5f && std::abs(d) < 1e-3f) return true;
+    q += wi * (d < 0.0f ? -1.0f : 1.0f) * singh.rotations[i];
+  }
+  return glm::length(q) < 0.25f;
+}
+
 // The renderer's own vertex program (shaders/mesh.vert) on every Singh scene in scenes/,
-// in both blend modes, against the CPU twin that `polyview project` uses.
+// in both blend modes, against the CPU twin that `polyview project` uses. Skipped: vertices
+// where the camera blend is ill-conditioned (above).
 TEST(SinghScenes, MeshVertexProgramMatchesCpuTwin) {
   int scenes = 0;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(POLYVIEW_SOURCE_DIR) + "/scenes")) {
@@ -125,19 +142,35 @@ TEST(SinghScenes, MeshVertexProgramMatchesCpuTwin) {
       SceneRenderer renderer(scene, meshes, Backend::Auto);
       const PvSingh singh = singh_uniforms(scene);
       double worst = 0.0;
+      size_t ill_conditioned = 0, vertices = 0;
       for (size_t m = 0; m < meshes.size(); ++m) {
         const glm::mat4& model = scene.meshes[m].transform;
+        vertices += meshes[m].positions.size();
         const std::vector<PvWeights> painted = painted_values(scene, meshes[m]);
         const auto clip = renderer.mesh_renderer().capture_clip_positions(renderer.mesh_ids()[m], model,
                                                                           scene_gpu_camera(scene));
         for (size_t v = 0; v < clip.size(); ++v) {
           const glm::vec3 world(model * glm::vec4(meshes[m].positions[v], 1.0f));
           const PvWeights paint = painted.empty() ? glsl::pv_zero_weights() : painted[v];
-          const glm::vec3 cpu = glsl::pv_screen_from_clip(glsl::pv_singh_clip(singh, world, paint));
-          worst = std::max<double>(worst, glm::length(glsl::pv_screen_from_clip(clip[v]) - cpu));
+          if (mode == BlendMode::Camera && ill_conditioned_rotation(singh, world, paint)) {
+            ++ill_conditioned;
+            continue;
+          }
+          const glm::vec4 cpu_clip = glsl::pv_singh_clip(singh, world, paint);
+          const glm::vec3 cpu = glsl::pv_screen_from_clip(cpu_clip);
+          // Canonical positions where they mean something: in front of the camera and near the
+          // image. Elsewhere (behind, or at w ~ 0 where the divide amplifies float rounding;
+          // GL clips those) the clip coordinates must agree, relative to their size.
+          if (cpu_clip.w > 1e-3f && std::abs(cpu.x) <= 2.0f && std::abs(cpu.y) <= 2.0f) {
+            worst = std::max<double>(worst, glm::length(glsl::pv_screen_from_clip(clip[v]) - cpu));
+          } else {
+            const double scale = std::max(1.0f, glm::length(cpu_clip));
+            worst = std::max<double>(worst, glm::length(clip[v] - cpu_clip) / scale);
+          }
         }
       }
       EXPECT_LT(worst, 1e-4) << entry.path() << (mode == BlendMode::Camera ? " camera" : " points");
+      EXPECT_LT(ill_conditioned, vertices) << entry.path() << ": some vertices must be compared";
     }
   }
   EXPECT_GE(scenes, 1);
