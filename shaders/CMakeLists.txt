@@ -3,7 +3,8 @@ set(shader_entries
   projection_glsl=${CMAKE_CURRENT_SOURCE_DIR}/projection.glsl
   singh_glsl=${CMAKE_CURRENT_SOURCE_DIR}/singh.glsl
   mesh_vert=${CMAKE_CURRENT_SOURCE_DIR}/mesh.vert
-  mesh_frag=${CMAKE_CURRENT_SOURCE_DIR}/mesh.frag)
+  mesh_frag=${CMAKE_CURRENT_SOURCE_DIR}/mesh.frag
+  singh_vertices_comp=${CMAKE_CURRENT_SOURCE_DIR}/singh_vertices.comp)
 set(shader_files)
 foreach(entry IN LISTS shader_entries)
   string(REGEX REPLACE "^[^=]*=" "" path "${entry}")

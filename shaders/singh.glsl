@@ -71,16 +71,34 @@ PV_FN float pv_directional_u(PvCamera c, vec3 v) {
   return max(abs(v.x) * c.lens.x / (c.lens.y * v.z), abs(v.y) * c.lens.x / v.z);
 }
 
-// Raw weight r_i = base + positional + directional + painted (DESIGN.md, "Singh blend").
-PV_FN float pv_raw_weight(PvCamera c, PvInfluence f, vec3 p, float painted_value) {
+// Raw weight r_i = base + positional + directional + painted (DESIGN.md, "Singh blend"), with
+// which influences are on (positional, directional, painted) and the two decays given apart.
+PV_FN float pv_raw_weight_with(PvCamera c, PvInfluence f, vec3 p, float painted_value, bvec3 on, vec2 decays) {
   float r = f.center.w;
-  if (f.positional.w > 0.5f) r += f.positional.x * pv_dropoff(length(p - vec3(f.center)), f.positional.y, f.positional.z);
+  if (on.x) r += f.positional.x * pv_dropoff(length(p - vec3(f.center)), f.positional.y, decays.x);
   vec3 v = pv_view_point(c, p);
-  if (f.directional.w > 0.5f && v.z > 0.0f)
-    r += f.directional.x * pv_dropoff(pv_directional_u(c, v), f.directional.y, f.directional.z);
-  if (f.painted.w > 0.5f) r += f.painted.x * painted_value;
+  if (on.y && v.z > 0.0f) r += f.directional.x * pv_dropoff(pv_directional_u(c, v), f.directional.y, decays.y);
+  if (on.z) r += f.painted.x * painted_value;
   return r;
 }
+
+// The switches and decays as the influence holds them.
+PV_FN float pv_raw_weight(PvCamera c, PvInfluence f, vec3 p, float painted_value) {
+  bvec3 on = bvec3(f.positional.w > 0.5f, f.directional.w > 0.5f, f.painted.w > 0.5f);
+  return pv_raw_weight_with(c, f, p, painted_value, on, vec2(f.positional.z, f.directional.z));
+}
+
+// Camera i's influence switches and decays: read from the block, or, in a program built for one
+// setup, from constant arrays its defines declare (pv_singh_on, pv_singh_decays), so that
+// pow(t, 2.0) compiles to t * t and switched-off influences vanish: pow with a run-time
+// exponent was most of llvmpipe's per-vertex cost (docs/BENCHMARKS.md).
+#ifndef PV_SINGH_CONSTANTS
+#define PV_SINGH_ON(i) bvec3(singh.influences[i].positional.w > 0.5f, singh.influences[i].directional.w > 0.5f, singh.influences[i].painted.w > 0.5f)
+#define PV_SINGH_DECAYS(i) vec2(singh.influences[i].positional.z, singh.influences[i].directional.z)
+#else
+#define PV_SINGH_ON(i) pv_singh_on[i]
+#define PV_SINGH_DECAYS(i) pv_singh_decays[i]
+#endif
 
 // Normalised weights w_i = r_i / sum r; the master alone when the sum is below 1e-6.
 PV_FN PvWeights pv_normalize_weights(PvWeights raw, int n, int master) {
@@ -182,7 +200,8 @@ PV_FN PvWeights pv_singh_weights(PV_SINGH_PARAM vec3 p, PvWeights painted) {
   PvWeights raw;
   for (int i = 0; i < 4; ++i) raw.w[i] = vec4(0.0f);
   for (int i = 0; i < PV_SINGH_COUNT; ++i)
-    raw.w[i / 4][i % 4] = pv_raw_weight(singh.cameras[i], singh.influences[i], p, pv_weight_at(painted, i));
+    raw.w[i / 4][i % 4] = pv_raw_weight_with(singh.cameras[i], singh.influences[i], p, pv_weight_at(painted, i),
+                                             PV_SINGH_ON(i), PV_SINGH_DECAYS(i));
   return pv_normalize_weights(raw, PV_SINGH_COUNT, singh.setup.y);
 }
 

@@ -38,7 +38,8 @@ namespace pv {
   X(NAMEDFRAMEBUFFERREADBUFFER, NamedFramebufferReadBuffer)                                     \
   X(NAMEDFRAMEBUFFERDRAWBUFFERS, NamedFramebufferDrawBuffers)                                   \
   X(CLEARNAMEDFRAMEBUFFERIV, ClearNamedFramebufferiv) X(CLEARNAMEDFRAMEBUFFERUIV, ClearNamedFramebufferuiv) \
-  X(VERTEXATTRIB4F, VertexAttrib4f)
+  X(VERTEXATTRIB4F, VertexAttrib4f) X(DISPATCHCOMPUTE, DispatchCompute) X(MEMORYBARRIER, MemoryBarrier) \
+  X(PROGRAMUNIFORM1UI, ProgramUniform1ui)
 
 struct GlApi {
 #define PV_GL_MEMBER(type, name) PFNGL##type##PROC name = nullptr;

@@ -1,5 +1,6 @@
 #include "gpu/mesh_renderer.h"
 
+#include <cstdio>
 #include <string>
 
 #include "core/error.h"
@@ -23,6 +24,23 @@ void check_gl(const GlApi& gl, const char* stage) {
   if (error != GL_NO_ERROR) throw RuntimeFailure(std::string("GL error ") + std::to_string(error) + " in " + stage);
 }
 
+// Each camera's influence switches and decays as constant arrays (PV_SINGH_CONSTANTS in
+// singh.glsl). A change of them builds another program (about 0.1 s), so animating a decay costs
+// a compile per frame; positions, radii and intensities stay in the block.
+std::string singh_constants(const PvSingh& singh) {
+  std::string on = "const bvec3 pv_singh_on[16] = bvec3[](", decays = "const vec2 pv_singh_decays[16] = vec2[](";
+  char number[64];
+  for (int i = 0; i < kMaxCameras; ++i) {
+    const PvInfluence& f = singh.influences[i];
+    const char* sep = i ? ", " : "";
+    on += std::string(sep) + "bvec3(" + (f.positional.w > 0.5f ? "true" : "false") + ", " +
+          (f.directional.w > 0.5f ? "true" : "false") + ", " + (f.painted.w > 0.5f ? "true" : "false") + ")";
+    std::snprintf(number, sizeof(number), "%svec2(%.9g, %.9g)", sep, f.positional.z, f.directional.z);
+    decays += number;
+  }
+  return "#define PV_SINGH_CONSTANTS 1\n" + on + ");\n" + decays + ");\n";
+}
+
 // Defines of one program (shaders/mesh.vert, mesh.frag). Separate programs from one source:
 // with Singh's blend in main(), llvmpipe's vertex stage was 5x slower even when the scene had one
 // linear camera, and a run-time camera count kept Mesa from unrolling the camera loops
@@ -37,7 +55,7 @@ std::string program_defines(const PvSingh& singh, const SinghOptions& options, c
   d += define("PV_OUT_DEPTH", on && request.read_depth);
   d += define("PV_OUT_DOMINANT", on && request.singh_dominant);
   d += define("PV_OUT_WEIGHTS", on && request.singh_weights);
-  if (on) d += define("PV_SINGH_COUNT", singh.setup.x) + define("PV_SINGH_BLEND", singh.setup.z);
+  if (on) d += define("PV_SINGH_COUNT", singh.setup.x) + define("PV_SINGH_BLEND", singh.setup.z) + singh_constants(singh);
   return d;
 }
 
@@ -48,7 +66,8 @@ const MeshRenderer::Programs& MeshRenderer::programs(const FrameRequest& request
   auto it = programs_.find(defines);
   if (it == programs_.end()) {
     Programs p{build_program(gl_, shaders::mesh_vert, shaders::mesh_frag, {}, defines),
-               build_program(gl_, shaders::mesh_vert, nullptr, {"gl_Position"}, defines)};
+               build_program(gl_, shaders::mesh_vert, nullptr, {"gl_Position"}, defines),
+               singh_.setup.x > 0 ? build_compute_program(gl_, shaders::singh_vertices_comp, defines) : 0};
     it = programs_.emplace(defines, p).first;
   }
   return it->second;
@@ -56,8 +75,6 @@ const MeshRenderer::Programs& MeshRenderer::programs(const FrameRequest& request
 
 MeshRenderer::MeshRenderer(GlContext& context)
     : gl_(context.gl()), target_(context.gl()), feedback_target_(context.gl()) {
-  // Disabled attributes read these (painted values of a mesh without any: 0, not GL's (0,0,0,1)).
-  for (GLuint attrib = 2; attrib < 6; ++attrib) gl_.VertexAttrib4f(attrib, 0.0f, 0.0f, 0.0f, 0.0f);
   gl_.CreateBuffers(1, &frame_ubo_);
   gl_.NamedBufferData(frame_ubo_, sizeof(FrameUniforms), nullptr, GL_DYNAMIC_DRAW);
   gl_.CreateBuffers(1, &singh_ubo_);
@@ -67,8 +84,8 @@ MeshRenderer::MeshRenderer(GlContext& context)
 
 MeshRenderer::~MeshRenderer() {
   for (GpuMesh& m : meshes_) {
-    const GLuint buffers[] = {m.positions, m.normals, m.indices, m.painted};
-    gl_.DeleteBuffers(m.painted ? 4 : 3, buffers);
+    const GLuint buffers[] = {m.positions, m.normals, m.indices, m.painted, m.singh_clip, m.singh_lighting, m.singh_weights};
+    gl_.DeleteBuffers(7, buffers);  // zeros are ignored
     gl_.DeleteVertexArrays(1, &m.vao);
   }
   gl_.DeleteBuffers(1, &frame_ubo_);
@@ -76,6 +93,7 @@ MeshRenderer::~MeshRenderer() {
   for (const auto& [defines, p] : programs_) {
     gl_.DeleteProgram(p.draw);
     gl_.DeleteProgram(p.feedback);
+    gl_.DeleteProgram(p.compute);
   }
 }
 
@@ -102,16 +120,9 @@ int MeshRenderer::upload(const Mesh& mesh, const std::vector<PvWeights>& painted
     gl_.VertexArrayAttribBinding(m.vao, attrib, attrib);
     gl_.EnableVertexArrayAttrib(m.vao, attrib);
   }
-  if (!painted.empty()) {
-    // Four vec4 attributes (cameras 0-3, 4-7, 8-11, 12-15) from one buffer of PvWeights.
+  if (!painted.empty()) {  // read by Singh's compute pass
     gl_.CreateBuffers(1, &m.painted);
     gl_.NamedBufferData(m.painted, painted.size() * sizeof(PvWeights), painted.data(), GL_STATIC_DRAW);
-    gl_.VertexArrayVertexBuffer(m.vao, 2, m.painted, 0, sizeof(PvWeights));
-    for (GLuint attrib = 2; attrib < 6; ++attrib) {
-      gl_.VertexArrayAttribFormat(m.vao, attrib, 4, GL_FLOAT, GL_FALSE, (attrib - 2) * sizeof(glm::vec4));
-      gl_.VertexArrayAttribBinding(m.vao, attrib, 2);
-      gl_.EnableVertexArrayAttrib(m.vao, attrib);
-    }
   }
   gl_.VertexArrayElementBuffer(m.vao, m.indices);
   check_gl(gl_, "mesh upload");
@@ -123,6 +134,45 @@ void MeshRenderer::set_singh(const PvSingh& singh, const SinghOptions& options) 
   gl_.NamedBufferData(singh_ubo_, sizeof(PvSingh), &singh, GL_DYNAMIC_DRAW);
   singh_ = singh;
   singh_options_ = options;
+}
+
+namespace {
+
+// A buffer of `bytes`, made on first use; attribute `first`.. of `vao` read it as `count` vec4s
+// per vertex, through vertex-buffer binding `first`.
+void ensure_attribute_buffer(const GlApi& gl, GLuint vao, GLuint& buffer, GLsizeiptr bytes, GLuint first, GLuint count) {
+  if (buffer) return;
+  gl.CreateBuffers(1, &buffer);
+  gl.NamedBufferData(buffer, bytes, nullptr, GL_DYNAMIC_COPY);
+  if (count == 0) return;
+  gl.VertexArrayVertexBuffer(vao, first, buffer, 0, static_cast<GLsizei>(count * sizeof(glm::vec4)));
+  for (GLuint k = 0; k < count; ++k) {
+    gl.VertexArrayAttribFormat(vao, first + k, 4, GL_FLOAT, GL_FALSE, k * sizeof(glm::vec4));
+    gl.VertexArrayAttribBinding(vao, first + k, first);
+    gl.EnableVertexArrayAttrib(vao, first + k);
+  }
+}
+
+}  // namespace
+
+void MeshRenderer::run_singh_pass(GpuMesh& m, const glm::mat4& model, GLuint compute, const FrameRequest& request) {
+  const GLsizeiptr n = m.vertex_count;
+  ensure_attribute_buffer(gl_, m.vao, m.singh_clip, n * 16, 2, 1);
+  if (singh_options_.blended_lighting) ensure_attribute_buffer(gl_, m.vao, m.singh_lighting, n * 32, 3, 2);
+  if (request.singh_weights || request.singh_dominant) ensure_attribute_buffer(gl_, m.vao, m.singh_weights, n * 64, 5, 4);
+  if (singh_options_.painted && !m.painted) {  // a mesh uploaded without paint paints 0
+    const std::vector<PvWeights> zero(static_cast<size_t>(n), glsl::pv_zero_weights());
+    gl_.CreateBuffers(1, &m.painted);
+    gl_.NamedBufferData(m.painted, n * 64, zero.data(), GL_STATIC_DRAW);
+  }
+  gl_.UseProgram(compute);
+  gl_.ProgramUniformMatrix4fv(compute, gl_.GetUniformLocation(compute, "model"), 1, GL_FALSE, &model[0][0]);
+  gl_.ProgramUniform1ui(compute, gl_.GetUniformLocation(compute, "vertex_count"), static_cast<GLuint>(n));
+  const GLuint buffers[] = {m.positions, m.painted, m.singh_clip, m.singh_lighting, m.singh_weights};
+  for (GLuint k = 0; k < 5; ++k)
+    if (buffers[k]) gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, k, buffers[k]);
+  gl_.DispatchCompute(static_cast<GLuint>((n + 63) / 64), 1, 1);
+  gl_.MemoryBarrier(GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT);
 }
 
 void MeshRenderer::set_frame_uniforms(const PvCamera& camera, const FrameLighting& lighting) {
@@ -166,10 +216,12 @@ Image MeshRenderer::render(const PvCamera& camera, const FrameLighting& lighting
   gl_.DepthFunc(GL_LESS);
   gl_.Enable(GL_MULTISAMPLE);
   gl_.CullFace(GL_BACK);
-  const GLuint program = programs(request).draw;
-  gl_.UseProgram(program);
+  const Programs& p = programs(request);
+  const GLuint program = p.draw;
   for (const DrawItem& item : items) {
-    const GpuMesh& m = meshes_.at(static_cast<size_t>(item.mesh));
+    GpuMesh& m = meshes_.at(static_cast<size_t>(item.mesh));
+    if (singh) run_singh_pass(m, item.model, p.compute, request);
+    gl_.UseProgram(program);
     set_draw_uniforms(program, item.model, item.color);
     if (item.cull_back_faces) gl_.Enable(GL_CULL_FACE);
     else gl_.Disable(GL_CULL_FACE);
@@ -212,7 +264,7 @@ void MeshRenderer::read_singh_outputs(const TargetReadback& extras, Image& image
 
 std::vector<glm::vec4> MeshRenderer::capture_clip_positions(int mesh, const glm::mat4& model,
                                                             const PvCamera& camera) {
-  const GpuMesh& m = meshes_.at(static_cast<size_t>(mesh));
+  GpuMesh& m = meshes_.at(static_cast<size_t>(mesh));
   GLuint buffer = 0;
   gl_.CreateBuffers(1, &buffer);
   gl_.NamedBufferData(buffer, m.vertex_count * sizeof(glm::vec4), nullptr, GL_STATIC_READ);
@@ -220,7 +272,9 @@ std::vector<glm::vec4> MeshRenderer::capture_clip_positions(int mesh, const glm:
   const float clear[4] = {0, 0, 0, 0};
   feedback_target_.begin({1, 1, 1, false}, clear);
   set_frame_uniforms(camera, FrameLighting{});
-  const GLuint program = programs(FrameRequest{}).feedback;
+  const Programs& p = programs(FrameRequest{});
+  if (singh_.setup.x > 0) run_singh_pass(m, model, p.compute, FrameRequest{});
+  const GLuint program = p.feedback;
   set_draw_uniforms(program, model, glm::vec3(1.0f));
   gl_.UseProgram(program);
   gl_.BindVertexArray(m.vao);

@@ -70,16 +70,19 @@ class MeshRenderer {
  private:
   struct GpuMesh {
     GLuint vao = 0, positions = 0, normals = 0, indices = 0, painted = 0;
+    GLuint singh_clip = 0, singh_lighting = 0, singh_weights = 0;  // Singh's compute pass output, made on first use
     GLsizei vertex_count = 0, index_count = 0;
   };
   void set_frame_uniforms(const PvCamera& camera, const FrameLighting& lighting);
   void set_draw_uniforms(GLuint program, const glm::mat4& model, const glm::vec3& color);
   const GlApi& gl_;
   struct Programs {
-    GLuint draw = 0, feedback = 0;
+    GLuint draw = 0, feedback = 0, compute = 0;  // compute: Singh's per-vertex pass (0 = linear)
   };
   // The programs of the current setup and these outputs, built on first use.
   const Programs& programs(const FrameRequest& request);
+  // Singh's per-vertex compute pass for one draw of `m` (the vertex program reads its results).
+  void run_singh_pass(GpuMesh& m, const glm::mat4& model, GLuint compute, const FrameRequest& request);
   void read_singh_outputs(const TargetReadback& extras, Image& image) const;
   std::map<std::string, Programs> programs_;  // by their defines
   PvSingh singh_{};

@@ -22,6 +22,8 @@ GLuint compile_stage(const GlApi& gl, GLenum stage, const char* body, const char
   throw RuntimeFailure(std::string("compiling the ") + stage_name + " shader failed: " + log);
 }
 
+GLuint checked_link(const GlApi& gl, GLuint program);
+
 }  // namespace
 
 GLuint build_program(const GlApi& gl, const char* vertex_source, const char* fragment_source,
@@ -38,6 +40,21 @@ GLuint build_program(const GlApi& gl, const char* vertex_source, const char* fra
   gl.LinkProgram(program);
   gl.DeleteShader(vs);
   if (fs) gl.DeleteShader(fs);
+  return checked_link(gl, program);
+}
+
+GLuint build_compute_program(const GlApi& gl, const char* source, const std::string& defines) {
+  const GLuint cs = compile_stage(gl, GL_COMPUTE_SHADER, source, "compute", defines);
+  const GLuint program = gl.CreateProgram();
+  gl.AttachShader(program, cs);
+  gl.LinkProgram(program);
+  gl.DeleteShader(cs);
+  return checked_link(gl, program);
+}
+
+namespace {
+
+GLuint checked_link(const GlApi& gl, GLuint program) {
   GLint ok = GL_FALSE;
   gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
   if (ok == GL_TRUE) return program;
@@ -47,4 +64,5 @@ GLuint build_program(const GlApi& gl, const char* vertex_source, const char* fra
   throw RuntimeFailure(std::string("linking a shader program failed: ") + log);
 }
 
+}  // namespace
 }  // namespace pv

@@ -16,4 +16,7 @@ namespace pv {
 GLuint build_program(const GlApi& gl, const char* vertex_source, const char* fragment_source,
                      const std::vector<const char*>& feedback_varyings = {}, const std::string& defines = "");
 
+// The compute program of `source`, with the same prepended headers and defines.
+GLuint build_compute_program(const GlApi& gl, const char* source, const std::string& defines = "");
+
 }  // namespace pv

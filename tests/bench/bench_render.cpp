@@ -68,28 +68,45 @@ void BM_WarmFrame(benchmark::State& state, Backend backend) {
   state.counters["triangles"] = static_cast<double>(mesh.indices.size() / 3);
 }
 
-// Singh's blend with 8 cameras round the dragon, positional and directional influence on each
-// (issue 3's benchmark), no MSAA, two-sided: compare with BM_WarmFrame/egl/samples:1/cull:0.
-void BM_WarmFrameSingh8(benchmark::State& state) {
+// Issue 3's benchmark: Singh's blend of 8 cameras on an arc in front of the dragon (70 degrees
+// wide), each with a positional influence on its own stretch of the body and a directional one,
+// against the plain linear frame of the arc's middle camera, same mesh, same run. No MSAA,
+// two-sided. Args: cameras (0 = that linear camera alone), blend (0 camera, 1 points).
+// Counter covered = fraction of pixels drawn: the frames' fragment work differs with it.
+void BM_WarmFrameSingh(benchmark::State& state) {
   const Mesh& mesh = dragon();
   Scene scene = dragon_scene();
   scene.output.samples = 1;
-  for (int i = 0; i < 8; ++i) {
-    const float a = 2.0f * 3.14159265f * static_cast<float>(i) / 8.0f;
+  scene.output.background = glm::vec4(0.0f);  // alpha = coverage
+  const glm::vec3 center(-0.01f, 0.12f, 0.0f);
+  auto arc_camera = [&](float degrees) {
+    const float a = glm::radians(degrees);
+    LinearCamera c = scene.camera;
+    c.eye = center + glm::vec3(0.3f * std::sin(a), 0.08f, 0.3f * std::cos(a));
+    c.center = center;
+    return c;
+  };
+  scene.camera = arc_camera(0.0f);
+  for (int i = 0; i < state.range(0); ++i) {
     ExploratoryCamera e;
-    e.camera = scene.camera;
-    e.camera.eye = glm::vec3(-0.01f + 0.3f * std::sin(a), 0.15f, 0.3f * std::cos(a));
-    e.base = 0.1f;
-    e.positional = {true, 1.0f, 0.08f, 2.0f};
-    e.directional = {true, 1.0f, 1.0f, 1.0f};
+    e.camera = arc_camera(-35.0f + 10.0f * static_cast<float>(i));
+    e.camera.center = center + glm::vec3(-0.08f + 0.023f * static_cast<float>(i), 0.0f, 0.0f);
+    e.base = 0.05f;
+    e.positional = {true, 1.0f, 0.06f, 2.0f};
+    e.directional = {true, 0.5f, 1.0f, 1.0f};
     scene.cameras.push_back(e);
   }
+  if (!scene.cameras.empty()) scene.camera = scene.cameras[0].camera;
+  scene.blend = state.range(1) ? BlendMode::Points : BlendMode::Camera;
   SceneRenderer renderer(scene, {mesh}, Backend::Egl);
-  renderer.render(0);
+  Image image = renderer.render(0);
   for (auto _ : state) {
-    Image image = renderer.render(0);
+    image = renderer.render(0);
     benchmark::DoNotOptimize(image.rgba.data());
   }
+  double covered = 0.0;
+  for (size_t i = 3; i < image.rgba.size(); i += 4) covered += image.rgba[i] > 0.5f;
+  state.counters["covered"] = covered / (image.rgba.size() / 4);
 }
 
 BENCHMARK(BM_LoadDragon)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
@@ -98,7 +115,8 @@ BENCHMARK_CAPTURE(BM_FirstFrame, osmesa, Backend::OSMesa)->Unit(benchmark::kMill
 // Args: samples per pixel, back-face culling (0 = two-sided, the default; 1 = "back_faces": "cull").
 BENCHMARK_CAPTURE(BM_WarmFrame, egl, Backend::Egl)->ArgNames({"samples", "cull"})->ArgsProduct({{1, 4}, {0, 1}})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
-BENCHMARK(BM_WarmFrameSingh8)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_WarmFrameSingh)->ArgNames({"cameras", "blend"})->Args({0, 0})->Args({8, 0})->Args({8, 1})
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_WarmFrame, osmesa, Backend::OSMesa)->ArgNames({"samples", "cull"})->ArgsProduct({{1, 4}, {0, 1}})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 

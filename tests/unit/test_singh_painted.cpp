@@ -153,7 +153,9 @@ TEST(SinghOutputs, WeightsDominantAndDepthChannels) {
     const float a = image.rgba[p * 4 + 3], w0 = image.channels[0].values[p], w1 = image.channels[1].values[p];
     const float dominant = image.channels[2].values[p];
     EXPECT_NEAR(w0 + w1, a, 1e-3) << "pixel " << p;
-    if (a == 0.0f) EXPECT_EQ(dominant, -1.0f) << "pixel " << p;
+    if (a == 0.0f) {
+      EXPECT_EQ(dominant, -1.0f) << "pixel " << p;
+    }
     if (a == 1.0f) {
       ++covered;
       // One fragment per pixel writes both (with multisampling, one sample gives the index and

@@ -1,0 +1,37 @@
+// Singh's per-vertex stage as a compute pass, run on the GPU before each draw of a mesh: every
+// vertex's weights and blended clip position (singh.glsl), once per vertex. The draw's vertex
+// program (mesh.vert) reads the results as attributes. Why not in the vertex program itself:
+// llvmpipe runs vertex programs on one thread and shades a vertex again whenever its small
+// vertex cache misses, while compute work is spread over all cores (docs/BENCHMARKS.md).
+// Defines as mesh.vert's (PV_SINGH_COUNT, PV_SINGH_BLEND, PV_SINGH_PAINTED,
+// PV_SINGH_BLENDED_LIGHTING, PV_SINGH_WEIGHTS).
+
+layout(local_size_x = 64) in;
+
+layout(std430, binding = 0) readonly buffer Positions { float positions[]; };  // object space, xyz per vertex
+layout(std430, binding = 1) readonly buffer Painted { vec4 painted[]; };       // 4 per vertex: cameras 0-3 .. 12-15
+layout(std430, binding = 2) writeonly buffer Clip { vec4 clip[]; };            // per vertex: clip coordinates
+layout(std430, binding = 3) writeonly buffer Lighting { vec4 lighting[]; };    // 2 per vertex: blended rotation, blended eye (world)
+layout(std430, binding = 4) writeonly buffer Weights { vec4 weights[]; };      // 4 per vertex: w_0..w_15
+
+uniform mat4 model;         // object -> world
+uniform uint vertex_count;  // vertices of the mesh
+
+void main() {
+  uint v = gl_GlobalInvocationID.x;
+  if (v >= vertex_count) return;
+  vec3 world = vec3(model * vec4(positions[3u * v], positions[3u * v + 1u], positions[3u * v + 2u], 1.0f));
+  PvWeights paint = pv_zero_weights();
+#if PV_SINGH_PAINTED
+  for (int k = 0; k < 4; ++k) paint.w[k] = painted[4u * v + uint(k)];
+#endif
+  PvWeights w = pv_singh_weights(world, paint);
+  clip[v] = pv_singh_clip_weighted(w, world);
+#if PV_SINGH_BLENDED_LIGHTING
+  lighting[2u * v] = pv_blend_rotation(w);
+  lighting[2u * v + 1u] = vec4(pv_blend_eye(w), 0.0f);
+#endif
+#if PV_SINGH_WEIGHTS
+  for (int k = 0; k < 4; ++k) weights[4u * v + uint(k)] = w.w[k];
+#endif
+}
