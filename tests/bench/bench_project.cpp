@@ -27,7 +27,7 @@ const Mesh& project_dragon() {
   return mesh;
 }
 
-// BM_WarmFrameSingh8's setup (bench_render.cpp): 8 cameras round the dragon, base 0.1, positional
+// 8 cameras round the dragon (the first GPU benchmark's ring, kept for these figures), base 0.1, positional
 // (I 1, R 0.08, k 2) and directional (I 1, R 1, k 1) influence on each; blend `camera` or `points`.
 Scene dragon_singh8_scene(BlendMode blend) {
   Scene scene = parse_scene(nlohmann::json::parse(R"({
