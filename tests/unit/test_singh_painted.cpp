@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -87,6 +88,33 @@ TEST(SinghPainted, VaryingPaintMatchesTheCpuTwin) {
   EXPECT_LT(worst_project, 1e-4);
   EXPECT_LT(w1_min, 0.1);  // the paint really varies the weights
   EXPECT_GT(w1_max, 0.7);
+}
+
+// A real file's vertex property as the paint: the scanned bunny's per-vertex "confidence" (PLY),
+// through the scene, subdivided once (the paint interpolated), on the GPU and in the CPU twin.
+TEST(SinghPainted, PlyVertexPropertyPaintsThroughTheScene) {
+  const char* data = std::getenv("POLYVIEW_DATA");
+  ASSERT_NE(data, nullptr) << "run through ctest (the test_data fixture sets POLYVIEW_DATA)";
+  const std::string text = R"({
+    "output": {"width": 96, "height": 64},
+    "cameras": [
+      {"eye": [0, 0.1, 0.4], "center": [-0.02, 0.1, 0], "fov_y": 40, "base": 0.2},
+      {"eye": [0.35, 0.1, 0.2], "center": [-0.02, 0.1, 0], "fov_y": 40, "painted": {"intensity": 2, "attribute": "confidence"}}],
+    "meshes": [{"file": "${POLYVIEW_DATA}/bunny.ply", "subdivide": 1}]})";
+  const Scene scene = parse_scene(nlohmann::json::parse(text), "bunny_painted.json", ".");
+  const std::vector<Mesh> meshes = load_scene_meshes(scene);
+  const std::vector<PvWeights> painted = painted_values(scene, meshes[0]);
+  ASSERT_EQ(painted.size(), meshes[0].positions.size());
+  float lo = 1.0f, hi = 0.0f;
+  for (const PvWeights& p : painted) lo = std::min(lo, glsl::pv_weight_at(p, 1)), hi = std::max(hi, glsl::pv_weight_at(p, 1));
+  EXPECT_LT(lo, 0.3f);  // the scan's confidence varies over the surface
+  EXPECT_GT(hi, 0.8f);
+  const std::vector<glm::vec3> gpu = gpu_screen(scene, meshes);
+  const PvSingh singh = singh_uniforms(scene);
+  double worst = 0.0;
+  for (size_t v = 0; v < gpu.size(); ++v)
+    worst = std::max<double>(worst, glm::length(gpu[v] - glsl::pv_screen_from_clip(glsl::pv_singh_clip(singh, meshes[0].positions[v], painted[v]))));
+  EXPECT_LT(worst, 1e-4);
 }
 
 TEST(SinghPainted, WeightsFileAttachesBeforeSubdivision) {
