@@ -2,6 +2,7 @@
 set(shader_entries
   projection_glsl=${CMAKE_CURRENT_SOURCE_DIR}/projection.glsl
   singh_glsl=${CMAKE_CURRENT_SOURCE_DIR}/singh.glsl
+  widgets_glsl=${CMAKE_CURRENT_SOURCE_DIR}/widgets.glsl
   mesh_vert=${CMAKE_CURRENT_SOURCE_DIR}/mesh.vert
   mesh_frag=${CMAKE_CURRENT_SOURCE_DIR}/mesh.frag
   singh_vertices_comp=${CMAKE_CURRENT_SOURCE_DIR}/singh_vertices.comp)

@@ -5,6 +5,7 @@
 //                    integer target resolves to one sample, so edges never average depths)
 //   PV_OUT_DOMINANT  location 2, R32I: the index of the largest interpolated weight
 //   PV_OUT_WEIGHTS   locations 3..6, RGBA32F: the interpolated weights, four cameras each
+// PV_WIDGET_HARD: fragments of triangles that span a clipping widget's cut are discarded.
 
 layout(std140, binding = 0) uniform Frame {
   PvCamera camera;
@@ -24,6 +25,9 @@ layout(location = 0) out vec4 frag_color;
 #if PV_OUT_DOMINANT || PV_OUT_WEIGHTS
 in vec4 singh_weights[4];
 #endif
+#if PV_WIDGET_HARD
+in vec2 clip_group;
+#endif
 #if PV_OUT_DEPTH
 layout(location = 1) out uint depth_bits;
 #endif
@@ -38,6 +42,12 @@ layout(location = 6) out vec4 weights3;
 #endif
 
 void main() {
+#if PV_WIDGET_HARD
+  // A triangle whose corners belong to different clipping groups spans the cut: it would be
+  // stretched from the model to the cut-out, so it is not drawn. The interpolated (g, g^2) of
+  // corners that differ have a variance E[g^2] - E[g]^2 > 0 everywhere inside the triangle.
+  if (clip_group.y - clip_group.x * clip_group.x > 1e-4f) discard;
+#endif
   vec3 n = normalize(world_normal);
   vec3 to_eye = normalize(vec3(camera.eye) - shading_position);
   // Two-sided: turn the normal towards the viewer (mirroring viewports flip the winding).

@@ -5,6 +5,7 @@
 //   PV_SINGH            1 = Singh's cameras (the block "Singh"), 0 = the linear camera
 //   PV_SINGH_BLENDED_LIGHTING  1 = Singh's lighting: normals as each vertex's blended camera sees them
 //   PV_SINGH_WEIGHTS    1 = pass the weights on (the fragment stage writes them or the dominant camera)
+//   PV_WIDGET_HARD      1 = pass each vertex's clipping group on (mesh.frag cuts mixed triangles)
 
 layout(std140, binding = 0) uniform Frame {
   PvCamera camera;           // the linear camera of this frame (Singh: the master)
@@ -30,6 +31,10 @@ layout(location = 2) in vec4 singh_clip;      // clip coordinates of Singh's ble
 layout(location = 3) in vec4 blend_rotation;  // the vertex's blended rotation (quaternion)
 layout(location = 4) in vec4 blend_eye;       // xyz = its blended eye (world)
 #endif
+#if PV_WIDGET_HARD
+layout(location = 9) in float hard_group;  // the clipping camera that draws the vertex (0 = none)
+out vec2 clip_group;  // (g, g^2): interpolated, their variance is 0 only where all corners agree
+#endif
 #if PV_SINGH_WEIGHTS
 layout(location = 5) in vec4 weights0;  // w_0..w_3
 layout(location = 6) in vec4 weights1;  // w_4..w_7
@@ -46,6 +51,9 @@ void main() {
   world_normal = normal_matrix * normal;
 #if PV_SINGH
   gl_Position = singh_clip;
+#if PV_WIDGET_HARD
+  clip_group = vec2(hard_group, hard_group * hard_group);
+#endif
 #if PV_SINGH_BLENDED_LIGHTING
   // The vertex's frame as its blended camera sees it, moved to where the master sees it that way.
   world_normal = pv_blended_lighting_vector(blend_rotation, world_normal);

@@ -4,7 +4,9 @@
 // llvmpipe runs vertex programs on one thread and shades a vertex again whenever its small
 // vertex cache misses, while compute work is spread over all cores (docs/BENCHMARKS.md).
 // Defines as mesh.vert's (PV_SINGH_COUNT, PV_SINGH_BLEND, PV_SINGH_PAINTED,
-// PV_SINGH_BLENDED_LIGHTING, PV_SINGH_WEIGHTS).
+// PV_SINGH_BLENDED_LIGHTING, PV_SINGH_WEIGHTS), and PV_WIDGETS: the weights come from the
+// widgets' volumes (widgets.glsl) instead of Singh's influences; PV_WIDGET_HARD: clipping
+// widgets, each vertex's hard group goes to the buffer Groups.
 
 layout(local_size_x = 64) in;
 
@@ -13,6 +15,7 @@ layout(std430, binding = 1) readonly buffer Painted { vec4 painted[]; };       /
 layout(std430, binding = 2) writeonly buffer Clip { vec4 clip[]; };            // per vertex: clip coordinates
 layout(std430, binding = 3) writeonly buffer Lighting { vec4 lighting[]; };    // 2 per vertex: blended rotation, blended eye (world)
 layout(std430, binding = 4) writeonly buffer Weights { vec4 weights[]; };      // 4 per vertex: w_0..w_15
+layout(std430, binding = 5) writeonly buffer Groups { float groups[]; };       // per vertex: its clipping camera, 0 = none
 
 uniform mat4 model;         // object -> world
 uniform uint vertex_count;  // vertices of the mesh
@@ -25,7 +28,14 @@ void main() {
 #if PV_SINGH_PAINTED
   for (int k = 0; k < 4; ++k) paint.w[k] = painted[4u * v + uint(k)];
 #endif
+#if PV_WIDGETS
+  PvWeights w = pv_widget_weights(world);
+#if PV_WIDGET_HARD
+  groups[v] = pv_hard_group(world);
+#endif
+#else
   PvWeights w = pv_singh_weights(world, paint);
+#endif
   clip[v] = pv_singh_clip_weighted(w, world);
 #if PV_SINGH_BLENDED_LIGHTING
   lighting[2u * v] = pv_blend_rotation(w);

@@ -1,2 +1,2 @@
-add_library(pv_camera STATIC camera.cpp singh.cpp)
+add_library(pv_camera STATIC camera.cpp singh.cpp widget_cameras.cpp)
 target_link_libraries(pv_camera PUBLIC pv_core pv_shaders glm::glm PRIVATE polyview_warnings)

@@ -1,5 +1,5 @@
 // polyview camera: the CPU twin of the vertex program, compiled from the very same sources
-// (shaders/projection.glsl, shaders/singh.glsl) with GLM standing in for GLSL's types and functions.
+// (shaders/projection.glsl, shaders/singh.glsl, shaders/widgets.glsl) with GLM standing in for GLSL's types and functions.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -9,6 +9,7 @@ namespace pv::glsl {
 using namespace glm;
 #include "projection.glsl"
 #include "singh.glsl"
+#include "widgets.glsl"
 }  // namespace pv::glsl
 #undef PV_FN
 

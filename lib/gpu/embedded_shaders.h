@@ -5,6 +5,7 @@
 namespace pv::shaders {
 extern const char* const projection_glsl;  // shared projection math (also compiled as C++)
 extern const char* const singh_glsl;       // shared Singh blend math (also compiled as C++)
+extern const char* const widgets_glsl;     // shared widget volumes and weights (also compiled as C++)
 extern const char* const mesh_vert;
 extern const char* const mesh_frag;
 extern const char* const singh_vertices_comp;  // Singh's per-vertex compute pass

@@ -45,7 +45,20 @@ std::string singh_constants(const PvSingh& singh) {
 // with Singh's blend in main(), llvmpipe's vertex stage was 5x slower even when the scene had one
 // linear camera, and a run-time camera count kept Mesa from unrolling the camera loops
 // (docs/BENCHMARKS.md).
-std::string program_defines(const PvSingh& singh, const SinghOptions& options, const FrameRequest& request) {
+// The widgets' parents as a constant array (PV_WIDGET_CONSTANTS in widgets.glsl), and whether
+// any widget is hard (clipping).
+std::string widget_constants(const PvWidgetBlock& widgets) {
+  std::string parents = "#define PV_WIDGET_CONSTANTS 1\nconst int pv_widget_parent[16] = int[](";
+  bool hard = false;
+  for (int i = 0; i < kMaxCameras; ++i) {
+    parents += (i ? ", " : "") + std::to_string(widgets.volumes[i].relation.x);
+    hard = hard || widgets.volumes[i].radii.w > 0.5f;
+  }
+  return parents + ");\n#define PV_WIDGET_HARD " + (hard ? "1" : "0") + "\n";
+}
+
+std::string program_defines(const PvSingh& singh, const SinghOptions& options, const PvWidgetBlock* widgets,
+                            const FrameRequest& request) {
   const bool on = singh.setup.x > 0;
   auto define = [](const char* name, int value) { return std::string("#define ") + name + " " + std::to_string(value) + "\n"; };
   std::string d = define("PV_SINGH", on);
@@ -56,13 +69,15 @@ std::string program_defines(const PvSingh& singh, const SinghOptions& options, c
   d += define("PV_OUT_DOMINANT", on && request.singh_dominant);
   d += define("PV_OUT_WEIGHTS", on && request.singh_weights);
   if (on) d += define("PV_SINGH_COUNT", singh.setup.x) + define("PV_SINGH_BLEND", singh.setup.z) + singh_constants(singh);
+  d += define("PV_WIDGETS", on && widgets);
+  d += on && widgets ? widget_constants(*widgets) : define("PV_WIDGET_HARD", 0);
   return d;
 }
 
 }  // namespace
 
 const MeshRenderer::Programs& MeshRenderer::programs(const FrameRequest& request) {
-  const std::string defines = program_defines(singh_, singh_options_, request);
+  const std::string defines = program_defines(singh_, singh_options_, use_widgets_ ? &widgets_ : nullptr, request);
   auto it = programs_.find(defines);
   if (it == programs_.end()) {
     Programs p{build_program(gl_, shaders::mesh_vert, shaders::mesh_frag, {}, defines),
@@ -84,12 +99,13 @@ MeshRenderer::MeshRenderer(GlContext& context)
 
 MeshRenderer::~MeshRenderer() {
   for (GpuMesh& m : meshes_) {
-    const GLuint buffers[] = {m.positions, m.normals, m.indices, m.painted, m.singh_clip, m.singh_lighting, m.singh_weights};
-    gl_.DeleteBuffers(7, buffers);  // zeros are ignored
+    const GLuint buffers[] = {m.positions, m.normals, m.indices, m.painted, m.singh_clip, m.singh_lighting, m.singh_weights, m.groups};
+    gl_.DeleteBuffers(8, buffers);  // zeros are ignored
     gl_.DeleteVertexArrays(1, &m.vao);
   }
   gl_.DeleteBuffers(1, &frame_ubo_);
   gl_.DeleteBuffers(1, &singh_ubo_);
+  if (widgets_ubo_) gl_.DeleteBuffers(1, &widgets_ubo_);
   for (const auto& [defines, p] : programs_) {
     gl_.DeleteProgram(p.draw);
     gl_.DeleteProgram(p.feedback);
@@ -134,6 +150,14 @@ void MeshRenderer::set_singh(const PvSingh& singh, const SinghOptions& options) 
   gl_.NamedBufferData(singh_ubo_, sizeof(PvSingh), &singh, GL_DYNAMIC_DRAW);
   singh_ = singh;
   singh_options_ = options;
+  use_widgets_ = false;
+}
+
+void MeshRenderer::set_widgets(const PvWidgetBlock& widgets) {
+  if (!widgets_ubo_) gl_.CreateBuffers(1, &widgets_ubo_);
+  gl_.NamedBufferData(widgets_ubo_, sizeof(PvWidgetBlock), &widgets, GL_DYNAMIC_DRAW);
+  widgets_ = widgets;
+  use_widgets_ = true;
 }
 
 namespace {
@@ -160,6 +184,14 @@ void MeshRenderer::run_singh_pass(GpuMesh& m, const glm::mat4& model, GLuint com
   ensure_attribute_buffer(gl_, m.vao, m.singh_clip, n * 16, 2, 1);
   if (singh_options_.blended_lighting) ensure_attribute_buffer(gl_, m.vao, m.singh_lighting, n * 32, 3, 2);
   if (request.singh_weights || request.singh_dominant) ensure_attribute_buffer(gl_, m.vao, m.singh_weights, n * 64, 5, 4);
+  if (use_widgets_ && !m.groups) {  // one float per vertex, attribute 9
+    gl_.CreateBuffers(1, &m.groups);
+    gl_.NamedBufferData(m.groups, n * 4, nullptr, GL_DYNAMIC_COPY);
+    gl_.VertexArrayVertexBuffer(m.vao, 9, m.groups, 0, sizeof(float));
+    gl_.VertexArrayAttribFormat(m.vao, 9, 1, GL_FLOAT, GL_FALSE, 0);
+    gl_.VertexArrayAttribBinding(m.vao, 9, 9);
+    gl_.EnableVertexArrayAttrib(m.vao, 9);
+  }
   if (singh_options_.painted && !m.painted) {  // a mesh uploaded without paint paints 0
     const std::vector<PvWeights> zero(static_cast<size_t>(n), glsl::pv_zero_weights());
     gl_.CreateBuffers(1, &m.painted);
@@ -168,8 +200,8 @@ void MeshRenderer::run_singh_pass(GpuMesh& m, const glm::mat4& model, GLuint com
   gl_.UseProgram(compute);
   gl_.ProgramUniformMatrix4fv(compute, gl_.GetUniformLocation(compute, "model"), 1, GL_FALSE, &model[0][0]);
   gl_.ProgramUniform1ui(compute, gl_.GetUniformLocation(compute, "vertex_count"), static_cast<GLuint>(n));
-  const GLuint buffers[] = {m.positions, m.painted, m.singh_clip, m.singh_lighting, m.singh_weights};
-  for (GLuint k = 0; k < 5; ++k)
+  const GLuint buffers[] = {m.positions, m.painted, m.singh_clip, m.singh_lighting, m.singh_weights, m.groups};
+  for (GLuint k = 0; k < 6; ++k)
     if (buffers[k]) gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, k, buffers[k]);
   gl_.DispatchCompute(static_cast<GLuint>((n + 63) / 64), 1, 1);
   gl_.MemoryBarrier(GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT);
@@ -188,6 +220,7 @@ void MeshRenderer::set_frame_uniforms(const PvCamera& camera, const FrameLightin
   gl_.NamedBufferSubData(frame_ubo_, 0, sizeof(u), &u);
   gl_.BindBufferBase(GL_UNIFORM_BUFFER, 0, frame_ubo_);
   gl_.BindBufferBase(GL_UNIFORM_BUFFER, 1, singh_ubo_);
+  if (widgets_ubo_) gl_.BindBufferBase(GL_UNIFORM_BUFFER, 2, widgets_ubo_);
 }
 
 void MeshRenderer::set_draw_uniforms(GLuint program, const glm::mat4& model, const glm::vec3& color) {

@@ -62,6 +62,10 @@ class MeshRenderer {
   // Singh's cameras for the following frames; setup.x = 0 (the default) draws with the linear
   // camera. The first call for a camera count and blend mode builds their programs.
   void set_singh(const PvSingh& singh, const SinghOptions& options = {});
+  // The widgets' volumes for the following frames (set after set_singh, whose cameras are the
+  // default camera and the widgets' local cameras, blended as points): the weights then come
+  // from the volumes (shaders/widgets.glsl). set_singh again without this ends widget frames.
+  void set_widgets(const PvWidgetBlock& widgets);
   Image render(const PvCamera& camera, const FrameLighting& lighting,
                const std::vector<DrawItem>& items, const FrameRequest& request);
   // gl_Position of every vertex of a mesh, as the vertex program computes it.
@@ -70,7 +74,7 @@ class MeshRenderer {
  private:
   struct GpuMesh {
     GLuint vao = 0, positions = 0, normals = 0, indices = 0, painted = 0;
-    GLuint singh_clip = 0, singh_lighting = 0, singh_weights = 0;  // Singh's compute pass output, made on first use
+    GLuint singh_clip = 0, singh_lighting = 0, singh_weights = 0, groups = 0;  // the compute pass's output, made on first use
     GLsizei vertex_count = 0, index_count = 0;
   };
   void set_frame_uniforms(const PvCamera& camera, const FrameLighting& lighting);
@@ -87,6 +91,9 @@ class MeshRenderer {
   std::map<std::string, Programs> programs_;  // by their defines
   PvSingh singh_{};
   SinghOptions singh_options_;
+  PvWidgetBlock widgets_{};
+  bool use_widgets_ = false;
+  GLuint widgets_ubo_ = 0;
   GLuint frame_ubo_ = 0, singh_ubo_ = 0;
   std::vector<GpuMesh> meshes_;
   RenderTarget target_;           // frames, kept at the frame size between renders

@@ -9,9 +9,9 @@ namespace {
 GLuint compile_stage(const GlApi& gl, GLenum stage, const char* body, const char* stage_name,
                      const std::string& defines) {
   const char* parts[] = {"#version 450 core\n#define PV_FN\n", defines.c_str(), "\n", shaders::projection_glsl, "\n",
-                         shaders::singh_glsl, "\n#line 1 1\n", body};
+                         shaders::singh_glsl, "\n", shaders::widgets_glsl, "\n#line 1 1\n", body};
   const GLuint shader = gl.CreateShader(stage);
-  gl.ShaderSource(shader, 8, parts, nullptr);
+  gl.ShaderSource(shader, 10, parts, nullptr);
   gl.CompileShader(shader);
   GLint ok = GL_FALSE;
   gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);

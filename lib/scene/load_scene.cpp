@@ -118,19 +118,22 @@ glm::mat4 read_transform(JsonFields& f) {
   if (const Json* s = f.get("scale"); s && s->is_number()) scale = glm::vec3(static_cast<float>(f.number("scale", 1.0)));
   else scale = f.vec3("scale", scale);
   if (scale.x == 0.0f || scale.y == 0.0f || scale.z == 0.0f) f.fail("scale", "has a zero factor; expected non-zero scales");
-  glm::mat4 rotate(1.0f);
-  if (const Json* r = f.get("rotate")) {
-    JsonFields rf(*r, f.pointer("rotate"), f.file());
-    const glm::vec3 axis = rf.vec3("axis", glm::vec3(0.0f, 1.0f, 0.0f));
-    const float degrees = static_cast<float>(rf.number("degrees", 0.0));
-    rf.finish();
-    if (glm::length(axis) < 1e-12f) rf.fail("axis", "is the zero vector; expected a direction");
-    rotate = glm::rotate(glm::mat4(1.0f), glm::radians(degrees), glm::normalize(axis));
-  }
+  const glm::mat4 rotate(read_rotation(f, "rotate"));
   return glm::translate(glm::mat4(1.0f), translate) * rotate * glm::scale(glm::mat4(1.0f), scale);
 }
 
 }  // namespace
+
+glm::mat3 read_rotation(JsonFields& f, std::string_view key) {
+  const Json* r = f.get(key);
+  if (!r) return glm::mat3(1.0f);
+  JsonFields rf(*r, f.pointer(key), f.file());
+  const glm::vec3 axis = rf.vec3("axis", glm::vec3(0.0f, 1.0f, 0.0f));
+  const float degrees = static_cast<float>(rf.number("degrees", 0.0));
+  rf.finish();
+  if (glm::length(axis) < 1e-12f) rf.fail("axis", "is the zero vector; expected a direction");
+  return glm::mat3(glm::rotate(glm::mat4(1.0f), glm::radians(degrees), glm::normalize(axis)));
+}
 
 std::string read_input_file(JsonFields& f, std::string_view key, const std::filesystem::path& base_dir) {
   std::filesystem::path p = expand_environment(f.string(key, ""), f, key);
@@ -225,6 +228,7 @@ Scene parse_scene(const Json& document, const std::string& file, const std::file
     f.finish();
   }
   read_singh_cameras(root, scene, base_dir);
+  read_widgets(root, scene);
   scene.meshes = read_list<MeshItem>(root, "meshes", [&](JsonFields& f) { return read_mesh(f, base_dir); });
   if (scene.meshes.empty()) root.fail("meshes", "expected an array of at least one mesh");
   if (root.has("lights")) scene.lights = read_list<Light>(root, "lights", read_light);

@@ -80,6 +80,35 @@ struct ExploratoryCamera {
   Painted painted;         // per-vertex values painted for this camera
 };
 
+// A widget's source volume (the widgets paper, section 9; DESIGN.md, "Widgets"): a sphere with
+// the fall-off of eq. 3 between r_in and r_out, or an oriented box with a fall-off width.
+struct WidgetVolume {
+  bool box = false;
+  glm::vec3 center{0.0f};           // world
+  float r_in = 0.5f, r_out = 1.0f;  // sphere: world units, 0 <= r_in < r_out
+  glm::vec3 half_size{0.5f};        // box: half extents along its axes, world units, > 0
+  glm::mat3 axes{1.0f};             // box: columns = its unit axes in world space ("rotate")
+  float falloff = 0.0f;             // box: fall-off width outside it, world units (0 = hard edge)
+};
+
+enum class WidgetType { Unwrap, Clip, Fisheye };
+
+// One widget of the widgets paper: its volume, its local camera's parameters, its destination
+// (where its volume appears on screen) and its relations to other widgets.
+struct Widget {
+  WidgetType type = WidgetType::Unwrap;
+  std::string id;                 // unique
+  WidgetVolume volume;
+  bool has_normal = false;        // unwrap: the surface normal at the center, given...
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};  // ...or taken from the mesh near the center (world, unit)
+  float magnification = 2.0f;     // fisheye: m > 0
+  bool auto_destination = true;   // "destination": "auto" (sections 6.2, 7.1) or {center, scale}
+  glm::vec2 destination_center{0.0f};  // canonical screen space: where the volume's center lands
+  float destination_scale = 1.0f;      // times the local camera's zoom, > 0
+  int parent = -1;                // index into widgets ("parent": id): its local camera is this one's default camera
+  int chain = -1;                 // index into widgets ("chain": id of the previous widget of the chain)
+};
+
 enum class BlendMode { Camera, Points };
 // How Singh scenes are lit: normals in world space seen from the master (the widgets paper), or
 // each vertex's local frame as its blended camera sees it (Singh's choice).
@@ -93,6 +122,7 @@ struct Scene {
   int master = 0;                          // index into cameras
   BlendMode blend = BlendMode::Camera;     // Singh's interpolated camera, or blended points
   SinghLighting lighting = SinghLighting::World;
+  std::vector<Widget> widgets;             // the widgets paper's widgets over `camera` (the default camera)
   std::vector<MeshItem> meshes;
   std::vector<Light> lights;   // absent in the file: one headlight
   glm::vec3 ambient{0.08f};    // linear RGB

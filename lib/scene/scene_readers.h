@@ -16,4 +16,10 @@ std::string read_input_file(JsonFields& f, std::string_view key, const std::file
 // "aovs" that need them, validated (load_singh.cpp).
 void read_singh_cameras(JsonFields& root, Scene& scene, const std::filesystem::path& base_dir);
 
+// The "widgets" of the root object, validated with their relations (load_widgets.cpp).
+void read_widgets(JsonFields& root, Scene& scene);
+
+// A rotation {"axis": [x, y, z], "degrees": a} at `key` of `f` as a matrix (identity when absent).
+glm::mat3 read_rotation(JsonFields& f, std::string_view key);
+
 }  // namespace pv

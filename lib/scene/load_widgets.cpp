@@ -1,0 +1,151 @@
+// Scene loading, the widgets section: each widget's volume, camera parameters, destination and
+// relations, and the rules between widgets (unique ids, existing targets, no cycles, children
+// inside their parents).
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "scene/scene_readers.h"
+
+namespace pv {
+namespace {
+
+// The most widgets: the Singh block's 16 cameras hold the default camera and one per widget.
+constexpr size_t kMaxWidgets = 15;
+
+WidgetVolume read_volume(JsonFields& f, WidgetType type) {
+  WidgetVolume v;
+  const bool has_sphere = f.has("sphere"), has_box = f.has("box");
+  if (has_sphere == has_box) f.fail(has_box ? "sphere" : "box", "expected exactly one of \"sphere\" or \"box\" (the source volume)");
+  if (type == WidgetType::Clip && has_sphere) f.fail("sphere", "a clipping widget's volume is a \"box\" (a section of the model)");
+  v.box = has_box;
+  JsonFields vf(*f.get(has_box ? "box" : "sphere"), f.pointer(has_box ? "box" : "sphere"), f.file());
+  v.center = vf.vec3("center", v.center);
+  if (!v.box) {
+    v.r_in = static_cast<float>(vf.number("r_in", v.r_in));
+    v.r_out = static_cast<float>(vf.number("r_out", v.r_out));
+    if (v.r_in < 0.0f) vf.fail("r_in", "is negative; expected a radius >= 0");
+    if (!(v.r_out > v.r_in))
+      vf.fail("r_out", "is " + std::to_string(v.r_out) + "; expected more than r_in (" + std::to_string(v.r_in) + ")");
+  } else {
+    v.half_size = 0.5f * vf.vec3("size", 2.0f * v.half_size);
+    if (!(v.half_size.x > 0.0f && v.half_size.y > 0.0f && v.half_size.z > 0.0f)) vf.fail("size", "expected three sizes > 0");
+    v.axes = read_rotation(vf, "rotate");
+    if (type != WidgetType::Clip) {
+      v.falloff = static_cast<float>(vf.number("falloff", 0.1));
+      if (!(v.falloff > 0.0f)) vf.fail("falloff", "is not positive; expected a width > 0 (world units)");
+    }
+  }
+  vf.finish();
+  return v;
+}
+
+void read_destination(JsonFields& f, Widget& w) {
+  const Json* d = f.get("destination");
+  if (!d || (d->is_string() && *d == "auto")) return;
+  if (!d->is_object()) f.fail("destination", "expected \"auto\" or {\"center\": [x, y], \"scale\": s}");
+  JsonFields df(*d, f.pointer("destination"), f.file());
+  w.auto_destination = false;
+  w.destination_center = df.vec2("center", w.destination_center);
+  w.destination_scale = static_cast<float>(df.number("scale", w.destination_scale));
+  if (!(w.destination_scale > 0.0f)) df.fail("scale", "is not positive; expected a zoom factor > 0");
+  df.finish();
+}
+
+Widget read_widget(JsonFields& f, std::vector<std::string>& parent_ids, std::vector<std::string>& chain_ids) {
+  Widget w;
+  const std::string type = f.choice("type", "", {"unwrap", "clip", "fisheye"});
+  if (type.empty()) f.fail("type", "is missing; expected unwrap | clip | fisheye");
+  w.type = type == "unwrap" ? WidgetType::Unwrap : type == "clip" ? WidgetType::Clip : WidgetType::Fisheye;
+  w.id = f.string("id", "");
+  if (w.id.empty()) f.fail("id", "is missing or empty; expected a name other widgets can refer to");
+  w.volume = read_volume(f, w.type);
+  if (f.has("normal")) {
+    if (w.type != WidgetType::Unwrap) f.fail("normal", "is only for unwrap widgets");
+    w.has_normal = true;
+    w.normal = f.vec3("normal", w.normal);
+    if (glm::length(w.normal) < 1e-12f) f.fail("normal", "is the zero vector; expected the surface normal at the center");
+    w.normal = glm::normalize(w.normal);
+  }
+  if (f.has("magnification") && w.type != WidgetType::Fisheye) f.fail("magnification", "is only for fisheye widgets");
+  w.magnification = static_cast<float>(f.number("magnification", w.magnification));
+  if (!(w.magnification > 0.0f)) f.fail("magnification", "is not positive; expected m > 0");
+  read_destination(f, w);
+  parent_ids.push_back(f.string("parent", ""));
+  chain_ids.push_back(f.string("chain", ""));
+  f.finish();
+  return w;
+}
+
+// The index of the widget named `id`, or a located error.
+int widget_index(const std::vector<Widget>& widgets, const std::string& id, JsonFields& root, const std::string& at) {
+  for (size_t i = 0; i < widgets.size(); ++i)
+    if (widgets[i].id == id) return static_cast<int>(i);
+  throw InputError(root.file(), at, "names widget \"" + id + "\", which does not exist");
+}
+
+// Follows `next` from every widget; a walk longer than the list is a cycle.
+void reject_cycles(const std::vector<Widget>& widgets, int Widget::*next, const char* key, JsonFields& root) {
+  for (size_t start = 0; start < widgets.size(); ++start) {
+    int at = widgets[start].*next;
+    for (size_t steps = 0; at >= 0; ++steps, at = widgets[static_cast<size_t>(at)].*next)
+      if (steps > widgets.size())
+        throw InputError(root.file(), "/widgets/" + std::to_string(start) + "/" + key,
+                         "makes a cycle of widgets (\"" + widgets[start].id + "\" leads back to itself)");
+  }
+}
+
+// The paper's rule for parent-child widgets (section 10.2): the child's region of influence lies
+// inside the parent's inner region (r_in; a box parent: the box).
+void check_child_inside(const Widget& child, const Widget& parent, JsonFields& root, size_t index) {
+  const WidgetVolume& c = child.volume;
+  const WidgetVolume& p = parent.volume;
+  const float reach = c.box ? glm::length(c.half_size) + c.falloff : c.r_out;
+  bool inside = true;
+  if (!p.box) {
+    inside = glm::length(c.center - p.center) + reach <= p.r_in;
+  } else {
+    const glm::vec3 local = glm::transpose(p.axes) * (c.center - p.center);
+    for (int k = 0; k < 3; ++k) inside = inside && std::abs(local[k]) + reach <= p.half_size[k];
+  }
+  if (!inside)
+    throw InputError(root.file(), "/widgets/" + std::to_string(index) + "/parent",
+                     "widget \"" + child.id + "\" reaches " + std::to_string(reach) + " from its center, outside the inner region of its parent \"" +
+                         parent.id + "\" (" + (p.box ? "its box" : "r_in " + std::to_string(p.r_in)) + "); a child must lie inside it");
+}
+
+}  // namespace
+
+void read_widgets(JsonFields& root, Scene& scene) {
+  const Json* list = root.get("widgets");
+  if (!list) return;
+  if (!scene.cameras.empty()) root.fail("widgets", "cannot be combined with \"cameras\"; widgets blend with \"camera\", the default camera");
+  if (!list->is_array() || list->empty() || list->size() > kMaxWidgets) root.fail("widgets", "expected an array of 1 to 15 widgets");
+  std::vector<std::string> parent_ids, chain_ids;
+  for (size_t i = 0; i < list->size(); ++i) {
+    JsonFields f((*list)[i], json_pointer_append(root.pointer("widgets"), std::to_string(i)), root.file());
+    scene.widgets.push_back(read_widget(f, parent_ids, chain_ids));
+    for (size_t j = 0; j < i; ++j)
+      if (scene.widgets[j].id == scene.widgets[i].id) f.fail("id", "\"" + scene.widgets[i].id + "\" is already the id of /widgets/" + std::to_string(j));
+  }
+  std::vector<int> successors(scene.widgets.size(), 0);
+  for (size_t i = 0; i < scene.widgets.size(); ++i) {
+    const std::string at = "/widgets/" + std::to_string(i);
+    if (!parent_ids[i].empty()) scene.widgets[i].parent = widget_index(scene.widgets, parent_ids[i], root, at + "/parent");
+    if (!chain_ids[i].empty()) {
+      const int prev = widget_index(scene.widgets, chain_ids[i], root, at + "/chain");
+      if (++successors[static_cast<size_t>(prev)] > 1)
+        throw InputError(root.file(), at + "/chain", "\"" + chain_ids[i] + "\" already has a widget chained after it; a chain is a sequence");
+      scene.widgets[i].chain = prev;
+    }
+    if (scene.widgets[i].parent == static_cast<int>(i) || scene.widgets[i].chain == static_cast<int>(i))
+      throw InputError(root.file(), at, "refers to itself");
+  }
+  reject_cycles(scene.widgets, &Widget::parent, "parent", root);
+  reject_cycles(scene.widgets, &Widget::chain, "chain", root);
+  for (size_t i = 0; i < scene.widgets.size(); ++i)
+    if (scene.widgets[i].parent >= 0)
+      check_child_inside(scene.widgets[i], scene.widgets[static_cast<size_t>(scene.widgets[i].parent)], root, i);
+}
+
+}  // namespace pv
