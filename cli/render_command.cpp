@@ -43,6 +43,10 @@ int run_render(const RenderParams& p) {
   preload_image_module();
   const double setup_s = lap(clock);
   renderer.upload(meshes.get());
+  if (!scene.widgets.empty()) {  // the adjusted default camera and every destination, to the log
+    std::fprintf(stderr, "widgets: %s\n", renderer.widget_setup().report.c_str());
+    for (const std::string& warning : renderer.widget_setup().layout.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+  }
   const double load_s = lap(clock);
   const std::string path = frame_output_path(scene.output.path, p.frame);
   const Image image = renderer.render(p.frame);

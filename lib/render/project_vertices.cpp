@@ -7,14 +7,39 @@
 #include "render/painted_weights.h"
 #include "render/scene_renderer.h"
 #include "render/singh_setup.h"
+#include "render/widget_setup.h"
 
 namespace pv {
 namespace {
 
+// What the GPU projects a scene's vertices with: its camera, Singh's cameras, or the widgets'.
+struct SceneProjection {
+  PvCamera camera;
+  PvSingh singh;
+  bool widgets = false;
+  PvWidgetBlock volumes{};
+};
+
+SceneProjection scene_projection(const Scene& scene, const std::vector<Mesh>& meshes) {
+  if (scene.widgets.empty()) return {scene_gpu_camera(scene), singh_uniforms(scene)};
+  const WidgetSetup w = widget_setup(scene, meshes);
+  return {w.singh.cameras[0], w.singh, true, w.widgets};
+}
+
+// The widgets' CPU twin, per point (widgets.glsl's weights, then eq. 4's blend of points).
+void project_widget_points(const SceneProjection& p, const std::vector<glm::vec3>& world, std::vector<glm::vec3>& screen,
+                           std::span<PvWeights> weights) {
+  for (size_t v = 0; v < world.size(); ++v) {
+    const PvWeights w = glsl::pv_widget_weights(p.singh, p.volumes, world[v]);
+    screen[v] = glsl::pv_screen_from_clip(glsl::pv_singh_clip_weighted(p.singh, w, world[v]));
+    if (!weights.empty()) weights[v] = w;
+  }
+}
+
 // Mesh m's vertices in world space and through the CPU twin (the vertex program's math, batched:
-// the linear camera, or Singh's blend), and each vertex's Singh weights when asked for.
-ProjectedMesh project_mesh(const Scene& scene, const std::vector<Mesh>& meshes, size_t m, const PvCamera& camera,
-                           const PvSingh& singh, std::vector<PvWeights>* weights) {
+// the linear camera, or Singh's blend; the widgets'), and each vertex's weights when asked for.
+ProjectedMesh project_mesh(const Scene& scene, const std::vector<Mesh>& meshes, size_t m, const SceneProjection& projection,
+                           std::vector<PvWeights>* weights) {
   const glm::mat4& model = scene.meshes[m].transform;
   ProjectedMesh out;
   out.world.reserve(meshes[m].positions.size());
@@ -26,32 +51,31 @@ ProjectedMesh project_mesh(const Scene& scene, const std::vector<Mesh>& meshes, 
     weights->resize(out.world.size());
     weights_out = *weights;
   }
-  project_points(camera, singh, out.world, painted, out.screen, weights_out);
+  if (projection.widgets) project_widget_points(projection, out.world, out.screen, weights_out);
+  else project_points(projection.camera, projection.singh, out.world, painted, out.screen, weights_out);
   return out;
 }
 
 }  // namespace
 
 std::vector<ProjectedMesh> project_scene(const Scene& scene, const std::vector<Mesh>& meshes) {
-  const PvCamera camera = scene_gpu_camera(scene);
-  const PvSingh singh = singh_uniforms(scene);
+  const SceneProjection p = scene_projection(scene, meshes);
   std::vector<ProjectedMesh> out;
   out.reserve(meshes.size());
-  for (size_t m = 0; m < meshes.size(); ++m) out.push_back(project_mesh(scene, meshes, m, camera, singh, nullptr));
+  for (size_t m = 0; m < meshes.size(); ++m) out.push_back(project_mesh(scene, meshes, m, p, nullptr));
   return out;
 }
 
 void write_projected_vertices_csv(const Scene& scene, const std::vector<Mesh>& meshes, std::ostream& out) {
-  const PvCamera camera = scene_gpu_camera(scene);
-  const PvSingh singh = singh_uniforms(scene);
-  const int n = singh.setup.x;
+  const SceneProjection p = scene_projection(scene, meshes);
+  const int n = p.singh.setup.x;
   out << "mesh,vertex,x,y,z";
   for (int i = 0; i < n; ++i) out << ",w" << i;
   out << "\n";
   char field[128];
   std::vector<PvWeights> weights;
   for (size_t m = 0; m < meshes.size(); ++m) {
-    const ProjectedMesh projected = project_mesh(scene, meshes, m, camera, singh, n > 0 ? &weights : nullptr);
+    const ProjectedMesh projected = project_mesh(scene, meshes, m, p, n > 0 ? &weights : nullptr);
     for (size_t v = 0; v < projected.screen.size(); ++v) {
       const glm::vec3 s = projected.screen[v];
       // %.9g round-trips a float exactly.

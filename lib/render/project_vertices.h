@@ -21,8 +21,9 @@ struct ProjectedMesh {
 // Every mesh's vertices through the scene's camera or Singh's blend, in scene order.
 std::vector<ProjectedMesh> project_scene(const Scene& scene, const std::vector<Mesh>& meshes);
 
-// The header "mesh,vertex,x,y,z" (plus w0..w{n-1}, the weight of each of Singh's n cameras,
-// when the scene has "cameras") and one row per vertex of every mesh, in scene order.
+// The header "mesh,vertex,x,y,z" (plus w0..w{n-1}: the weight of each of Singh's n cameras, or of
+// the default camera (w0) and each widget's local camera (w1.., parents before children),
+// when the scene has "cameras" or "widgets") and one row per vertex of every mesh, in scene order.
 void write_projected_vertices_csv(const Scene& scene, const std::vector<Mesh>& meshes, std::ostream& out);
 
 // ASCII PLY of all meshes in scene order: vertices at their screen positions (x_s, y_s, z_s)

@@ -107,6 +107,11 @@ SceneRenderer::SceneRenderer(const Scene& scene, std::unique_ptr<GlContext> cont
   renderer_ = std::make_unique<MeshRenderer>(*context_);
   if (!scene_.cameras.empty())
     renderer_->set_singh(singh_uniforms(scene_), {scene_paints(scene_), scene_.lighting == SinghLighting::Blended});
+  if (!scene_.widgets.empty()) {  // the programs only: the cameras come with the meshes (upload)
+    widgets_ = widget_program_setup(scene_);
+    renderer_->set_singh(widgets_.singh);
+    renderer_->set_widgets(widgets_.widgets);
+  }
   Mesh box_mesh = make_box();
   const int box = renderer_->upload(box_mesh, painted_values(scene_, box_mesh));
   const glm::mat4 tiny = glm::scale(glm::mat4(1.0f), glm::vec3(1e-3f));
@@ -116,6 +121,15 @@ SceneRenderer::SceneRenderer(const Scene& scene, std::unique_ptr<GlContext> cont
 
 void SceneRenderer::upload(const std::vector<Mesh>& meshes) {
   for (const Mesh& mesh : meshes) mesh_ids_.push_back(renderer_->upload(mesh, painted_values(scene_, mesh)));
+  if (!scene_.widgets.empty()) {
+    widgets_ = pv::widget_setup(scene_, meshes);
+    renderer_->set_singh(widgets_.singh);
+    renderer_->set_widgets(widgets_.widgets);
+  }
+}
+
+PvCamera SceneRenderer::frame_camera() const {
+  return scene_.widgets.empty() ? scene_gpu_camera(scene_) : widgets_.singh.cameras[0];
 }
 
 FrameRequest SceneRenderer::frame_request() const {
@@ -135,16 +149,17 @@ Image SceneRenderer::render(int /*frame*/) {
   std::vector<DrawItem> items;
   for (size_t i = 0; i < scene_.meshes.size(); ++i)
     items.push_back({mesh_ids_[i], scene_.meshes[i].transform, scene_.meshes[i].color, scene_.meshes[i].cull_back_faces});
-  return renderer_->render(scene_gpu_camera(scene_), scene_lighting(scene_), items, frame_request());
+  return renderer_->render(frame_camera(), scene_lighting(scene_), items, frame_request());
 }
 
 void SceneRenderer::write(int frame, const Image& image, const std::filesystem::path& path) const {
   ImageMetadata metadata;
   metadata.scene_hash = scene_.hash;
   metadata.world_to_camera = world_to_camera_matrix(scene_.camera);
-  metadata.world_to_ndc = world_to_ndc_matrix(scene_gpu_camera(scene_));
+  metadata.world_to_ndc = world_to_ndc_matrix(frame_camera());
   metadata.extra = {{"frame", std::to_string(frame)}, {"backend", context_->info().backend},
                     {"renderer", context_->info().renderer}};
+  if (!scene_.widgets.empty()) metadata.extra.push_back({"widgets", widgets_.report});
   write_image(image, path, scene_.output.format, scene_.output.bit_depth, metadata);
 }
 

@@ -12,6 +12,7 @@
 #include "gpu/mesh_renderer.h"
 #include "image/image.h"
 #include "mesh/mesh.h"
+#include "render/widget_setup.h"
 #include "scene/scene.h"
 
 namespace pv {
@@ -47,6 +48,11 @@ class SceneRenderer {
   const ContextInfo& context_info() const { return context_->info(); }
   MeshRenderer& mesh_renderer() { return *renderer_; }
   const std::vector<int>& mesh_ids() const { return mesh_ids_; }
+  // Widget scenes, after upload: the cameras and destinations (report, warnings).
+  const WidgetSetup& widget_setup() const { return widgets_; }
+  // The linear camera frames are lit and written with: the scene's, or the default camera
+  // after the widgets' layout.
+  PvCamera frame_camera() const;
 
  private:
   FrameRequest frame_request() const;
@@ -54,6 +60,7 @@ class SceneRenderer {
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<MeshRenderer> renderer_;
   std::vector<int> mesh_ids_;
+  WidgetSetup widgets_;
 };
 
 }  // namespace pv
