@@ -117,9 +117,13 @@ Mesh load_assimp_bytes(const std::vector<unsigned char>& bytes, const std::strin
   const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, extension.c_str());
   if (!scene) fail(file, importer.GetErrorString());
   check_structure(*scene, file);
-  // Triangulate only: JoinIdenticalVertices would re-index (and cost 1.9 s instead of 0.43 s on
-  // the ASCII dragon), and the file's own indexing is what we want.
-  scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
+  // Assimp's OBJ and STL importers give every face corner its own vertex; joining identical ones
+  // restores the shared vertices (smooth normals, a connected mesh for subdivision): the
+  // libmujoco-samples mug has 12,676 vertices, not 73,632. (PLY, where joining cost 1.9 s on the
+  // dragon, has its own reader.)
+  const bool per_corner = extension == "obj" || extension == "stl";  // OFF keeps its own indexing
+  const unsigned steps = aiProcess_Triangulate | (per_corner ? static_cast<unsigned>(aiProcess_JoinIdenticalVertices) : 0u);
+  scene = importer.ApplyPostProcessing(steps);
   if (!scene) fail(file, importer.GetErrorString());
   if (!scene->mRootNode) fail(file, "no triangles");
   Mesh mesh;

@@ -591,13 +591,13 @@ TEST_F(MeshLoad, ObjOffStlSamples) {
     glm::vec3 lo, hi;
     float tol = 1e-4f;
   };
-  // OBJ and STL come back with a vertex per triangle corner (Assimp un-indexes them); OFF keeps its indexing.
-  const Case cases[] = {{"OBJ/box.obj", 24, 12, glm::vec3(-0.5f), glm::vec3(0.5f)},
-                        {"OBJ/spider.obj", 4104, 1368, {-92.6552f, -42.2338f, -106.691f}, {57.9362f, 37.504f, 86.6912f}, 1e-3f},
+  // OBJ and STL corners are joined where they are identical (Assimp un-indexes them); OFF keeps its indexing.
+  const Case cases[] = {{"OBJ/box.obj", 8, 12, glm::vec3(-0.5f), glm::vec3(0.5f)},
+                        {"OBJ/spider.obj", 946, 1368, {-92.6552f, -42.2338f, -106.691f}, {57.9362f, 37.504f, 86.6912f}, 1e-3f},
                         {"OFF/Cube.off", 8, 12, glm::vec3(-0.5f), glm::vec3(0.5f)},
                         {"OFF/Wuson.off", 3205, 3732, {-0.459976f, -0.000566f, -1.62224f}, {0.459976f, 1.51525f, 1.62224f}},
-                        {"STL/Spider_ascii.stl", 4104, 1368, {-3.1149f, -4, -1.64933f}, {3.1149f, 4, 1.64933f}},
-                        {"STL/Spider_binary.stl", 4104, 1368, {-3.1149f, -4, -1.64933f}, {3.1149f, 4, 1.64933f}},
+                        {"STL/Spider_ascii.stl", 3811, 1368, {-3.1149f, -4, -1.64933f}, {3.1149f, 4, 1.64933f}},
+                        {"STL/Spider_binary.stl", 3806, 1368, {-3.1149f, -4, -1.64933f}, {3.1149f, 4, 1.64933f}},
                         {"STL/triangle_with_empty_solid.stl", 3, 1, {-1, -1, 0}, {1, 1, 0}}};
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
@@ -632,7 +632,7 @@ TEST_F(MeshLoad, AssimpInvalidSamplesThrow) {
 TEST_F(MeshLoad, AssimpSamplesThatLoadByDesign) {
   // malformed2.obj names a material that does not exist: geometry is fine.
   const pv::Mesh obj = pv::load_mesh_file(data_file("assimp/invalid/malformed2.obj"));
-  EXPECT_EQ(obj.positions.size(), 20u);
+  EXPECT_EQ(obj.positions.size(), 8u);  // 10 triangles over 8 shared corners
   EXPECT_EQ(obj.indices.size() / 3, 10u);
   // OFF/invalid.off declares 4 faces of which Assimp keeps what it can parse.
   const pv::Mesh off = pv::load_mesh_file(data_file("assimp/OFF/invalid.off"));
