@@ -110,6 +110,32 @@ TEST_F(CliTest, BadSinghScenesExitTwoWithThePointer) {
   expect_bad_scene(mesh + R"("cameras": [{}, {"painted": {"attribute": "paint"}}]})", "/cameras/1/painted/attribute");
 }
 
+// Issue 4's bad widget input through the program: exit 2 with the pointer, no image.
+TEST_F(CliTest, BadWidgetScenesExitTwoWithThePointer) {
+  const std::string head = R"({"meshes": [{"procedural": "helix"}], "widgets": [)";
+  const std::string sphere = R"("sphere": {"center": [0, 0, 0], "r_in": 0.5, "r_out": 1})";
+  expect_bad_scene(head + R"({"type": "unwrap", "id": "a", "sphere": {"r_in": 2, "r_out": 1}}]})", "/widgets/0/sphere/r_out");
+  expect_bad_scene(head + R"({"type": "fisheye", "id": "a", )" + sphere + R"(, "magnification": 0}]})", "/widgets/0/magnification");
+  expect_bad_scene(head + R"({"type": "unwrap", "id": "a", )" + sphere + R"(, "parent": "nope"}]})", "/widgets/0/parent");
+  expect_bad_scene(head + R"({"type": "unwrap", "id": "a", )" + sphere + R"(, "chain": "nope"}]})", "/widgets/0/chain");
+  expect_bad_scene(head + R"({"type": "unwrap", "id": "a", )" + sphere + R"(, "parent": "b"}, {"type": "unwrap", "id": "b", )" + sphere +
+                   R"(, "parent": "a"}]})", "/widgets/0/parent");
+  expect_bad_scene(head + R"({"type": "unwrap", "id": "a", )" + sphere + R"(}, {"type": "fisheye", "id": "b", "parent": "a", )" + sphere + "}]}",
+                   "/widgets/1/parent");
+}
+
+TEST_F(CliTest, WidgetRenderLogsTheLayout) {
+  const fs::path scene = write("widgets.json", R"({"output": {"width": 96, "height": 64, "samples": 1},
+    "camera": {"eye": [0, 0.3, 3.2], "center": [0, 0, 0], "fov_y": 40}, "meshes": [{"procedural": "helix"}],
+    "widgets": [{"type": "unwrap", "id": "back", "sphere": {"center": [0, 0, -0.6], "r_in": 0.25, "r_out": 0.45}}]})");
+  const fs::path image = dir_ / "w.png";
+  const RunResult r = run("render " + scene.string() + " -o " + image.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("widgets: {\"default_camera\""), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\"placement\""), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(image));
+}
+
 TEST_F(CliTest, WeightsFileOfTheWrongLengthExitsTwo) {
   const fs::path weights = write("w.txt", "0.5\n1\n");
   const fs::path scene = write("scene.json", R"({"meshes": [{"procedural": "box"}],

@@ -255,6 +255,56 @@ TEST(SceneSingh, BadPaintedLightingAovsAreRejected) {
                   "/meshes/0/subdivide_adaptive/max_levels", "[1, 8]");
 }
 
+// A widget scene with `widgets_text` as its "widgets" value.
+std::string widgets(const std::string& widgets_text) {
+  return R"({"meshes": [{"procedural": "helix"}], "widgets": )" + widgets_text + "}";
+}
+
+TEST(SceneWidgets, WidgetsLoadWithVolumesAndRelations) {
+  const Scene s = parse(widgets(R"([
+    {"type": "unwrap", "id": "a", "sphere": {"center": [0, 0, -0.5], "r_in": 0.3, "r_out": 0.5}, "normal": [0, 0, -2]},
+    {"type": "fisheye", "id": "b", "parent": "a", "sphere": {"center": [0, 0, -0.5], "r_in": 0.05, "r_out": 0.1}, "magnification": 3},
+    {"type": "clip", "id": "c", "box": {"center": [0, 1, 0], "size": [0.4, 0.2, 0.4], "rotate": {"axis": [0, 1, 0], "degrees": 90}}},
+    {"type": "unwrap", "id": "d", "chain": "a", "box": {"center": [0.5, 0, -0.3], "size": [0.2, 0.2, 0.2], "falloff": 0.05},
+     "destination": {"center": [0.5, -0.5], "scale": 1.5}}])"));
+  ASSERT_EQ(s.widgets.size(), 4u);
+  EXPECT_EQ(s.widgets[0].type, WidgetType::Unwrap);
+  EXPECT_TRUE(s.widgets[0].has_normal);
+  EXPECT_FLOAT_EQ(s.widgets[0].normal.z, -1.0f);
+  EXPECT_EQ(s.widgets[1].parent, 0);
+  EXPECT_FLOAT_EQ(s.widgets[1].magnification, 3.0f);
+  EXPECT_TRUE(s.widgets[2].volume.box);
+  EXPECT_FLOAT_EQ(s.widgets[2].volume.half_size.y, 0.1f);
+  EXPECT_NEAR(s.widgets[2].volume.axes[0].z, -1.0f, 1e-6f);  // x turned 90 degrees about y
+  EXPECT_EQ(s.widgets[3].chain, 0);
+  EXPECT_FALSE(s.widgets[3].auto_destination);
+  EXPECT_FLOAT_EQ(s.widgets[3].destination_scale, 1.5f);
+  EXPECT_TRUE(s.widgets[0].auto_destination);
+}
+
+TEST(SceneWidgets, BadWidgetsAreRejectedWithTheirPointer) {
+  const std::string sphere = R"("sphere": {"center": [0, 0, 0], "r_in": 0.5, "r_out": 1})";
+  expect_rejected(widgets(R"([{"type": "unwrap", "id": "a", "sphere": {"r_in": 1, "r_out": 1}}])"), "/widgets/0/sphere/r_out", "more than r_in");
+  expect_rejected(widgets(R"([{"type": "fisheye", "id": "a", )" + sphere + R"(, "magnification": 0}])"), "/widgets/0/magnification", "m > 0");
+  expect_rejected(widgets(R"([{"type": "fisheye", "id": "a", )" + sphere + R"(, "magnification": -2}])"), "/widgets/0/magnification", "m > 0");
+  expect_rejected(widgets(R"([{"type": "unwrap", "id": "a", )" + sphere + R"(, "parent": "zz"}])"), "/widgets/0/parent", "does not exist");
+  expect_rejected(widgets(R"([{"type": "unwrap", "id": "a", )" + sphere + R"(, "chain": "zz"}])"), "/widgets/0/chain", "does not exist");
+  expect_rejected(widgets(R"([{"type": "unwrap", "id": "a", )" + sphere + R"(, "parent": "b"}, {"type": "unwrap", "id": "b", )" + sphere +
+                          R"(, "parent": "a"}])"),
+                  "/widgets/0/parent", "cycle");
+  expect_rejected(widgets(R"([{"type": "unwrap", "id": "a", )" + sphere + R"(}, {"type": "fisheye", "id": "b", "parent": "a",
+                          "sphere": {"center": [0, 0, 0], "r_in": 0.2, "r_out": 0.6}}])"),
+                  "/widgets/1/parent", "inside");
+  expect_rejected(widgets(R"([{"type": "clip", "id": "a", )" + sphere + "}]"), "/widgets/0/sphere", "box");
+  expect_rejected(widgets(R"([{"type": "unwrap", "id": "a"}])"), "/widgets/0/box", "exactly one of");
+  expect_rejected(widgets(R"([{"type": "unwrap", "id": "a", )" + sphere + R"(}, {"type": "unwrap", "id": "a", )" + sphere + "}]"),
+                  "/widgets/1/id", "already");
+  expect_rejected(widgets(R"([{"type": "warp", "id": "a", )" + sphere + "}]"), "/widgets/0/type", "unwrap | clip | fisheye");
+  expect_rejected(widgets(R"([{"type": "clip", "id": "a", "normal": [0, 0, 1], "box": {}}])"), "/widgets/0/normal", "only for unwrap");
+  expect_rejected(widgets("[]"), "/widgets", "1 to 15");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "cameras": [{}], "widgets": [{}]})", "/widgets", "cannot be combined");
+}
+
 TEST(SceneFile, SyntaxErrorGivesLineAndColumn) {
   const auto path = std::filesystem::temp_directory_path() / "polyview_bad_syntax.json";
   std::ofstream(path) << "{\n  \"meshes\": [\n    {\"procedural\": \"sphere\",}\n  ]\n}\n";

@@ -2,6 +2,7 @@
 // every key of the schema is one the loader reads, and the shipped scenes load.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <set>
@@ -36,8 +37,8 @@ void collect_schema_keys(const nlohmann::json& node, std::set<std::string>& keys
 // Every key the loader asks JsonFields for: the string literal passed to a getter or read_list.
 std::set<std::string> loader_keys() {
   std::string source;
-  for (const char* file : {"load_scene.cpp", "load_singh.cpp"})
-    source += read_text(std::string(POLYVIEW_SOURCE_DIR) + "/lib/scene/" + file);
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(POLYVIEW_SOURCE_DIR) + "/lib/scene"))
+    if (entry.path().filename().string().rfind("load_", 0) == 0) source += read_text(entry.path().string());
   const std::regex getter(R"re(\.(number|integer|boolean|string|choice|vec2|vec3|vec4|has|get)\("([^"]+)")re");
   const std::regex list(R"re(read_list<\w+>\(\w+, "([^"]+)")re");
   std::set<std::string> keys;
