@@ -8,7 +8,8 @@
 # 3. The one-shot process: polyview render (load PLY.gz, render, write PNG), median of RUNS runs,
 #    for the default settings (4x MSAA, two-sided) and the fast ones (no MSAA, back faces culled).
 # 4. Singh: warm frames of 8 blended cameras (camera and points blend) against the linear frame of
-#    the arc's middle camera, RUNS interleaved runs each; the ratios of the medians.
+#    the arc's middle camera; widgets: 4 widgets against the default camera's linear frame; RUNS
+#    interleaved runs each; the ratios of the medians.
 # Usage: scripts/benchmark.sh [RUNS]   (needs a build: scripts/setup.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -75,9 +76,9 @@ build/cli/polyview render "$out/default.json" -o "$out/dragon.png" --timings 2>&
 start=$EPOCHREALTIME; build/cli/polyview --version >/dev/null; end=$EPOCHREALTIME
 echo "process start + exit with nothing to do (polyview --version): $(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.2f", b - a }') s"
 
-echo "== 4. Singh, 8 cameras vs the linear camera, warm frames, $runs interleaved runs (ratios of medians)"
+echo "== 4. Singh (8 cameras) and widgets (4) vs their linear frames, warm, $runs interleaved runs (ratios of medians)"
 for i in $(seq "$runs"); do
-  "$bench" --benchmark_filter='BM_WarmFrameSingh' --benchmark_min_time=1 --benchmark_format=json > "$out/singh$i.json" 2>/dev/null
+  "$bench" --benchmark_filter='BM_WarmFrame(Singh|Widgets)' --benchmark_min_time=1 --benchmark_format=json > "$out/singh$i.json" 2>/dev/null
 done
 python3 - "$out" "$runs" <<'PY'
 import json, statistics, sys
@@ -86,8 +87,9 @@ for i in range(1, int(sys.argv[2]) + 1):
     for b in json.load(open(f"{sys.argv[1]}/singh{i}.json"))["benchmarks"]:
         name = b["name"].split("/min_time")[0]
         runs.setdefault(name, []).append((b["real_time"], b.get("covered", 0.0)))
-base = statistics.median(t for t, _ in runs["BM_WarmFrameSingh/cameras:0/blend:0"])
+bases = {"BM_WarmFrameSingh": "BM_WarmFrameSingh/cameras:0/blend:0", "BM_WarmFrameWidgets": "BM_WarmFrameWidgets/widgets:0"}
 for name, values in runs.items():
+    base = statistics.median(t for t, _ in runs[bases[name.split("/")[0]]])
     m = statistics.median(t for t, _ in values)
     print(f"{name}: median {m:.0f} ms of {sorted(round(t) for t, _ in values)}, covered {values[0][1]:.3f}, / linear = {m / base:.2f}")
 PY

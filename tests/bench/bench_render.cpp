@@ -109,12 +109,44 @@ void BM_WarmFrameSingh(benchmark::State& state) {
   state.counters["covered"] = covered / (image.rgba.size() / 4);
 }
 
+// Issue 4's benchmark: the full dragon with 4 widgets (an unwrap of the far side, two fish-eyes,
+// a clipping section) against the plain linear frame of the default camera, same run. No MSAA,
+// two-sided, EGL. Arg: widgets (0 = the linear frame). Counter covered as above.
+void BM_WarmFrameWidgets(benchmark::State& state) {
+  const Mesh& mesh = dragon();
+  Scene scene = dragon_scene();
+  scene.output.samples = 1;
+  scene.output.background = glm::vec4(0.0f);
+  scene.camera.eye = glm::vec3(-0.01f, 0.16f, 0.42f);
+  if (state.range(0) > 0) {
+    scene = parse_scene(nlohmann::json::parse(R"({
+      "output": {"width": 1920, "height": 1080, "samples": 1},
+      "camera": {"eye": [-0.01, 0.16, 0.42], "center": [-0.01, 0.12, 0.0], "fov_y": 40, "near": 0.01, "far": 10},
+      "meshes": [{"procedural": "sphere"}],
+      "widgets": [
+        {"type": "unwrap", "id": "back", "sphere": {"center": [0.0, 0.12, -0.03], "r_in": 0.02, "r_out": 0.035}, "normal": [0, 0, -1]},
+        {"type": "fisheye", "id": "head", "sphere": {"center": [-0.08, 0.15, 0.0], "r_in": 0.01, "r_out": 0.025}, "magnification": 2},
+        {"type": "fisheye", "id": "tail", "sphere": {"center": [0.06, 0.1, 0.0], "r_in": 0.01, "r_out": 0.02}, "magnification": 1.5},
+        {"type": "clip", "id": "belly", "box": {"center": [0.0, 0.08, 0.0], "size": [0.04, 0.03, 0.06]}}]})"), "bench", ".");
+  }
+  SceneRenderer renderer(scene, {mesh}, Backend::Egl);
+  Image image = renderer.render(0);
+  for (auto _ : state) {
+    image = renderer.render(0);
+    benchmark::DoNotOptimize(image.rgba.data());
+  }
+  double covered = 0.0;
+  for (size_t i = 3; i < image.rgba.size(); i += 4) covered += image.rgba[i] > 0.5f;
+  state.counters["covered"] = covered / (image.rgba.size() / 4);
+}
+
 BENCHMARK(BM_LoadDragon)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK_CAPTURE(BM_FirstFrame, egl, Backend::Egl)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK_CAPTURE(BM_FirstFrame, osmesa, Backend::OSMesa)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 // Args: samples per pixel, back-face culling (0 = two-sided, the default; 1 = "back_faces": "cull").
 BENCHMARK_CAPTURE(BM_WarmFrame, egl, Backend::Egl)->ArgNames({"samples", "cull"})->ArgsProduct({{1, 4}, {0, 1}})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_WarmFrameWidgets)->ArgName("widgets")->Arg(0)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_WarmFrameSingh)->ArgNames({"cameras", "blend"})->Args({0, 0})->Args({8, 0})->Args({8, 1})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_WarmFrame, osmesa, Backend::OSMesa)->ArgNames({"samples", "cull"})->ArgsProduct({{1, 4}, {0, 1}})
