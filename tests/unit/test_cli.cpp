@@ -307,4 +307,26 @@ TEST_F(CliTest, ProjectWritesTheCsvHeaderAndOneRowPerVertex) {
   EXPECT_GT(rows, 24u);
 }
 
+TEST_F(CliTest, ProjectWritesWidgetWeightColumns) {
+  const fs::path scene = write("widgets.json", R"({"camera": {"eye": [0, 0.3, 3.2], "center": [0, 0, 0]},
+    "meshes": [{"procedural": "helix"}],
+    "widgets": [{"type": "unwrap", "id": "back", "sphere": {"center": [0, 0, -0.6], "r_in": 0.25, "r_out": 0.45}},
+                {"type": "fisheye", "id": "lens", "sphere": {"center": [0.5, 0, 0.5], "r_in": 0.1, "r_out": 0.3}}]})");
+  const fs::path csv = dir_ / "w.csv";
+  const RunResult r = run("project " + scene.string() + " -o " + csv.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "mesh,vertex,x,y,z,w0,w1,w2");
+  size_t in_widget = 0;
+  while (std::getline(in, line)) {
+    double x, y, z, w[3];
+    ASSERT_EQ(std::sscanf(line.c_str(), "%*d,%*d,%lf,%lf,%lf,%lf,%lf,%lf", &x, &y, &z, &w[0], &w[1], &w[2]), 6) << line;
+    EXPECT_NEAR(w[0] + w[1] + w[2], 1.0, 1e-5) << line;
+    in_widget += w[1] > 0.5 || w[2] > 0.5;
+  }
+  EXPECT_GT(in_widget, 100u);
+}
+
 }  // namespace
