@@ -84,7 +84,8 @@ void read_singh_cameras(JsonFields& root, Scene& scene, const std::filesystem::p
   if (!list) {
     for (const char* key : {"master", "blend", "lighting"})
       if (root.has(key)) root.fail(key, "needs \"cameras\"");
-    if (scene.output.aov_weights || scene.output.aov_dominant) root.fail("output", "has \"aovs\", which need \"cameras\"");
+    const bool aovs = scene.output.aov_weights || scene.output.aov_dominant;
+    if (aovs && !root.has("widgets")) root.fail("output", "has \"aovs\", which need \"cameras\" or \"widgets\"");
     return;
   }
   if (root.has("camera")) root.fail("cameras", "cannot be combined with \"camera\"; the master of \"cameras\" is the camera");

@@ -19,8 +19,8 @@ Scene mug_widgets() {
     "camera": {"eye": [0.3, 0.6, 3.4], "center": [0, 0, 0], "fov_y": 40},
     "meshes": [{"procedural": "knotted_mug", "subdivide": 1}],
     "widgets": [
-      {"type": "unwrap", "id": "back", "sphere": {"center": [0, 0.1, -0.9], "r_in": 0.35, "r_out": 0.6}},
-      {"type": "fisheye", "id": "lens", "parent": "back", "sphere": {"center": [0, 0.1, -0.9], "r_in": 0.1, "r_out": 0.2}, "magnification": 2},
+      {"type": "unwrap", "id": "back", "sphere": {"center": [0, 0.1, -0.72], "r_in": 0.35, "r_out": 0.6}},
+      {"type": "fisheye", "id": "lens", "parent": "back", "sphere": {"center": [0, 0.1, -0.72], "r_in": 0.1, "r_out": 0.2}, "magnification": 2},
       {"type": "clip", "id": "knot", "box": {"center": [0, 0, 0], "size": [1.0, 1.0, 1.0]}}]})";
   return parse_scene(nlohmann::json::parse(text), "mug_widgets.json", ".");
 }
@@ -83,6 +83,26 @@ TEST(WidgetScenes, AutomaticDestinationsAreOnScreenAndClearOfTheModel) {
     const bool disjoint = vhi.x <= lo.x || vlo.x >= hi.x || vhi.y <= lo.y || vlo.y >= hi.y;
     EXPECT_TRUE(disjoint) << w.id << " overlaps the model's box";
   }
+}
+
+TEST(WidgetScenes, ExrWeightChannelsCoverTheWidgets) {
+  Scene scene = mug_widgets();
+  scene.output.format = ImageFormat::Exr;
+  scene.output.path = "o.exr";
+  scene.output.aov_weights = scene.output.aov_dominant = true;
+  SceneRenderer renderer(scene, load_scene_meshes(scene), Backend::Auto);
+  const Image image = renderer.render(0);
+  ASSERT_EQ(image.channels.size(), 5u);  // w0..w3 and the dominant camera
+  std::vector<int> drawn(4, 0);
+  for (size_t p = 0; p < image.channels[4].values.size(); ++p) {
+    const float a = image.rgba[p * 4 + 3];
+    float sum = 0.0f;
+    for (int i = 0; i < 4; ++i) sum += image.channels[static_cast<size_t>(i)].values[p];
+    EXPECT_NEAR(sum, a, 1e-3f) << p;
+    const int d = static_cast<int>(image.channels[4].values[p]);
+    if (d >= 0) ++drawn[static_cast<size_t>(d)];
+  }
+  for (int i = 0; i < 4; ++i) EXPECT_GT(drawn[static_cast<size_t>(i)], 20) << "camera " << i << " draws some pixels";
 }
 
 }  // namespace
