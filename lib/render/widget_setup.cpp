@@ -140,8 +140,9 @@ WidgetSetup widget_setup(const Scene& scene, const std::vector<Mesh>& meshes) {
   for (int i : s.order) {
     const Widget& w = scene.widgets[static_cast<size_t>(i)];
     const PvCamera& base = w.parent < 0 ? s.layout.default_camera : local[static_cast<size_t>(w.parent)];
-    local[static_cast<size_t>(i)] = w.type == WidgetType::Fisheye ? fisheye_camera(base, w.volume.center, w.magnification)
-                                                                  : s.layout.widgets[static_cast<size_t>(i)].local;
+    WidgetDestination& d = s.layout.widgets[static_cast<size_t>(i)];
+    if (w.type == WidgetType::Fisheye) d.local = fisheye_camera(base, w.volume.center, w.magnification);  // the report says what is drawn
+    local[static_cast<size_t>(i)] = d.local;
   }
   s.singh.cameras[0] = s.layout.default_camera;
   for (size_t k = 0; k < s.order.size(); ++k) s.singh.cameras[k + 1] = local[static_cast<size_t>(s.order[k])];
