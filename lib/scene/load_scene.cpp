@@ -229,6 +229,7 @@ Scene parse_scene(const Json& document, const std::string& file, const std::file
   }
   read_singh_cameras(root, scene, base_dir);
   read_widgets(root, scene);
+  read_panorama(root, scene);
   scene.meshes = read_list<MeshItem>(root, "meshes", [&](JsonFields& f) { return read_mesh(f, base_dir); });
   if (scene.meshes.empty()) root.fail("meshes", "expected an array of at least one mesh");
   if (root.has("lights")) scene.lights = read_list<Light>(root, "lights", read_light);

@@ -109,6 +109,17 @@ struct Widget {
   int chain = -1;                 // index into widgets ("chain": id of the previous widget of the chain)
 };
 
+// The widgets paper's keyframe panorama (section 11): keyframe cameras in order, each drawing the
+// vertices nearest its region of interest, blended with its neighbours (eq. 5).
+struct PanoramaSettings {
+  std::vector<LinearCamera> keyframes;  // 2..16, in order ("keyframes", or "path" sampled)
+  bool occlusion = false;               // the occlusion check (Fig. 15)
+  bool paper_blend = false;             // "blend": "paper" (eq. 5 as printed) | "continuous"
+  float r_out = 0.0f;                   // world units; 0 = half the distance between neighbouring centers
+  float r_in = 0.0f;                    // world units; 0 = half of r_out
+  std::vector<glm::vec2> destinations;  // canonical screen, one per keyframe; empty = from the average camera
+};
+
 enum class BlendMode { Camera, Points };
 // How Singh scenes are lit: normals in world space seen from the master (the widgets paper), or
 // each vertex's local frame as its blended camera sees it (Singh's choice).
@@ -123,6 +134,8 @@ struct Scene {
   BlendMode blend = BlendMode::Camera;     // Singh's interpolated camera, or blended points
   SinghLighting lighting = SinghLighting::World;
   std::vector<Widget> widgets;             // the widgets paper's widgets over `camera` (the default camera)
+  bool has_panorama = false;               // "panorama": keyframe cameras instead of `camera`
+  PanoramaSettings panorama;
   std::vector<MeshItem> meshes;
   std::vector<Light> lights;   // absent in the file: one headlight
   glm::vec3 ambient{0.08f};    // linear RGB

@@ -305,6 +305,30 @@ TEST(SceneWidgets, BadWidgetsAreRejectedWithTheirPointer) {
   expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "cameras": [{}], "widgets": [{}]})", "/widgets", "cannot be combined");
 }
 
+TEST(ScenePanorama, KeyframesOrAPathLoad) {
+  const Scene k = parse(R"({"meshes": [{"procedural": "sphere"}], "panorama": {"keyframes": [{"eye": [0, 0, 5]}, {"eye": [5, 0, 0]}],
+    "occlusion": true, "blend": "paper", "r_out": 0.8, "r_in": 0.2, "destinations": [[-0.5, 0], [0.5, 0]]}})");
+  ASSERT_TRUE(k.has_panorama);
+  EXPECT_EQ(k.panorama.keyframes.size(), 2u);
+  EXPECT_TRUE(k.panorama.occlusion && k.panorama.paper_blend);
+  EXPECT_FLOAT_EQ(k.panorama.destinations[1].x, 0.5f);
+  const Scene p = parse(R"({"meshes": [{"procedural": "sphere"}], "panorama": {"path": {"cameras": [{"eye": [0, 0, 5]}, {"eye": [4, 0, 5]}], "samples": 5}}})");
+  ASSERT_EQ(p.panorama.keyframes.size(), 5u);
+  EXPECT_FLOAT_EQ(p.panorama.keyframes[1].eye.x, 1.0f);  // evenly along the path
+  EXPECT_FALSE(p.panorama.paper_blend);
+}
+
+TEST(ScenePanorama, BadPanoramasAreRejected) {
+  const std::string two = R"("keyframes": [{"eye": [0, 0, 5]}, {"eye": [5, 0, 0]}])";
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "panorama": {"keyframes": [{"eye": [0, 0, 5]}]}})", "/panorama/keyframes", "2 to 16");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "panorama": {}})", "/panorama/path", "exactly one of");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "camera": {}, "panorama": {)" + two + "}}", "/panorama", "cannot be combined");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "panorama": {)" + two + R"(, "r_out": 0}})", "/panorama/r_out", "> 0");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "panorama": {)" + two + R"(, "destinations": [[0, 0]]}})", "/panorama/destinations", "one [x, y] per keyframe");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "panorama": {)" + two + R"(, "blend": "smooth"}})", "/panorama/blend", "continuous | paper");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "panorama": {"keyframes": [{"eye": [0, 0, 0]}, {}]}})", "/panorama/keyframes/0/center", "equals eye");
+}
+
 TEST(SceneFile, SyntaxErrorGivesLineAndColumn) {
   const auto path = std::filesystem::temp_directory_path() / "polyview_bad_syntax.json";
   std::ofstream(path) << "{\n  \"meshes\": [\n    {\"procedural\": \"sphere\",}\n  ]\n}\n";
