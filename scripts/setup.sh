@@ -10,6 +10,7 @@ packages=(
   libglm-dev nlohmann-json3-dev libtinygltf-dev libcli11-dev zlib1g-dev
   libopenimageio-dev openimageio-tools libopenexr-dev libopencv-dev   # OIIO's CMake config names OpenCV's headers
   libassimp-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libembree-dev   # Embree 3: ray casting (the keyframe panorama's ROI centers)
 )
 missing=()
 for p in "${packages[@]}"; do

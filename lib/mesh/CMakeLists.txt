@@ -16,3 +16,5 @@ add_library(pv_mesh STATIC
   weights_file.cpp
   procedural_mug.cpp)
 target_link_libraries(pv_mesh PUBLIC pv_core PRIVATE TinyGLTF::TinyGLTF assimp::assimp ZLIB::ZLIB polyview_warnings)
+target_sources(pv_mesh PRIVATE ray_caster.cpp)
+target_link_libraries(pv_mesh PRIVATE embree)
