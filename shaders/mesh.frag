@@ -20,13 +20,14 @@ uniform vec4 base_color;  // linear RGB; a unused
 in vec3 world_position;
 in vec3 shading_position;
 in vec3 world_normal;
+in vec3 facing_eye;
 layout(location = 0) out vec4 frag_color;
 
 #if PV_OUT_DOMINANT || PV_OUT_WEIGHTS
 in vec4 singh_weights[4];
 #endif
 #if PV_WIDGET_HARD
-in vec2 clip_group;
+centroid in vec2 clip_group;  // centroid: never extrapolated outside the triangle (MSAA edges)
 #endif
 #if PV_OUT_DEPTH
 layout(location = 1) out uint depth_bits;
@@ -50,8 +51,10 @@ void main() {
 #endif
   vec3 n = normalize(world_normal);
   vec3 to_eye = normalize(vec3(camera.eye) - shading_position);
-  // Two-sided: turn the normal towards the viewer (mirroring viewports flip the winding).
-  if (dot(n, to_eye) < 0.0f) n = -n;
+  // Two-sided: turn the normal towards the camera that draws this point (mirroring viewports flip
+  // the winding; a widget's or Singh's camera may see the side the frame's camera does not).
+  // In Singh's blended lighting that is the same test: dot(R n, R (e_b - p)) = dot(n, e_b - p).
+  if (dot(n, facing_eye - world_position) < 0.0f) n = -n;
   vec3 color = vec3(base_color) * vec3(ambient);
   for (int i = 0; i < counts.x; ++i) {
     vec3 l = vec3(light_direction[i]);

@@ -24,16 +24,17 @@ uniform mat3 normal_matrix;  // inverse transpose of model's upper 3x3
 out vec3 world_position;  // world, the surface point (depth outputs)
 out vec3 shading_position;  // world, where lighting takes the view direction from
 out vec3 world_normal;
+out vec3 facing_eye;        // world: the eye two-sided shading turns the normal towards
 
 #if PV_SINGH  // attributes written by the compute pass
 layout(location = 2) in vec4 singh_clip;      // clip coordinates of Singh's blend
 #if PV_SINGH_BLENDED_LIGHTING
 layout(location = 3) in vec4 blend_rotation;  // the vertex's blended rotation (quaternion)
-layout(location = 4) in vec4 blend_eye;       // xyz = its blended eye (world)
 #endif
+layout(location = 4) in vec4 blend_eye;       // xyz = its blended eye (world)
 #if PV_WIDGET_HARD
 layout(location = 9) in float hard_group;  // the clipping camera that draws the vertex (0 = none)
-out vec2 clip_group;  // (g, g^2): interpolated, their variance is 0 only where all corners agree
+centroid out vec2 clip_group;  // (g, g^2): interpolated, their variance is 0 only where all corners agree
 #endif
 #if PV_SINGH_WEIGHTS
 layout(location = 5) in vec4 weights0;  // w_0..w_3
@@ -49,8 +50,10 @@ void main() {
   world_position = vec3(p);
   shading_position = world_position;
   world_normal = normal_matrix * normal;
+  facing_eye = vec3(camera.eye);
 #if PV_SINGH
   gl_Position = singh_clip;
+  facing_eye = vec3(blend_eye);
 #if PV_WIDGET_HARD
   clip_group = vec2(hard_group, hard_group * hard_group);
 #endif

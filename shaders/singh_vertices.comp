@@ -39,8 +39,10 @@ void main() {
   clip[v] = pv_singh_clip_weighted(w, world);
 #if PV_SINGH_BLENDED_LIGHTING
   lighting[2u * v] = pv_blend_rotation(w);
-  lighting[2u * v + 1u] = vec4(pv_blend_eye(w), 0.0f);
 #endif
+  // Always: the eye of the camera that draws the vertex, so two-sided shading turns the normal
+  // towards that camera (an unwrap camera sees the far side of a surface).
+  lighting[2u * v + 1u] = vec4(pv_blend_eye(w), 0.0f);
 #if PV_SINGH_WEIGHTS
   for (int k = 0; k < 4; ++k) weights[4u * v + uint(k)] = w.w[k];
 #endif

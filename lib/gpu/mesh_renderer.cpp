@@ -182,7 +182,7 @@ void ensure_attribute_buffer(const GlApi& gl, GLuint vao, GLuint& buffer, GLsize
 void MeshRenderer::run_singh_pass(GpuMesh& m, const glm::mat4& model, GLuint compute, const FrameRequest& request) {
   const GLsizeiptr n = m.vertex_count;
   ensure_attribute_buffer(gl_, m.vao, m.singh_clip, n * 16, 2, 1);
-  if (singh_options_.blended_lighting) ensure_attribute_buffer(gl_, m.vao, m.singh_lighting, n * 32, 3, 2);
+  ensure_attribute_buffer(gl_, m.vao, m.singh_lighting, n * 32, 3, 2);  // rotation (blended lighting), facing eye
   if (request.singh_weights || request.singh_dominant) ensure_attribute_buffer(gl_, m.vao, m.singh_weights, n * 64, 5, 4);
   if (use_widgets_ && !m.groups) {  // one float per vertex, attribute 9
     gl_.CreateBuffers(1, &m.groups);

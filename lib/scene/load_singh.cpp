@@ -82,8 +82,11 @@ ExploratoryCamera read_exploratory_camera(JsonFields& f, const std::filesystem::
 void read_singh_cameras(JsonFields& root, Scene& scene, const std::filesystem::path& base_dir) {
   const Json* list = root.get("cameras");
   if (!list) {
-    for (const char* key : {"master", "blend", "lighting"})
+    for (const char* key : {"master", "blend"})
       if (root.has(key)) root.fail(key, "needs \"cameras\"");
+    if (root.has("lighting") && !root.has("widgets") && !root.has("panorama"))
+      root.fail("lighting", "needs \"cameras\", \"widgets\" or \"panorama\"");
+    scene.lighting = root.choice("lighting", "world", {"world", "blended"}) == "blended" ? SinghLighting::Blended : SinghLighting::World;
     const bool aovs = scene.output.aov_weights || scene.output.aov_dominant;
     if (aovs && !root.has("widgets")) root.fail("output", "has \"aovs\", which need \"cameras\" or \"widgets\"");
     return;
