@@ -47,6 +47,7 @@ int run_render(const RenderParams& p) {
     std::fprintf(stderr, "widgets: %s\n", renderer.widget_setup().report.c_str());
     for (const std::string& warning : renderer.widget_setup().layout.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
   }
+  if (scene.has_panorama) std::fprintf(stderr, "panorama: %s\n", renderer.panorama_setup().report.c_str());
   const double load_s = lap(clock);
   const std::string path = frame_output_path(scene.output.path, p.frame);
   const Image image = renderer.render(p.frame);

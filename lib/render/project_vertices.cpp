@@ -6,6 +6,7 @@
 #include "render/cpu_projection.h"
 #include "render/painted_weights.h"
 #include "render/scene_renderer.h"
+#include "render/panorama_setup.h"
 #include "render/singh_setup.h"
 #include "render/widget_setup.h"
 
@@ -18,9 +19,14 @@ struct SceneProjection {
   PvSingh singh;
   bool widgets = false;
   PvWidgetBlock volumes{};
+  std::vector<std::vector<PvWeights>> panorama_weights;  // per mesh (panorama scenes)
 };
 
 SceneProjection scene_projection(const Scene& scene, const std::vector<Mesh>& meshes) {
+  if (scene.has_panorama) {
+    PanoramaSetup p = panorama_setup(scene, meshes);
+    return {p.average_camera, p.singh, false, {}, std::move(p.weights)};
+  }
   if (scene.widgets.empty()) return {scene_gpu_camera(scene), singh_uniforms(scene)};
   const WidgetSetup w = widget_setup(scene, meshes);
   return {w.singh.cameras[0], w.singh, true, w.widgets};
@@ -45,7 +51,8 @@ ProjectedMesh project_mesh(const Scene& scene, const std::vector<Mesh>& meshes, 
   out.world.reserve(meshes[m].positions.size());
   for (const glm::vec3& p : meshes[m].positions) out.world.push_back(glm::vec3(model * glm::vec4(p, 1.0f)));
   out.screen.resize(out.world.size());
-  const std::vector<PvWeights> painted = painted_values(scene, meshes[m]);
+  const std::vector<PvWeights> painted =
+      projection.panorama_weights.empty() ? painted_values(scene, meshes[m]) : projection.panorama_weights[m];
   std::span<PvWeights> weights_out;
   if (weights != nullptr) {
     weights->resize(out.world.size());

@@ -107,9 +107,11 @@ SceneRenderer::SceneRenderer(const Scene& scene, std::unique_ptr<GlContext> cont
   renderer_ = std::make_unique<MeshRenderer>(*context_);
   if (!scene_.cameras.empty())
     renderer_->set_singh(singh_uniforms(scene_), {scene_paints(scene_), scene_.lighting == SinghLighting::Blended});
+  if (scene_.has_panorama)
+    renderer_->set_singh(panorama_program_setup(scene_), {true, scene_.lighting == SinghLighting::Blended});  // programs; cameras at upload
   if (!scene_.widgets.empty()) {  // the programs only: the cameras come with the meshes (upload)
     widgets_ = widget_program_setup(scene_);
-    renderer_->set_singh(widgets_.singh);
+    renderer_->set_singh(widgets_.singh, {false, scene_.lighting == SinghLighting::Blended});
     renderer_->set_widgets(widgets_.widgets);
   }
   Mesh box_mesh = make_box();
@@ -120,15 +122,22 @@ SceneRenderer::SceneRenderer(const Scene& scene, std::unique_ptr<GlContext> cont
 }
 
 void SceneRenderer::upload(const std::vector<Mesh>& meshes) {
+  if (scene_.has_panorama) {  // the keyframes' weights enter as painted values
+    panorama_ = pv::panorama_setup(scene_, meshes);
+    for (size_t m = 0; m < meshes.size(); ++m) mesh_ids_.push_back(renderer_->upload(meshes[m], panorama_.weights[m]));
+    renderer_->set_singh(panorama_.singh, {true, scene_.lighting == SinghLighting::Blended});
+    return;
+  }
   for (const Mesh& mesh : meshes) mesh_ids_.push_back(renderer_->upload(mesh, painted_values(scene_, mesh)));
   if (!scene_.widgets.empty()) {
     widgets_ = pv::widget_setup(scene_, meshes);
-    renderer_->set_singh(widgets_.singh);
+    renderer_->set_singh(widgets_.singh, {false, scene_.lighting == SinghLighting::Blended});
     renderer_->set_widgets(widgets_.widgets);
   }
 }
 
 PvCamera SceneRenderer::frame_camera() const {
+  if (scene_.has_panorama) return panorama_.average_camera;
   return scene_.widgets.empty() ? scene_gpu_camera(scene_) : widgets_.singh.cameras[0];
 }
 
@@ -160,6 +169,7 @@ void SceneRenderer::write(int frame, const Image& image, const std::filesystem::
   metadata.extra = {{"frame", std::to_string(frame)}, {"backend", context_->info().backend},
                     {"renderer", context_->info().renderer}};
   if (!scene_.widgets.empty()) metadata.extra.push_back({"widgets", widgets_.report});
+  if (scene_.has_panorama) metadata.extra.push_back({"panorama", panorama_.report});
   write_image(image, path, scene_.output.format, scene_.output.bit_depth, metadata);
 }
 

@@ -12,6 +12,7 @@
 #include "gpu/mesh_renderer.h"
 #include "image/image.h"
 #include "mesh/mesh.h"
+#include "render/panorama_setup.h"
 #include "render/widget_setup.h"
 #include "scene/scene.h"
 
@@ -50,8 +51,10 @@ class SceneRenderer {
   const std::vector<int>& mesh_ids() const { return mesh_ids_; }
   // Widget scenes, after upload: the cameras and destinations (report, warnings).
   const WidgetSetup& widget_setup() const { return widgets_; }
-  // The linear camera frames are lit and written with: the scene's, or the default camera
-  // after the widgets' layout.
+  // Panorama scenes, after upload: ROI centers, destinations, weights.
+  const PanoramaSetup& panorama_setup() const { return panorama_; }
+  // The linear camera frames are lit and written with: the scene's, the default camera after
+  // the widgets' layout, or a panorama's average camera.
   PvCamera frame_camera() const;
 
  private:
@@ -61,6 +64,7 @@ class SceneRenderer {
   std::unique_ptr<MeshRenderer> renderer_;
   std::vector<int> mesh_ids_;
   WidgetSetup widgets_;
+  PanoramaSetup panorama_;
 };
 
 }  // namespace pv

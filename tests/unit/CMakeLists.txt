@@ -31,3 +31,4 @@ pv_unit_test(test_widget_layout SOURCES test_widget_layout.cpp LIBS pv_camera nl
 pv_unit_test(test_widgets_gpu SOURCES test_widgets_gpu.cpp LIBS pv_render)
 pv_unit_test(test_ray_caster SOURCES test_ray_caster.cpp LIBS pv_mesh)
 pv_unit_test(test_keyframe_panorama SOURCES test_keyframe_panorama.cpp LIBS pv_camera)
+pv_unit_test(test_panorama_gpu SOURCES test_panorama_gpu.cpp LIBS pv_render)
