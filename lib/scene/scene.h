@@ -100,7 +100,7 @@ struct Widget {
   std::string id;                 // unique
   WidgetVolume volume;
   bool has_normal = false;        // unwrap: the surface normal at the center, given...
-  glm::vec3 normal{0.0f, 0.0f, 1.0f};  // ...or taken from the mesh near the center (world, unit)
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};  // ...or taken from the mesh near the center (world, unit; docs/CONVENTIONS.md)
   float magnification = 2.0f;     // fisheye: m > 0
   bool auto_destination = true;   // "destination": "auto" (sections 6.2, 7.1) or {center, scale}
   glm::vec2 destination_center{0.0f};  // canonical screen space: where the volume's center lands
