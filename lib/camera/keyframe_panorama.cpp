@@ -194,13 +194,16 @@ PanoramaCameras panorama_cameras(std::span<const PvCamera> keyframes, const Pano
   if (n != clusters.centers.size() || n > static_cast<size_t>(kMaxCameras))
     throw std::invalid_argument("panorama_cameras: the keyframes and clusters do not belong together");
   PanoramaCameras out;
-  // Section 11.4: every parameter averaged, the rotation by quaternion with the signs aligned to
-  // the first keyframe's: Singh's interpolated camera with equal weights (shaders/singh.glsl).
+  // Section 11.4: every parameter averaged, the rotation by quaternion: Singh's interpolated
+  // camera with equal weights (shaders/singh.glsl), which aligns the quaternions' signs to the
+  // first camera of equal weight. The middle keyframe goes first: aligned to the first keyframe,
+  // an arc wider than 180 degrees flipped its far end and turned the average camera away.
   PvSingh singh{};
   PvWeights equal{};
   for (size_t i = 0; i < n; ++i) {
-    singh.cameras[i] = keyframes[i];
-    singh.rotations[i] = camera_rotation(keyframes[i]);
+    const size_t k = (i + n / 2) % n;
+    singh.cameras[i] = keyframes[k];
+    singh.rotations[i] = camera_rotation(keyframes[k]);
     equal.w[i / 4][i % 4] = 1.0f / static_cast<float>(n);
   }
   singh.setup = glm::ivec4(static_cast<int>(n), 0, 1, 0);

@@ -140,12 +140,44 @@ void BM_WarmFrameWidgets(benchmark::State& state) {
   state.counters["covered"] = covered / (image.rgba.size() / 4);
 }
 
+// Issue 5's benchmark: the full dragon as a keyframe panorama of 11 keyframes on an arc in front
+// of it (weights by eq. 5 as painted values, a points blend) against the linear frame of the
+// middle keyframe, same run. No MSAA, two-sided, EGL. Arg: keyframes (0 = the linear frame).
+void BM_WarmFramePanorama(benchmark::State& state) {
+  const Mesh& mesh = dragon();
+  Scene scene = dragon_scene();
+  scene.output.samples = 1;
+  scene.output.background = glm::vec4(0.0f);
+  const glm::vec3 center(-0.01f, 0.12f, 0.0f);
+  auto arc = [&](float degrees) {
+    LinearCamera c = scene.camera;
+    c.eye = center + glm::vec3(0.3f * std::sin(glm::radians(degrees)), 0.05f, 0.3f * std::cos(glm::radians(degrees)));
+    c.center = center;
+    return c;
+  };
+  scene.camera = arc(0.0f);
+  if (state.range(0) > 0) {
+    scene.has_panorama = true;
+    for (int i = 0; i < state.range(0); ++i) scene.panorama.keyframes.push_back(arc(-75.0f + 15.0f * static_cast<float>(i)));
+  }
+  SceneRenderer renderer(scene, {mesh}, Backend::Egl);
+  Image image = renderer.render(0);
+  for (auto _ : state) {
+    image = renderer.render(0);
+    benchmark::DoNotOptimize(image.rgba.data());
+  }
+  double covered = 0.0;
+  for (size_t i = 3; i < image.rgba.size(); i += 4) covered += image.rgba[i] > 0.5f;
+  state.counters["covered"] = covered / (image.rgba.size() / 4);
+}
+
 BENCHMARK(BM_LoadDragon)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK_CAPTURE(BM_FirstFrame, egl, Backend::Egl)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK_CAPTURE(BM_FirstFrame, osmesa, Backend::OSMesa)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 // Args: samples per pixel, back-face culling (0 = two-sided, the default; 1 = "back_faces": "cull").
 BENCHMARK_CAPTURE(BM_WarmFrame, egl, Backend::Egl)->ArgNames({"samples", "cull"})->ArgsProduct({{1, 4}, {0, 1}})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_WarmFramePanorama)->ArgName("keyframes")->Arg(0)->Arg(11)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_WarmFrameWidgets)->ArgName("widgets")->Arg(0)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_WarmFrameSingh)->ArgNames({"cameras", "blend"})->Args({0, 0})->Args({8, 0})->Args({8, 1})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);

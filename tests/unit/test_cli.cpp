@@ -136,6 +136,17 @@ TEST_F(CliTest, WidgetRenderLogsTheLayout) {
   EXPECT_TRUE(fs::exists(image));
 }
 
+// Issue 5's bad panorama input through the program: exit 2 with the pointer, no image.
+TEST_F(CliTest, BadPanoramaScenesExitTwoWithThePointer) {
+  const std::string head = R"({"meshes": [{"procedural": "knotted_mug"}], "panorama": {)";
+  const std::string a = R"({"eye": [-3, 0.3, 1.5], "center": [0, 0, 0]})", b = R"({"eye": [3, 0.3, 1.5], "center": [0, 0, 0]})";
+  expect_bad_scene(head + R"("keyframes": [)" + a + "]}}", "/panorama/keyframes");
+  expect_bad_scene(head + R"("keyframes": [)" + a + R"(, {"eye": [0, 0, 5], "center": [0, 9, 0]}]}})", "/panorama/keyframes/1");
+  expect_bad_scene(head + R"("keyframes": [)" + a + ", " + a + "]}}", "/panorama/keyframes/1");
+  expect_bad_scene(head + R"("keyframes": [)" + a + ", " + b + R"(], "r_out": 0.5, "r_in": 0.5}})", "/panorama/r_in");
+  expect_bad_scene(head + R"("keyframes": [)" + a + ", " + b + R"(], "r_in": 5}})", "/panorama/r_in");
+}
+
 TEST_F(CliTest, WeightsFileOfTheWrongLengthExitsTwo) {
   const fs::path weights = write("w.txt", "0.5\n1\n");
   const fs::path scene = write("scene.json", R"({"meshes": [{"procedural": "box"}],

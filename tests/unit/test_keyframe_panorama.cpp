@@ -226,6 +226,17 @@ TEST(KeyframePanorama, ShiftedKeyframesPutTheirCentersAtTheDestinations) {
   EXPECT_THROW(panorama_cameras(keys, c, widened), InputError);
 }
 
+// An arc wider than 180 degrees: the average camera still looks at the model from its middle
+// (the quaternion signs align to the middle keyframe, not the first).
+TEST(KeyframePanorama, AverageCameraOfAWideArcFacesTheModel) {
+  PanoramaClusters c;
+  c.centers = {{-0.9f, 0, -0.3f}, {0, 0, 1}, {0.9f, 0, -0.3f}};
+  const std::vector<PvCamera> arc = {orbit(-100), orbit(0), orbit(100)};
+  const PvCamera a = panorama_cameras(arc, c, options_for()).average_camera;
+  EXPECT_GT(glm::dot(glm::vec3(a.forward), glm::vec3(0, 0, -1)), 0.99f);
+  EXPECT_GT(glsl::pv_view_point(a, glm::vec3(0.0f)).z, 0.0f) << "the model's center in front of it";
+}
+
 TEST(KeyframePanorama, AverageCameraOfSymmetricAndIdenticalKeyframes) {
   PanoramaClusters c;
   c.centers = {{-0.6f, 0, 0.8f}, {0.6f, 0, 0.8f}};
