@@ -78,7 +78,7 @@ echo "process start + exit with nothing to do (polyview --version): $(awk -v a="
 
 echo "== 4. Singh (8 cameras) and widgets (4) vs their linear frames, warm, $runs interleaved runs (ratios of medians)"
 for i in $(seq "$runs"); do
-  "$bench" --benchmark_filter='BM_WarmFrame(Singh|Widgets)' --benchmark_min_time=1 --benchmark_format=json > "$out/singh$i.json" 2>/dev/null
+  "$bench" --benchmark_filter='BM_WarmFrame(Singh|Widgets|Panorama)' --benchmark_min_time=1 --benchmark_format=json > "$out/singh$i.json" 2>/dev/null
 done
 python3 - "$out" "$runs" <<'PY'
 import json, statistics, sys
@@ -87,7 +87,8 @@ for i in range(1, int(sys.argv[2]) + 1):
     for b in json.load(open(f"{sys.argv[1]}/singh{i}.json"))["benchmarks"]:
         name = b["name"].split("/min_time")[0]
         runs.setdefault(name, []).append((b["real_time"], b.get("covered", 0.0)))
-bases = {"BM_WarmFrameSingh": "BM_WarmFrameSingh/cameras:0/blend:0", "BM_WarmFrameWidgets": "BM_WarmFrameWidgets/widgets:0"}
+bases = {"BM_WarmFrameSingh": "BM_WarmFrameSingh/cameras:0/blend:0", "BM_WarmFrameWidgets": "BM_WarmFrameWidgets/widgets:0",
+         "BM_WarmFramePanorama": "BM_WarmFramePanorama/keyframes:0"}
 for name, values in runs.items():
     base = statistics.median(t for t, _ in runs[bases[name.split("/")[0]]])
     m = statistics.median(t for t, _ in values)
