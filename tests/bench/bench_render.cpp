@@ -68,6 +68,20 @@ void BM_WarmFrame(benchmark::State& state, Backend backend) {
   state.counters["triangles"] = static_cast<double>(mesh.indices.size() / 3);
 }
 
+// Warm frames of `scene` over `mesh` (EGL), with the counter covered: the fraction of pixels
+// drawn (alpha > 0.5 over a transparent background), since frames' fragment work differs with it.
+void time_warm_frames(benchmark::State& state, const Scene& scene, const Mesh& mesh) {
+  SceneRenderer renderer(scene, {mesh}, Backend::Egl);
+  Image image = renderer.render(0);
+  for (auto _ : state) {
+    image = renderer.render(0);
+    benchmark::DoNotOptimize(image.rgba.data());
+  }
+  double covered = 0.0;
+  for (size_t i = 3; i < image.rgba.size(); i += 4) covered += image.rgba[i] > 0.5f;
+  state.counters["covered"] = covered / static_cast<double>(image.rgba.size() / 4);
+}
+
 // Issue 3's benchmark: Singh's blend of 8 cameras on an arc in front of the dragon (70 degrees
 // wide), each with a positional influence on its own stretch of the body and a directional one,
 // against the plain linear frame of the arc's middle camera, same mesh, same run. No MSAA,
@@ -98,15 +112,7 @@ void BM_WarmFrameSingh(benchmark::State& state) {
   }
   if (!scene.cameras.empty()) scene.camera = scene.cameras[0].camera;
   scene.blend = state.range(1) ? BlendMode::Points : BlendMode::Camera;
-  SceneRenderer renderer(scene, {mesh}, Backend::Egl);
-  Image image = renderer.render(0);
-  for (auto _ : state) {
-    image = renderer.render(0);
-    benchmark::DoNotOptimize(image.rgba.data());
-  }
-  double covered = 0.0;
-  for (size_t i = 3; i < image.rgba.size(); i += 4) covered += image.rgba[i] > 0.5f;
-  state.counters["covered"] = covered / (image.rgba.size() / 4);
+  time_warm_frames(state, scene, mesh);
 }
 
 // Issue 4's benchmark: the full dragon with 4 widgets (an unwrap of the far side, two fish-eyes,
@@ -129,15 +135,7 @@ void BM_WarmFrameWidgets(benchmark::State& state) {
         {"type": "fisheye", "id": "tail", "sphere": {"center": [0.06, 0.1, 0.0], "r_in": 0.01, "r_out": 0.02}, "magnification": 1.5},
         {"type": "clip", "id": "belly", "box": {"center": [0.0, 0.08, 0.0], "size": [0.04, 0.03, 0.06]}}]})"), "bench", ".");
   }
-  SceneRenderer renderer(scene, {mesh}, Backend::Egl);
-  Image image = renderer.render(0);
-  for (auto _ : state) {
-    image = renderer.render(0);
-    benchmark::DoNotOptimize(image.rgba.data());
-  }
-  double covered = 0.0;
-  for (size_t i = 3; i < image.rgba.size(); i += 4) covered += image.rgba[i] > 0.5f;
-  state.counters["covered"] = covered / (image.rgba.size() / 4);
+  time_warm_frames(state, scene, mesh);
 }
 
 // Issue 5's benchmark: the full dragon as a keyframe panorama of 11 keyframes on an arc in front
@@ -160,15 +158,7 @@ void BM_WarmFramePanorama(benchmark::State& state) {
     scene.has_panorama = true;
     for (int i = 0; i < state.range(0); ++i) scene.panorama.keyframes.push_back(arc(-75.0f + 15.0f * static_cast<float>(i)));
   }
-  SceneRenderer renderer(scene, {mesh}, Backend::Egl);
-  Image image = renderer.render(0);
-  for (auto _ : state) {
-    image = renderer.render(0);
-    benchmark::DoNotOptimize(image.rgba.data());
-  }
-  double covered = 0.0;
-  for (size_t i = 3; i < image.rgba.size(); i += 4) covered += image.rgba[i] > 0.5f;
-  state.counters["covered"] = covered / (image.rgba.size() / 4);
+  time_warm_frames(state, scene, mesh);
 }
 
 BENCHMARK(BM_LoadDragon)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
