@@ -3,35 +3,15 @@
 # committed scenes/widgets_*.json plus a few one-edit variants (docs/WIDGETS_FIGURES.md lists them).
 # Needs a build (scripts/setup.sh; POLYVIEW=path overrides build/cli/polyview) and oiiotool.
 # Usage: scripts/widgets-figures-montage.py
-import json, os, subprocess, copy, tempfile
-root=os.path.dirname(os.path.dirname(os.path.abspath(__file__))); tmp=tempfile.mkdtemp()
-polyview=os.environ.get('POLYVIEW', os.path.join(root, 'build/cli/polyview'))
-env=dict(os.environ, POLYVIEW_DATA=os.environ.get('POLYVIEW_DATA', os.path.expanduser('~/.cache/polyview-data')))
-font='/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf'
+import copy
+from figure_montage import ROOT, TMP, compose, label, load, render
 W=900
-def load(n): return json.load(open(f'{root}/scenes/{n}.json'))
-def render(scene, name, w, h):
-    # Panels keep the scene's aspect ratio: the automatic layout depends on it.
-    o=scene['output']; assert abs(o['width']*h-o['height']*w)<=o['height'], name
-    s=copy.deepcopy(scene); s['output']['width']=w; s['output']['height']=h
-    p=f'{tmp}/{name}.json'; json.dump(s, open(p,'w'))
-    subprocess.run([polyview,'render',p,'-o',f'{tmp}/{name}.png'],check=True,env=env,
-                   stdout=subprocess.DEVNULL,stderr=subprocess.DEVNULL)
-    return f'{tmp}/{name}.png'
 def plain(scene):  # the default camera alone: no widgets
     s=copy.deepcopy(scene); del s['widgets']; return s
 def without(scene, widget_id):
     s=copy.deepcopy(scene); s['widgets']=[w for w in s['widgets'] if w['id']!=widget_id]; return s
-def label(png, text, size=13):
-    out=png.replace('.png','_l.png')
-    subprocess.run(['oiiotool',png,'--text:x=6:y=%d:size=%d:color=0.05,0.05,0.05:font=%s'%(size+3,size,font),text,'-o',out],check=True)
-    return out
-def compose(items, w, h, out):
-    cmd=['oiiotool','--pattern','constant:color=1,1,1,1',f'{w}x{h}','4']
-    for p,x,y in items: cmd+=[p,'--swap','--paste',f'+{x}+{y}']
-    subprocess.run(cmd+['-d','uint8','-o',out],check=True)
 def row(panels, w, h, name):  # panels side by side, each w x h
-    compose([(p,i*w,0) for i,p in enumerate(panels)], W, h, f'{tmp}/{name}.png'); return f'{tmp}/{name}.png'
+    compose([(p,i*w,0) for i,p in enumerate(panels)], W, h, f'{TMP}/{name}.png'); return f'{TMP}/{name}.png'
 rows=[]
 # Figs. 3 and 20: the helix, one unwrap, chained unwraps
 f3=load('widgets_fig3_unwrap_helix')
@@ -60,4 +40,4 @@ rows.append((row([label(render(plain(f19),'f19_a',300,150),'Fig. 19a: default vi
                   label(render(f19,'f19_e',300,150),'Fig. 19e: + child fish-eye')],300,150,'row19'),150))
 g=4; y=0; items=[]
 for p,h in rows: items.append((p,0,y)); y+=h+g
-compose(items, W, y-g, root+'/docs/images/widgets_figures.png')
+compose(items, W, y-g, ROOT+'/docs/images/widgets_figures.png')
