@@ -146,6 +146,16 @@ int MeshRenderer::upload(const Mesh& mesh, const std::vector<PvWeights>& painted
   return static_cast<int>(meshes_.size()) - 1;
 }
 
+void MeshRenderer::set_painted(int mesh, const std::vector<PvWeights>& painted) {
+  GpuMesh& m = meshes_.at(static_cast<size_t>(mesh));
+  if (painted.size() != static_cast<size_t>(m.vertex_count))
+    throw RuntimeFailure("painted values for " + std::to_string(painted.size()) + " vertices, the mesh has " +
+                         std::to_string(m.vertex_count));
+  if (!m.painted) gl_.CreateBuffers(1, &m.painted);
+  gl_.NamedBufferData(m.painted, painted.size() * sizeof(PvWeights), painted.data(), GL_STATIC_DRAW);
+  check_gl(gl_, "painted values");
+}
+
 void MeshRenderer::set_singh(const PvSingh& singh, const SinghOptions& options) {
   gl_.NamedBufferData(singh_ubo_, sizeof(PvSingh), &singh, GL_DYNAMIC_DRAW);
   singh_ = singh;

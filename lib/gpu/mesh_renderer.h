@@ -59,6 +59,8 @@ class MeshRenderer {
 
   // Returns the mesh id. `painted`: per vertex, each Singh camera's painted value (or empty: 0).
   int upload(const Mesh& mesh, const std::vector<PvWeights>& painted = {});
+  // Replaces an uploaded mesh's painted values (an animated keyframe panorama's weights).
+  void set_painted(int mesh, const std::vector<PvWeights>& painted);
   // Singh's cameras for the following frames; setup.x = 0 (the default) draws with the linear
   // camera. The first call for a camera count and blend mode builds their programs.
   void set_singh(const PvSingh& singh, const SinghOptions& options = {});

@@ -122,17 +122,30 @@ SceneRenderer::SceneRenderer(const Scene& scene, std::unique_ptr<GlContext> cont
 }
 
 void SceneRenderer::upload(const std::vector<Mesh>& meshes) {
+  for (size_t m = 0; m < meshes.size(); ++m)
+    mesh_ids_.push_back(renderer_->upload(meshes[m], scene_.has_panorama ? std::vector<PvWeights>{} : painted_values(scene_, meshes[m])));
+  if (scene_.has_panorama || !scene_.widgets.empty()) meshes_ = meshes;
+  apply_projection_setup();
+}
+
+void SceneRenderer::set_scene(const Scene& scene) {
+  if (scene.hash == scene_.hash) return;
+  scene_ = scene;
+  apply_projection_setup();
+}
+
+void SceneRenderer::apply_projection_setup() {
+  const SinghOptions options{true, scene_.lighting == SinghLighting::Blended};
   if (scene_.has_panorama) {  // the keyframes' weights enter as painted values
-    panorama_ = pv::panorama_setup(scene_, meshes);
-    for (size_t m = 0; m < meshes.size(); ++m) mesh_ids_.push_back(renderer_->upload(meshes[m], panorama_.weights[m]));
-    renderer_->set_singh(panorama_.singh, {true, scene_.lighting == SinghLighting::Blended});
-    return;
-  }
-  for (const Mesh& mesh : meshes) mesh_ids_.push_back(renderer_->upload(mesh, painted_values(scene_, mesh)));
-  if (!scene_.widgets.empty()) {
-    widgets_ = pv::widget_setup(scene_, meshes);
-    renderer_->set_singh(widgets_.singh, {false, scene_.lighting == SinghLighting::Blended});
+    panorama_ = pv::panorama_setup(scene_, meshes_);
+    for (size_t m = 0; m < mesh_ids_.size(); ++m) renderer_->set_painted(mesh_ids_[m], panorama_.weights[m]);
+    renderer_->set_singh(panorama_.singh, options);
+  } else if (!scene_.widgets.empty()) {
+    widgets_ = pv::widget_setup(scene_, meshes_);
+    renderer_->set_singh(widgets_.singh, {false, options.blended_lighting});
     renderer_->set_widgets(widgets_.widgets);
+  } else if (!scene_.cameras.empty()) {
+    renderer_->set_singh(singh_uniforms(scene_), {scene_paints(scene_), options.blended_lighting});
   }
 }
 
@@ -153,8 +166,7 @@ FrameRequest SceneRenderer::frame_request() const {
   return request;
 }
 
-Image SceneRenderer::render(int /*frame*/) {
-  // Frames do not change the scene yet (animation tracks come with the batch issue).
+Image SceneRenderer::render(int /*frame*/) {  // the frame's values come with set_scene
   std::vector<DrawItem> items;
   for (size_t i = 0; i < scene_.meshes.size(); ++i)
     items.push_back({mesh_ids_[i], scene_.meshes[i].transform, scene_.meshes[i].color, scene_.meshes[i].cull_back_faces});
@@ -162,6 +174,10 @@ Image SceneRenderer::render(int /*frame*/) {
 }
 
 void SceneRenderer::write(int frame, const Image& image, const std::filesystem::path& path) const {
+  write_image(image, path, scene_.output.format, scene_.output.bit_depth, metadata(frame));
+}
+
+ImageMetadata SceneRenderer::metadata(int frame) const {
   ImageMetadata metadata;
   metadata.scene_hash = scene_.hash;
   metadata.world_to_camera = world_to_camera_matrix(scene_.camera);
@@ -170,7 +186,7 @@ void SceneRenderer::write(int frame, const Image& image, const std::filesystem::
                     {"renderer", context_->info().renderer}};
   if (!scene_.widgets.empty()) metadata.extra.push_back({"widgets", widgets_.report});
   if (scene_.has_panorama) metadata.extra.push_back({"panorama", panorama_.report});
-  write_image(image, path, scene_.output.format, scene_.output.bit_depth, metadata);
+  return metadata;
 }
 
 }  // namespace pv

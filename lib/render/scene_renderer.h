@@ -11,6 +11,7 @@
 #include "gpu/context.h"
 #include "gpu/mesh_renderer.h"
 #include "image/image.h"
+#include "image/image_io.h"
 #include "mesh/mesh.h"
 #include "render/panorama_setup.h"
 #include "render/widget_setup.h"
@@ -43,7 +44,14 @@ class SceneRenderer {
   }
   // The scene's meshes, in scene order (once).
   void upload(const std::vector<Mesh>& meshes);
+  // The next frames' scene: an animated frame or a sweep's value of the scene the renderer was
+  // made for, with the same meshes, outputs and camera counts (render/scene_structure.h). The
+  // cameras, widget layout and panorama weights follow it; the same scene again costs nothing.
+  void set_scene(const Scene& scene);
   Image render(int frame);
+  const Scene& scene() const { return scene_; }
+  // The metadata a frame of the current scene is written with (taken before the next set_scene).
+  ImageMetadata metadata(int frame) const;
   // Writes a rendered frame to `path` atomically, with the scene's metadata.
   void write(int frame, const Image& image, const std::filesystem::path& path) const;
   const ContextInfo& context_info() const { return context_->info(); }
@@ -59,7 +67,10 @@ class SceneRenderer {
 
  private:
   FrameRequest frame_request() const;
-  const Scene& scene_;
+  // The projection set-up of scene_ over meshes_: Singh's cameras, the widgets, the panorama.
+  void apply_projection_setup();
+  Scene scene_;
+  std::vector<Mesh> meshes_;  // kept for widget and panorama scenes, whose set-up reads them
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<MeshRenderer> renderer_;
   std::vector<int> mesh_ids_;

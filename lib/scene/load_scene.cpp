@@ -1,8 +1,6 @@
 // Scene loading: JSON text -> validated Scene. One function per scene section.
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -12,6 +10,7 @@
 #include "scene/scene.h"
 #include "scene/scene_hash.h"
 #include "scene/scene_readers.h"
+#include "scene/scene_source.h"
 
 namespace pv {
 namespace {
@@ -243,21 +242,8 @@ Scene parse_scene(const Json& document, const std::string& file, const std::file
 }
 
 Scene load_scene(const std::filesystem::path& path) {
-  const std::string file = path.string();
-  if (!std::filesystem::is_regular_file(path)) throw InputError(file, "", "scene file not found");
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!in.good() && !in.eof()) throw InputError(file, "", "cannot read the scene file");
-  Json document;
-  try {
-    document = Json::parse(text.str());
-  } catch (const Json::parse_error& e) {
-    throw InputError(file, json_error_location(text.str(), e.byte), std::string("invalid JSON: ") + e.what());
-  } catch (const Json::exception& e) {  // e.g. a number that overflows a double
-    throw InputError(file, "", std::string("invalid JSON: ") + e.what());
-  }
-  return parse_scene(document, file, path.parent_path());
+  const SceneSource source = load_scene_source(path, {});
+  return frame_scene(source, source.animation.start);
 }
 
 }  // namespace pv

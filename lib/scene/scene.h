@@ -142,7 +142,8 @@ struct Scene {
   std::string hash;            // 16 hex digits of the scene's JSON text, for metadata and records
 };
 
-// Reads and validates a scene file. Throws InputError "FILE: /json/pointer: what; expected".
+// Reads and validates a scene file (an animated one at its first frame; scene_source.h has the
+// rest). Throws InputError "FILE: /json/pointer: what; expected".
 Scene load_scene(const std::filesystem::path& path);
 // Validates an already parsed document; `file` names it in messages, `base_dir` resolves paths.
 Scene parse_scene(const nlohmann::json& document, const std::string& file,

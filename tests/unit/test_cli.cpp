@@ -66,8 +66,9 @@ TEST_F(CliTest, RenderPrintsTheFileItWrote) {
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(r.output, (dir_ / "sub" / "frame_0007.png").string() + "\n");
   EXPECT_TRUE(fs::exists(dir_ / "sub" / "frame_0007.png"));
-  // No temporary file is left beside it.
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "sub"), fs::directory_iterator()), 1);
+  // No temporary file is left beside it: only the image and its record.
+  EXPECT_TRUE(fs::exists(dir_ / "sub" / "frame_0007.png.record.json"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "sub"), fs::directory_iterator()), 2);
 }
 
 TEST_F(CliTest, SameInputsGiveSameBytes) {

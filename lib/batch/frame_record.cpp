@@ -1,0 +1,131 @@
+#include "batch/frame_record.h"
+
+#include <openssl/evp.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "core/error.h"
+#include "core/version.h"
+
+namespace pv {
+
+namespace fs = std::filesystem;
+
+const char* frame_state_name(FrameState state) {
+  switch (state) {
+    case FrameState::Complete: return "complete";
+    case FrameState::Missing: return "missing";
+    case FrameState::Damaged: return "damaged";
+    case FrameState::Stale: return "stale";
+  }
+  return "?";
+}
+
+std::string record_path(const std::string& output) { return output + ".record.json"; }
+
+std::string sha256_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";
+  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), EVP_MD_CTX_free);
+  if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1) return "";
+  std::vector<char> buffer(1 << 16);
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    if (in.gcount() > 0) EVP_DigestUpdate(ctx.get(), buffer.data(), static_cast<size_t>(in.gcount()));
+  }
+  if (in.bad()) return "";
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  EVP_DigestFinal_ex(ctx.get(), digest, &length);
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (unsigned int i = 0; i < length; ++i) out += {hex[digest[i] >> 4], hex[digest[i] & 15]};
+  return out;
+}
+
+void write_frame_record(const FrameRecord& r, const std::string& output) {
+  const nlohmann::json j = {{"polyview", r.polyview}, {"scene", r.scene}, {"scene_hash", r.scene_hash},
+                            {"frame", r.frame}, {"sweep", r.sweep}, {"output", r.output}, {"sha256", r.sha256},
+                            {"bytes", r.bytes}, {"seconds", r.seconds}, {"written", r.written}};
+  const fs::path path = record_path(output);
+  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << j.dump(2) << '\n';
+    out.close();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw RuntimeFailure("cannot write the record " + path.string() + " (disk full or read-only?)");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw RuntimeFailure("cannot write the record " + path.string() + ": " + ec.message());
+  }
+}
+
+std::optional<FrameRecord> read_frame_record(const std::string& output) {
+  std::ifstream in(record_path(output), std::ios::binary);
+  if (!in) return std::nullopt;
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return std::nullopt;
+  try {
+    FrameRecord r;
+    r.polyview = j.at("polyview").get<std::string>();
+    r.scene = j.at("scene").get<std::string>();
+    r.scene_hash = j.at("scene_hash").get<std::string>();
+    r.frame = j.at("frame").get<int>();
+    r.sweep = j.at("sweep");
+    r.output = j.at("output").get<std::string>();
+    r.sha256 = j.at("sha256").get<std::string>();
+    r.bytes = j.at("bytes").get<uint64_t>();
+    r.seconds = j.at("seconds").get<double>();
+    r.written = j.at("written").get<std::string>();
+    return r;
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
+}
+
+FrameState check_frame(const std::string& output, const std::string& scene_hash) {
+  std::error_code ec;
+  if (!fs::is_regular_file(output, ec) || !fs::exists(record_path(output), ec)) return FrameState::Missing;
+  const std::optional<FrameRecord> record = read_frame_record(output);
+  if (!record) return FrameState::Damaged;
+  if (record->scene_hash != scene_hash || record->polyview != kPolyviewVersion) return FrameState::Stale;
+  const uintmax_t size = fs::file_size(output, ec);
+  if (ec || size != record->bytes || sha256_file(output) != record->sha256) return FrameState::Damaged;
+  return FrameState::Complete;
+}
+
+void remove_stale_temporaries(const std::string& output) {
+  const fs::path path(output);
+  const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  std::error_code ec;
+  for (const std::string& name : {path.filename().string(), fs::path(record_path(output)).filename().string()}) {
+    const std::string prefix = "." + name + ".tmp";
+    for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string file = it->path().filename().string();
+      if (file.rfind(prefix, 0) != 0) continue;
+      const std::string pid_text = file.substr(prefix.size());
+      if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
+      const long pid = std::stol(pid_text);
+      if (pid == ::getpid()) continue;
+      if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // still running (or not ours to judge)
+      std::error_code remove_ec;
+      fs::remove(it->path(), remove_ec);
+    }
+  }
+}
+
+}  // namespace pv

@@ -1,0 +1,104 @@
+#include "batch/job_plan.h"
+
+#include <filesystem>
+#include <map>
+
+#include "batch/frame_list.h"
+#include "batch/output_pattern.h"
+#include "core/error.h"
+#include "render/scene_structure.h"
+
+namespace pv {
+namespace {
+
+// The most items one job may have: sweeps multiply, and a typo must not plan for hours.
+constexpr size_t kMaxItems = 1'000'000;
+
+std::string value_text(const nlohmann::json& value) { return value.is_string() ? value.get<std::string>() : value.dump(); }
+
+Scene with_output_option(Scene scene, const std::string& output_option) {
+  if (!output_option.empty()) {
+    scene.output.path = output_option;
+    check_output_path(scene.output, false, "-o", "");
+  }
+  return scene;
+}
+
+std::vector<int> job_frames(const JobOptions& options, const Animation& animation) {
+  if (!options.frames.empty()) return parse_frame_list(options.frames);
+  std::vector<int> frames;
+  if (!animation.present) return {0};
+  for (int f = animation.start; f <= animation.end; ++f) frames.push_back(f);
+  return frames;
+}
+
+}  // namespace
+
+Scene item_scene(const JobPlan& plan, const JobItem& item) {
+  return with_output_option(frame_scene(plan.combos[item.combo], item.frame), plan.output_option);
+}
+
+Scene combo_base_scene(const JobPlan& plan, size_t combo) {
+  const SceneSource& source = plan.combos[combo];
+  return with_output_option(frame_scene(source, source.animation.start), plan.output_option);
+}
+
+JobPlan plan_job(const JobOptions& options) {
+  JobPlan plan;
+  plan.scene_file = options.scene;
+  plan.output_option = options.output;
+  std::vector<ValueOverride> overrides;
+  for (const std::string& text : options.overrides) overrides.push_back(parse_override(text));
+  std::vector<Sweep> sweeps;
+  double combinations = 1.0;
+  for (const std::string& text : options.sweeps) {
+    sweeps.push_back(parse_sweep(text));
+    combinations *= static_cast<double>(sweeps.back().values.size());
+  }
+  if (combinations > static_cast<double>(kMaxItems))
+    throw InputError("", "--sweep", "makes " + std::to_string(static_cast<long long>(combinations)) +
+                                        " combinations; the limit is 1000000 items per job (split the sweep)");
+  const SceneSource base = load_scene_source(options.scene, overrides);
+  const std::string scene_name = std::filesystem::path(options.scene).stem().string();
+  std::map<std::string, size_t> writers;  // output -> item, to find collisions
+  for (const std::vector<ValueOverride>& combo : sweep_combinations(sweeps)) {
+    plan.combos.push_back(with_overrides(base, combo));
+    OutputNameValues names{0, scene_name, {}};
+    nlohmann::json sweep_json = nlohmann::json::object();
+    for (size_t s = 0; s < combo.size(); ++s) {
+      names.sweep.emplace_back(sweeps[s].name, value_text(combo[s].value));
+      sweep_json[combo[s].pointer] = combo[s].value;
+    }
+    plan.combo_sweep.push_back(sweep_json);
+    const size_t c = plan.combos.size() - 1;
+    const std::vector<int> frames = job_frames(options, plan.combos[c].animation);
+    if (c == 0) plan.frames = frames;
+    if (plan.combos.size() * frames.size() > kMaxItems)
+      throw InputError("", "--frames", "with the sweeps makes more than 1000000 items per job; split the job");
+    const std::string structure = scene_structure(combo_base_scene(plan, c));
+    for (int frame : frames) {
+      JobItem item{c, frame, "", ""};
+      const Scene scene = item_scene(plan, item);  // validates the frame
+      if (scene_structure(scene) != structure)
+        throw InputError(options.scene, "/animation", "frame " + std::to_string(frame) +
+                                                         " changes what is loaded (meshes, output size or format, camera or widget counts); "
+                                                         "a sequence cannot, a --sweep can");
+      names.frame = frame;
+      const std::string pattern = options.output.empty() ? scene.output.path : options.output;
+      item.output = expand_output_pattern(pattern, names, options.output.empty() ? options.scene + ": /output/path" : "-o");
+      item.scene_hash = scene.hash;
+      if (const auto [at, fresh] = writers.emplace(item.output, plan.items.size()); !fresh) {
+        const JobItem& other = plan.items[at->second];
+        throw InputError("", options.output.empty() ? "/output/path" : "-o",
+                         "\"" + pattern + "\" names the same file \"" + item.output + "\" for frame " + std::to_string(other.frame) +
+                             (sweeps.empty() ? "" : " of sweep " + plan.combo_sweep[other.combo].dump()) + " and frame " +
+                             std::to_string(frame) + (sweeps.empty() ? "" : " of sweep " + sweep_json.dump()) +
+                             "; add #### or {frame}" + (sweeps.empty() ? "" : " and {sweep}") + " to it");
+      }
+      plan.items.push_back(std::move(item));
+    }
+  }
+  return plan;
+}
+
+}  // namespace pv

@@ -1,0 +1,145 @@
+#include "batch/run_job.h"
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <future>
+#include <memory>
+
+#include "batch/frame_record.h"
+#include "batch/frame_writer.h"
+#include "core/error.h"
+#include "core/version.h"
+#include "image/image_io.h"
+#include "image/oiio_module.h"
+#include "render/scene_renderer.h"
+#include "render/scene_structure.h"
+
+namespace pv {
+namespace {
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char text[32];
+  std::strftime(text, sizeof(text), "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return text;
+}
+
+// What a renderer is made for: the structure, plus the whole base scene when a mesh adapts its
+// subdivision to the camera (then the meshes differ with every camera).
+std::string renderer_key(const Scene& base) {
+  std::string key = scene_structure(base);
+  for (const MeshItem& m : base.meshes)
+    if (m.adaptive_tolerance > 0.0f) return key + base.hash;
+  return key;
+}
+
+struct ActiveRenderer {
+  std::string key;
+  Scene base;  // the scene it was made for (its lifetime covers the renderer's)
+  std::unique_ptr<SceneRenderer> renderer;
+};
+
+// Makes the renderer for a combination unless the current one serves it.
+double seconds_since(std::chrono::steady_clock::time_point& last) {
+  const auto now = std::chrono::steady_clock::now();
+  const double seconds = std::chrono::duration<double>(now - last).count();
+  last = now;
+  return seconds;
+}
+
+SceneRenderer& renderer_for(const JobPlan& plan, size_t combo, ActiveRenderer& active, const RunOptions& options,
+                            FrameWriter& writer, RunResult& result) {
+  Scene base = combo_base_scene(plan, combo);
+  const std::string key = renderer_key(base);
+  if (active.renderer && key == active.key) return *active.renderer;
+  writer.finish();  // the old renderer's frames are written before it goes
+  auto clock = std::chrono::steady_clock::now();
+  active.renderer.reset();
+  active.base = std::move(base);
+  active.key = key;
+  // Meshes load on a second thread while this one starts GL (context, shaders, warm-up frame).
+  auto meshes = std::async(std::launch::async, [&active] { return load_scene_meshes(active.base); });
+  active.renderer = std::make_unique<SceneRenderer>(active.base, options.backend);
+  // OpenImageIO loads while the first frame renders: started earlier, its dlopen holds the loader
+  // lock Mesa's driver loading needs (docs/BENCHMARKS.md).
+  preload_image_module();
+  result.setup_s += seconds_since(clock);
+  active.renderer->upload(meshes.get());
+  result.load_s += seconds_since(clock);
+  if (options.log_setup) {  // the adjusted default camera and every destination, to the log
+    const SceneRenderer& r = *active.renderer;
+    if (!active.base.widgets.empty()) {
+      std::fprintf(stderr, "widgets: %s\n", r.widget_setup().report.c_str());
+      for (const std::string& warning : r.widget_setup().layout.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    }
+    if (active.base.has_panorama) std::fprintf(stderr, "panorama: %s\n", r.panorama_setup().report.c_str());
+  }
+  return *active.renderer;
+}
+
+}  // namespace
+
+RunResult run_job(const JobPlan& plan, const std::vector<size_t>& items, const RunOptions& options, ProgressLog& log) {
+  RunResult result;
+  FrameWriter writer(2);
+  ActiveRenderer active;
+  log.begin(items.size());
+  for (size_t index : items) {
+    const JobItem& item = plan.items[index];
+    if (options.skip_existing && check_frame(item.output, item.scene_hash) == FrameState::Complete) {
+      log.frame_skipped(item.frame, item.output, "complete");
+      ++result.skipped;
+      continue;
+    }
+    log.frame_started(item.frame, item.output);
+    const auto start = std::chrono::steady_clock::now();
+    std::shared_ptr<Image> image;
+    ImageMetadata metadata;
+    OutputSettings output;
+    try {
+      remove_stale_temporaries(item.output);
+      SceneRenderer& renderer = renderer_for(plan, item.combo, active, options, writer, result);
+      auto clock = std::chrono::steady_clock::now();
+      const Scene scene = item_scene(plan, item);
+      renderer.set_scene(scene);
+      image = std::make_shared<Image>(renderer.render(item.frame));
+      result.render_s += seconds_since(clock);
+      metadata = renderer.metadata(item.frame);  // now: the next set_scene changes it
+      output = scene.output;
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      log.frame_failed(item.frame, item.output, e.what());
+      throw;
+    }
+    FrameRecord record{kPolyviewVersion, plan.scene_file, item.scene_hash, item.frame, plan.combo_sweep[item.combo],
+                       std::filesystem::path(item.output).filename().string(), "", 0, 0.0, ""};
+    // Rethrows an earlier frame's failed write (which the writer logged).
+    writer.submit([=, &log, &result]() mutable {
+      auto clock = std::chrono::steady_clock::now();
+      try {
+        write_image(*image, item.output, output.format, output.bit_depth, metadata);
+        record.sha256 = sha256_file(item.output);
+        record.bytes = std::filesystem::file_size(item.output);
+        record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        record.written = utc_now();
+        write_frame_record(record, item.output);
+        result.write_s += seconds_since(clock);  // only this thread writes it until finish()
+      } catch (const std::exception& e) {
+        log.frame_failed(item.frame, item.output, e.what());
+        throw;
+      }
+      log.frame_written(item.frame, item.output, record.seconds);
+      if (options.print_outputs) std::printf("%s\n", item.output.c_str()), std::fflush(stdout);
+    });
+    ++result.rendered;
+  }
+  writer.finish();
+  log.end();
+  return result;
+}
+
+}  // namespace pv

@@ -1,0 +1,125 @@
+#include "scene/scene_source.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+#include "scene/scene_hash.h"
+
+namespace pv {
+
+using Json = nlohmann::json;
+
+bool pointer_within(const std::string& inner, const std::string& outer) {
+  if (outer.empty()) return inner.empty();
+  return inner == outer ||
+         (inner.size() > outer.size() && inner.compare(0, outer.size(), outer) == 0 && inner[outer.size()] == '/');
+}
+
+ValueOverride parse_override(const std::string& text, const std::string& option) {
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos)
+    throw InputError("", option, "\"" + text + "\" has no '='; expected /json/pointer=VALUE");
+  ValueOverride o;
+  o.pointer = text.substr(0, eq);
+  o.origin = option + " " + text;
+  try {
+    if (Json::json_pointer(o.pointer).empty()) throw InputError("", option, "\"" + text + "\" sets the whole scene; expected a pointer to one value");
+  } catch (const Json::exception&) {
+    throw InputError("", option, "\"" + o.pointer + "\" is not a JSON pointer; expected one such as /camera/fov_y");
+  }
+  const std::string value = text.substr(eq + 1);
+  o.value = Json::parse(value, nullptr, false);  // no exceptions: not JSON means a string
+  if (o.value.is_discarded()) o.value = value;
+  return o;
+}
+
+void apply_override(Json& document, const ValueOverride& o, const std::string& file) {
+  const Json::json_pointer at(o.pointer);
+  const Json::json_pointer parent = at.parent_pointer();
+  const std::string why = !document.contains(parent) ? (parent.empty() ? std::string("/") : parent.to_string()) + " is not in the scene"
+                          : !(document.at(parent).is_object() || document.at(parent).is_array())
+                              ? parent.to_string() + " is a value, not an object or array"
+                          : document.at(parent).is_array() && !document.contains(at) ? "the array " + parent.to_string() + " has no such index"
+                                                                                       : "";
+  if (!why.empty()) throw InputError(file, o.pointer, "points to nothing: " + why + " (set by " + o.origin + ")");
+  document[at] = o.value;
+}
+
+Json read_scene_document(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  if (!std::filesystem::is_regular_file(path)) throw InputError(file, "", "scene file not found");
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in.good() && !in.eof()) throw InputError(file, "", "cannot read the scene file");
+  try {
+    return Json::parse(text.str());
+  } catch (const Json::parse_error& e) {
+    throw InputError(file, json_error_location(text.str(), e.byte), std::string("invalid JSON: ") + e.what());
+  } catch (const Json::exception& e) {  // e.g. a number that overflows a double
+    throw InputError(file, "", std::string("invalid JSON: ") + e.what());
+  }
+}
+
+namespace {
+
+// Rethrows `e` with the override or track that wrote the value it is about, if any.
+[[noreturn]] void attribute(const InputError& e, const SceneSource& source, int frame) {
+  const std::string& where = e.where();
+  for (auto o = source.overrides.rbegin(); o != source.overrides.rend(); ++o)
+    if (pointer_within(where, o->pointer))
+      throw InputError(e.file(), where, e.message() + " (set by " + o->origin + ")");
+  if (const std::string track = animation_source_at(source.animation, where); !track.empty() && where.rfind("/animation", 0) != 0)
+    throw InputError(e.file(), where, e.message() + " (animated by " + track + " at frame " + std::to_string(frame) + ")");
+  throw e;
+}
+
+SceneSource build(const std::string& file, const std::filesystem::path& base_dir, Json document,
+                  std::vector<ValueOverride> overrides) {
+  SceneSource s{file, base_dir, std::move(document), std::move(overrides), {}};
+  for (const ValueOverride& o : s.overrides) apply_override(s.document, o, file);
+  try {
+    s.animation = read_animation(s.document, file);
+  } catch (const InputError& e) {
+    attribute(e, s, 0);
+  }
+  for (const ValueOverride& o : s.overrides)
+    if (o.pointer.rfind("/animation", 0) != 0)
+      if (const std::string track = animation_source_at(s.animation, o.pointer); !track.empty())
+        throw InputError(file, o.pointer, "is animated by " + track + ", which would override " + o.origin +
+                                              "; set the track's keys instead");
+  return s;
+}
+
+}  // namespace
+
+SceneSource load_scene_source(const std::filesystem::path& path, const std::vector<ValueOverride>& overrides) {
+  return build(path.string(), path.parent_path(), read_scene_document(path), overrides);
+}
+
+SceneSource with_overrides(const SceneSource& source, const std::vector<ValueOverride>& more) {
+  Json original = source.document;  // re-applying the -D overrides on it is idempotent
+  for (const ValueOverride& m : more)
+    for (const ValueOverride& o : source.overrides)
+      if (pointer_within(m.pointer, o.pointer) || pointer_within(o.pointer, m.pointer))
+        throw InputError(source.file, m.pointer, m.origin + " and " + o.origin + " set the same value; keep one");
+  std::vector<ValueOverride> all = source.overrides;
+  all.insert(all.end(), more.begin(), more.end());
+  return build(source.file, source.base_dir, std::move(original), std::move(all));
+}
+
+Json frame_document(const SceneSource& source, int frame) {
+  return animate_document(source.document, source.animation, frame, source.file);
+}
+
+Scene frame_scene(const SceneSource& source, int frame) {
+  const Json document = frame_document(source, frame);
+  try {
+    return parse_scene(document, source.file, source.base_dir);
+  } catch (const InputError& e) {
+    attribute(e, source, frame);
+  }
+}
+
+}  // namespace pv
