@@ -27,6 +27,7 @@ find_package(assimp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)  # contact sheets: resizing, label text
 find_package(embree 3 REQUIRED CONFIG)  # libembree-dev: ray casting (lib/mesh/ray_caster.cpp)
 
 # Warnings as an interface target, not global flags.

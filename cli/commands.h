@@ -20,5 +20,7 @@ Runner add_validate_command(CLI::App& app);
 Runner add_project_command(CLI::App& app);
 Runner add_compare_command(CLI::App& app);
 Runner add_info_command(CLI::App& app);
+Runner add_check_command(CLI::App& app);
+Runner add_contact_command(CLI::App& app);
 
 }  // namespace pv::cli

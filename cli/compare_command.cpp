@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/compare_options.h"
 #include "image/compare.h"
 
 namespace pv::cli {
@@ -53,11 +54,7 @@ Runner add_compare_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("compare", "Compare two images (idiff semantics): exit 0 pass, 1 warn, 2 fail");
   cmd->add_option("a", p->a, "First image")->required();
   cmd->add_option("b", p->b, "Second image (the reference)")->required();
-  cmd->add_option("--fail", p->thresholds.fail, "Failure threshold per channel")->default_val(1e-6);
-  cmd->add_option("--failpercent", p->thresholds.fail_percent, "Allow this percentage of failing pixels")->default_val(0.0);
-  cmd->add_option("--hardfail", p->thresholds.hard_fail, "Fail if any one pixel exceeds this");
-  cmd->add_option("--warn", p->thresholds.warn, "Warning threshold per channel")->default_val(1e-6);
-  cmd->add_option("--warnpercent", p->thresholds.warn_percent, "Allow this percentage of warning pixels")->default_val(0.0);
+  add_threshold_options(*cmd, p->thresholds);
   cmd->add_option("-o,--diff", p->diff, "Write the difference image |A - B| * scale here");
   cmd->add_option("--scale", p->scale, "Scale factor for the difference image")->default_val(1.0f);
   cmd->add_flag("--json", p->json, "Print the metrics as JSON");

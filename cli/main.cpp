@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::map<const CLI::App*, Runner> runners;
   for (auto add : {add_render_command, add_validate_command, add_project_command, add_compare_command,
-                   add_info_command}) {
+                   add_info_command, add_check_command, add_contact_command}) {
     Runner run = add(app);
     runners[app.get_subcommands({}).back()] = std::move(run);
   }

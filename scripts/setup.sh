@@ -11,6 +11,7 @@ packages=(
   libopenimageio-dev openimageio-tools libopenexr-dev libopencv-dev   # OIIO's CMake config names OpenCV's headers
   libassimp-dev libgtest-dev libgmock-dev libbenchmark-dev
   libembree-dev   # Embree 3: ray casting (the keyframe panorama's ROI centers)
+  chromium   # the golden HTML report is tested in headless Chromium (tests/golden/run_check_report.sh)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,5 +1,6 @@
 // polyview image: writing frames with OpenImageIO (PNG 8/16-bit sRGB, EXR half/float linear with
-// R G B A Z) atomically: a temporary file in the same folder, renamed when complete.
+// R G B A Z) atomically: a temporary file in the same folder, renamed when complete; and reading
+// any image OpenImageIO knows back into the in-memory frame (for reports and contact sheets).
 #pragma once
 
 #include <filesystem>
@@ -26,5 +27,11 @@ struct ImageMetadata {
 // OpenImageIO lives in a module loaded on first use (image/oiio_module.h).
 void write_image(const Image& image, const std::filesystem::path& path, ImageFormat format,
                  int bit_depth, const ImageMetadata& metadata);
+
+// Reads `path` into linear, premultiplied RGBA (+ depth from a Z channel): 8/16-bit files are
+// taken as sRGB-encoded with straight alpha (as polyview writes PNG), float files (EXR) as linear
+// premultiplied. Grey is spread to RGB; no alpha channel means opaque. Extra channels are dropped.
+// Throws InputError naming the file when it is missing or not a readable image.
+Image read_image(const std::filesystem::path& path);
 
 }  // namespace pv

@@ -12,7 +12,7 @@
 
 namespace pv {
 
-inline constexpr int kOiioModuleAbi = 1;
+inline constexpr int kOiioModuleAbi = 2;
 
 // What the module exports (one C symbol returning this table).
 struct OiioModuleApi {
@@ -20,6 +20,7 @@ struct OiioModuleApi {
   void (*write_image)(const Image&, const std::filesystem::path&, ImageFormat, int, const ImageMetadata&) = nullptr;
   CompareResult (*compare_images)(const std::string&, const std::string&, const CompareThresholds&,
                                   const std::string&, float) = nullptr;
+  Image (*read_image)(const std::filesystem::path&) = nullptr;
 };
 
 // Starts loading the module on a background thread, once; later calls return at once.
@@ -34,6 +35,7 @@ void oiio_write_image(const Image& image, const std::filesystem::path& path, Ima
                       int bit_depth, const ImageMetadata& metadata);
 CompareResult oiio_compare_images(const std::string& a, const std::string& b, const CompareThresholds& t,
                                   const std::string& diff_path, float diff_scale);
+Image oiio_read_image(const std::filesystem::path& path);
 }  // namespace oiio_module
 
 }  // namespace pv

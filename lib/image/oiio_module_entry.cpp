@@ -3,6 +3,6 @@
 
 extern "C" __attribute__((visibility("default"))) const pv::OiioModuleApi* polyview_oiio_module_api() {
   static const pv::OiioModuleApi api{pv::kOiioModuleAbi, pv::oiio_module::oiio_write_image,
-                                     pv::oiio_module::oiio_compare_images};
+                                     pv::oiio_module::oiio_compare_images, pv::oiio_module::oiio_read_image};
   return &api;
 }

@@ -56,3 +56,11 @@ foreach(flip IN LISTS pixel_flips)
   set_tests_properties(pixel_flip_${name} PROPERTIES FIXTURES_REQUIRED test_data TIMEOUT 300
                        ENVIRONMENT "POLYVIEW_DATA=${POLYVIEW_DATA_DIR}")
 endforeach()
+
+# `polyview check --report`: the HTML report loads in headless Chromium with the failure first and
+# every image displayed (skipped, exit 77, when chromium is not installed).
+add_test(NAME check_report_in_browser
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_check_report.sh $<TARGET_FILE:polyview> ${CMAKE_CURRENT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/check_report)
+set_tests_properties(check_report_in_browser PROPERTIES FIXTURES_REQUIRED test_data TIMEOUT 300 SKIP_RETURN_CODE 77
+                     ENVIRONMENT "POLYVIEW_DATA=${POLYVIEW_DATA_DIR}")

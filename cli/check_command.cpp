@@ -1,0 +1,64 @@
+// polyview check DIR [--report FILE.html] [--backend B]: renders every golden case of DIR
+// in-process, compares it with its reference under its tolerance, prints one line per case and
+// writes an HTML report. Exit 0 when no case fails (warnings pass), 1 when any fails, 2 bad input.
+#include <unistd.h>
+
+#include <cstdio>
+
+#include "cli/backend_option.h"
+#include "cli/commands.h"
+#include "cli/compare_options.h"
+#include "image/oiio_module.h"
+#include "report/golden_cases.h"
+
+namespace pv::cli {
+namespace {
+
+struct CheckParams {
+  std::string dir;
+  std::string report;  // empty: no report; the renders go to a temporary folder
+  std::string backend = "auto";
+};
+
+int run_check(const CheckParams& p) {
+  namespace fs = std::filesystem;
+  // Every case's files and tolerance first: bad input stops the run before anything renders.
+  const std::vector<GoldenCase> cases = find_golden_cases(p.dir);
+  std::vector<CompareThresholds> thresholds;
+  for (const GoldenCase& c : cases) thresholds.push_back(read_tolerance_file(c.tolerance));
+  if (!p.report.empty() && fs::path(p.report).extension() != ".html")
+    throw InputError("--report", "", "\"" + p.report + "\" is not an .html file");
+  preload_image_module();
+  const fs::path report = p.report.empty() ? fs::path() : fs::path(p.report);
+  const fs::path images = !report.empty() ? report_images_dir(report)
+                                          : fs::temp_directory_path() / ("polyview_check_" + std::to_string(::getpid()));
+  std::vector<GoldenCaseResult> results;
+  int failed = 0;
+  for (size_t i = 0; i < cases.size(); ++i) {
+    results.push_back(check_golden_case(cases[i], thresholds[i], images / cases[i].name, report,
+                                        backend_from_option(p.backend)));
+    if (results.back().compare.verdict == CompareVerdict::Fail) ++failed;
+    std::printf("%s\n", case_summary_line(results.back()).c_str());
+    std::fflush(stdout);
+  }
+  order_for_report(results);
+  if (!report.empty()) write_report(report, results, ReportInfo{p.dir, p.backend});
+  else fs::remove_all(images);
+  std::printf("check: %zu cases, %d failed%s%s\n", results.size(), failed, report.empty() ? "" : "; report: ",
+              p.report.c_str());
+  return failed > 0 ? kExitFailure : kExitOk;
+}
+
+}  // namespace
+
+Runner add_check_command(CLI::App& app) {
+  auto p = std::make_shared<CheckParams>();
+  CLI::App* cmd = app.add_subcommand("check", "Render and compare every golden case of a folder; exit 0 all pass "
+                                              "(warnings included), 1 any fails, 2 bad input");
+  cmd->add_option("dir", p->dir, "Golden folder: subfolders with scene.json, reference.png|exr, tolerance")->required();
+  cmd->add_option("--report", p->report, "Write an HTML report here (images in FILE_images/ beside it)");
+  add_backend_option(*cmd, p->backend);
+  return [p] { return run_check(*p); };
+}
+
+}  // namespace pv::cli

@@ -1,0 +1,77 @@
+// Reading an image file back into pv::Image: linear, premultiplied RGBA (+ Z), whatever the file's
+// encoding. Used by the golden report (EXR shown as PNG) and the contact sheet.
+#include "image/image_io.h"
+#include "image/oiio_module.h"
+#include "image/srgb.h"
+
+#include <algorithm>
+#include <string>
+
+#include <OpenImageIO/imageio.h>
+
+#include "core/error.h"
+
+namespace pv::oiio_module {
+namespace {
+
+// Where each of R, G, B, A, Z comes from in the file's channels (-1 = none).
+struct ChannelMap {
+  int rgb[3] = {-1, -1, -1};
+  int alpha = -1, depth = -1;
+};
+
+ChannelMap map_channels(const OIIO::ImageSpec& spec) {
+  ChannelMap m;
+  for (int c = 0; c < spec.nchannels; ++c) {
+    const std::string& name = spec.channelnames[static_cast<size_t>(c)];
+    if (name == "R") m.rgb[0] = c;
+    else if (name == "G") m.rgb[1] = c;
+    else if (name == "B") m.rgb[2] = c;
+    else if (name == "A") m.alpha = c;
+    else if (name == "Z") m.depth = c;
+  }
+  if (m.rgb[0] >= 0 && m.rgb[1] >= 0 && m.rgb[2] >= 0) return m;
+  // No RGB names: grey, grey + alpha, RGB, RGBA by position.
+  const bool grey = spec.nchannels <= 2;
+  for (int i = 0; i < 3; ++i) m.rgb[i] = grey ? 0 : i;
+  m.alpha = spec.nchannels == 2 ? 1 : spec.nchannels >= 4 ? 3 : -1;
+  return m;
+}
+
+}  // namespace
+
+Image oiio_read_image(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path.string(), "", "no such image file");
+  // Straight alpha as stored: polyview decodes sRGB before premultiplying, in linear light.
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = OIIO::ImageInput::open(path.string(), &config);
+  if (!in) throw InputError(path.string(), "", "cannot read the image: " + OIIO::geterror());
+  const OIIO::ImageSpec spec = in->spec();
+  std::vector<float> pixels(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
+  if (spec.width <= 0 || spec.height <= 0 || !in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data()))
+    throw InputError(path.string(), "", "cannot read the image: " + in->geterror());
+  const bool encoded = !spec.format.is_floating_point();  // 8/16-bit: sRGB codes, straight alpha
+  const ChannelMap m = map_channels(spec);
+  Image image;
+  image.width = spec.width;
+  image.height = spec.height;
+  const size_t n = static_cast<size_t>(spec.width) * spec.height, stride = static_cast<size_t>(spec.nchannels);
+  image.rgba.resize(n * 4);
+  if (m.depth >= 0) image.depth.resize(n);
+  for (size_t p = 0; p < n; ++p) {
+    const float* src = &pixels[p * stride];
+    float* dst = &image.rgba[p * 4];
+    const float a = m.alpha >= 0 ? src[m.alpha] : 1.0f;
+    for (int c = 0; c < 3; ++c) {
+      const float v = src[m.rgb[c]];
+      dst[c] = encoded ? srgb_to_linear(std::clamp(v, 0.0f, 1.0f)) * a : v;
+    }
+    dst[3] = a;
+    if (m.depth >= 0) image.depth[p] = src[m.depth];
+  }
+  return image;
+}
+
+}  // namespace pv::oiio_module
