@@ -14,6 +14,15 @@
 namespace pv::cli {
 namespace {
 
+// Removes a folder when it goes out of scope (the renders of a run without a report).
+struct RemovedAtExit {
+  std::filesystem::path dir;
+  ~RemovedAtExit() {
+    std::error_code ec;
+    if (!dir.empty()) std::filesystem::remove_all(dir, ec);
+  }
+};
+
 struct CheckParams {
   std::string dir;
   std::string report;  // empty: no report; the renders go to a temporary folder
@@ -32,6 +41,7 @@ int run_check(const CheckParams& p) {
   const fs::path report = p.report.empty() ? fs::path() : fs::path(p.report);
   const fs::path images = !report.empty() ? report_images_dir(report)
                                           : fs::temp_directory_path() / ("polyview_check_" + std::to_string(::getpid()));
+  const RemovedAtExit temporary{report.empty() ? images : fs::path()};
   std::vector<GoldenCaseResult> results;
   int failed = 0;
   for (size_t i = 0; i < cases.size(); ++i) {
@@ -43,7 +53,6 @@ int run_check(const CheckParams& p) {
   }
   order_for_report(results);
   if (!report.empty()) write_report(report, results, ReportInfo{p.dir, p.backend});
-  else fs::remove_all(images);
   std::printf("check: %zu cases, %d failed%s%s\n", results.size(), failed, report.empty() ? "" : "; report: ",
               p.report.c_str());
   return failed > 0 ? kExitFailure : kExitOk;

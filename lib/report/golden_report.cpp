@@ -49,7 +49,8 @@ std::filesystem::path report_images_dir(const std::filesystem::path& report) {
 }
 
 std::string report_relative_path(const std::filesystem::path& report, const std::filesystem::path& file) {
-  const std::filesystem::path dir = std::filesystem::absolute(report).parent_path().lexically_normal();
+  const std::filesystem::path dir =
+      (report.empty() ? std::filesystem::current_path() : std::filesystem::absolute(report).parent_path()).lexically_normal();
   return std::filesystem::absolute(file).lexically_normal().lexically_relative(dir).generic_string();
 }
 

@@ -38,6 +38,7 @@ std::filesystem::path report_images_dir(const std::filesystem::path& report);
 
 // `file` relative to the folder of `report` (both taken from the working directory when relative),
 // with '/' separators: what an <img src> in the report needs so the folder can be moved whole.
+// An empty `report` means the working directory.
 std::string report_relative_path(const std::filesystem::path& report, const std::filesystem::path& file);
 
 // The whole page (self-contained but for the images it references).

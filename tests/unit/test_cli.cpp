@@ -340,4 +340,96 @@ TEST_F(CliTest, ProjectWritesWidgetWeightColumns) {
   EXPECT_GT(in_widget, 100u);
 }
 
+// A PNG's width and height, from its IHDR chunk (bytes 16-23, big-endian).
+std::pair<int, int> png_size(const fs::path& png) {
+  std::ifstream in(png, std::ios::binary);
+  unsigned char header[24] = {};
+  in.read(reinterpret_cast<char*>(header), sizeof(header));
+  auto be32 = [&](int at) { return (header[at] << 24) | (header[at + 1] << 16) | (header[at + 2] << 8) | header[at + 3]; };
+  return {be32(16), be32(20)};
+}
+
+TEST_F(CliTest, CheckPassesAGoldenCaseAndFailsABrokenOne) {
+  const fs::path golden = dir_ / "golden";
+  fs::create_directories(golden / "sphere");
+  write("golden/sphere/scene.json", kGood);
+  write("golden/sphere/tolerance", "# why: same build, same bytes\n--fail 0.1 --failpercent 0.5\n--warn 0.004\n");
+  ASSERT_EQ(run("render " + (golden / "sphere/scene.json").string() + " -o " + (golden / "sphere/reference.png").string()).code, 0);
+  const RunResult pass = run("check " + golden.string());
+  EXPECT_EQ(pass.code, 0) << pass.output;
+  EXPECT_EQ(pass.output.rfind("PASS sphere: max 0,", 0), 0u) << pass.output;
+  // A case whose mesh is missing fails (exit 1), named in its line; the report shows it first.
+  fs::create_directories(golden / "broken");
+  write("golden/broken/scene.json", R"({"output": {"width": 64, "height": 48}, "meshes": [{"file": "missing.ply"}]})");
+  fs::copy_file(golden / "sphere/reference.png", golden / "broken/reference.png");
+  fs::copy_file(golden / "sphere/tolerance", golden / "broken/tolerance");
+  const fs::path report = dir_ / "out" / "report.html";
+  const RunResult fail = run("check " + golden.string() + " --report " + report.string());
+  EXPECT_EQ(fail.code, 1) << fail.output;
+  EXPECT_NE(fail.output.find("FAIL broken: "), std::string::npos) << fail.output;
+  EXPECT_NE(fail.output.find("missing.ply"), std::string::npos) << fail.output;
+  std::ifstream in(report);
+  const std::string html((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_LT(html.find("data-name=\"broken\""), html.find("data-name=\"sphere\""));
+  for (const char* image : {"reference.png", "new.png", "diff.png"})
+    EXPECT_TRUE(fs::exists(dir_ / "out/report_images/sphere" / image)) << image;
+  EXPECT_NE(html.find("src=\"report_images/sphere/new.png\""), std::string::npos);
+}
+
+TEST_F(CliTest, CheckBadInputExitsTwoNamingTheFile) {
+  const RunResult missing = run("check " + (dir_ / "nowhere").string());
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_EQ(missing.output.rfind((dir_ / "nowhere").string() + ": ", 0), 0u) << missing.output;
+  const fs::path golden = dir_ / "golden";
+  fs::create_directories(golden / "sphere");
+  write("golden/sphere/scene.json", kGood);
+  const RunResult no_reference = run("check " + golden.string());
+  EXPECT_EQ(no_reference.code, 2);
+  EXPECT_NE(no_reference.output.find("no reference.png or reference.exr"), std::string::npos) << no_reference.output;
+  ASSERT_EQ(run("render " + (golden / "sphere/scene.json").string() + " -o " + (golden / "sphere/reference.png").string()).code, 0);
+  const fs::path tolerance = write("golden/sphere/tolerance", "--fial 0.1\n");
+  const fs::path report = dir_ / "report.html";
+  const RunResult bad_tolerance = run("check " + golden.string() + " --report " + report.string());
+  EXPECT_EQ(bad_tolerance.code, 2);
+  EXPECT_EQ(bad_tolerance.output.rfind(tolerance.string() + ": ", 0), 0u) << bad_tolerance.output;
+  EXPECT_FALSE(fs::exists(report));
+  write("golden/sphere/tolerance", "--fail\n");
+  EXPECT_EQ(run("check " + golden.string()).code, 2);
+}
+
+TEST_F(CliTest, ContactSheetIsAGridOfLabelledThumbnails) {
+  const fs::path scene = write("good.json", kGood);
+  std::string frames;
+  for (int i = 1; i <= 3; ++i) {
+    const fs::path frame = dir_ / ("frame_000" + std::to_string(i) + ".png");
+    ASSERT_EQ(run("render " + scene.string() + " -o " + frame.string()).code, 0);
+    frames += " " + frame.string();
+  }
+  const fs::path sheet = dir_ / "sheet.png";
+  const RunResult r = run("contact" + frames + " -o " + sheet.string() + " --columns 2 --width 64");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output, sheet.string() + "\n");
+  // 2 x 2 cells of 64 x 48 thumbnails over 20-pixel label bands, 8 pixels apart and from the edges.
+  EXPECT_EQ(png_size(sheet), std::make_pair(2 * (64 + 8) + 8, 2 * (48 + 20 + 8) + 8));
+  EXPECT_EQ(run("contact" + frames + " -o " + sheet.string()).code, 0);  // default: ceil(sqrt(3)) columns
+  EXPECT_EQ(png_size(sheet), std::make_pair(2 * (240 + 8) + 8, 2 * (180 + 20 + 8) + 8));
+}
+
+TEST_F(CliTest, ContactBadInputExitsTwoNamingTheFile) {
+  const fs::path sheet = dir_ / "sheet.png";
+  const fs::path missing = dir_ / "missing.png";
+  const RunResult no_file = run("contact " + missing.string() + " -o " + sheet.string());
+  EXPECT_EQ(no_file.code, 2);
+  EXPECT_EQ(no_file.output.rfind(missing.string() + ": ", 0), 0u) << no_file.output;
+  const fs::path not_image = write("not_an_image.png", "hello");
+  const RunResult unreadable = run("contact " + not_image.string() + " -o " + sheet.string());
+  EXPECT_EQ(unreadable.code, 2);
+  EXPECT_EQ(unreadable.output.rfind(not_image.string() + ": ", 0), 0u) << unreadable.output;
+  EXPECT_EQ(run("contact -o " + sheet.string()).code, 2);  // no frames
+  const fs::path frame = dir_ / "frame.png";
+  ASSERT_EQ(run("render " + write("good.json", kGood).string() + " -o " + frame.string()).code, 0);
+  EXPECT_EQ(run("contact " + frame.string() + " -o " + (dir_ / "sheet.jpg").string()).code, 2);
+  EXPECT_FALSE(fs::exists(sheet));
+}
+
 }  // namespace

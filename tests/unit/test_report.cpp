@@ -52,6 +52,7 @@ TEST(Report, ImagePathsAreRelativeToTheReportsFolder) {
   EXPECT_EQ(pv::report_relative_path("report.html", fs::current_path() / "report_images/x/diff.png"),
             "report_images/x/diff.png");
   EXPECT_EQ(pv::report_relative_path("out/a/report.html", "out/b/ref.png"), "../b/ref.png");
+  EXPECT_EQ(pv::report_relative_path("", "out/b/ref.png"), "out/b/ref.png");
 }
 
 TEST(Report, PageEscapesNamesAndListsCasesInTheGivenOrder) {
