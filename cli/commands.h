@@ -22,5 +22,7 @@ Runner add_compare_command(CLI::App& app);
 Runner add_info_command(CLI::App& app);
 Runner add_plan_command(CLI::App& app);
 Runner add_verify_command(CLI::App& app);
+Runner add_check_command(CLI::App& app);
+Runner add_contact_command(CLI::App& app);
 
 }  // namespace pv::cli
