@@ -12,7 +12,7 @@ void add_job_options(CLI::App& cmd, JobParams& p, bool selection) {
       ->allow_extra_args(false);
   cmd.add_option("--sweep", p.job.sweeps, "/json/pointer=v1,v2,...: render every value; repeatable (cartesian product)")
       ->allow_extra_args(false);
-  auto* frames = cmd.add_option("--frames", p.job.frames, "Frames: 0-99, 0-99:5, 1,3,7-9 (default: the animation's range, else 0)");
+  auto* frames = p.frames_option = cmd.add_option("--frames", p.job.frames, "Frames: 0-99, 0-99:5, 1,3,7-9 (default: the animation's range, else 0)");
   cmd.add_option("--frame", p.frame, "One frame (the same as --frames N)")->excludes(frames);
   if (!selection) return;
   cmd.add_option("--shard", p.shard, "i/N: render items i, i+N, ... of the job (0 <= i < N)");
@@ -23,7 +23,8 @@ void add_job_options(CLI::App& cmd, JobParams& p, bool selection) {
 
 JobPlan plan_from_params(const JobParams& p) {
   JobOptions job = p.job;
-  if (!p.frame.empty()) job.frames = p.frame;
+  job.frames_given = p.frames_option && p.frames_option->count() > 0;
+  if (!p.frame.empty()) job.frames = p.frame, job.frames_given = true;
   return plan_job(job);
 }
 

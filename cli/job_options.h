@@ -17,6 +17,7 @@ struct JobParams {
   std::string shard;       // --shard i/N
   int chunk_size = 0;      // --chunk-size K
   std::string task_index;  // --task-index N | auto
+  CLI::Option* frames_option = nullptr;  // to tell "--frames ''" from no --frames
 };
 
 // scene, -D, --sweep, --frames/--frame, -o; with `selection`, also --shard, --chunk-size, --task-index.

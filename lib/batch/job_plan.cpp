@@ -25,7 +25,7 @@ Scene with_output_option(Scene scene, const std::string& output_option) {
 }
 
 std::vector<int> job_frames(const JobOptions& options, const Animation& animation) {
-  if (!options.frames.empty()) return parse_frame_list(options.frames);
+  if (options.frames_given || !options.frames.empty()) return parse_frame_list(options.frames);
   std::vector<int> frames;
   if (!animation.present) return {0};
   for (int f = animation.start; f <= animation.end; ++f) frames.push_back(f);

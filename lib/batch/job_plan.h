@@ -17,7 +17,8 @@ struct JobOptions {
   std::string scene;                   // scene file
   std::vector<std::string> overrides;  // -D /pointer=VALUE, in order
   std::vector<std::string> sweeps;     // --sweep /pointer=v1,v2,...
-  std::string frames;                  // --frames; "" = the animation's range (a still scene: frame 0)
+  std::string frames;                  // --frames; not given = the animation's range (a still scene: frame 0)
+  bool frames_given = false;           // --frames was given (then "" is an error)
   std::string output;                  // -o pattern; "" = the scene's /output/path
 };
 

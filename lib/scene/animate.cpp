@@ -71,9 +71,9 @@ Json interpolate_values(const Json& a, const Json& b, double t, Interpolation mo
   if (mode == Interpolation::Step || t <= 0.0) return a;
   if (t >= 1.0) return b;
   if (a.is_number() && b.is_number()) {
-    const double v = a.get<double>() + (b.get<double>() - a.get<double>()) * t;
-    if (a.is_number_integer() && b.is_number_integer()) return static_cast<long long>(std::llround(v));
-    return v;
+    // Always a real number, though both keys are integers: "fov_y": 30 must animate smoothly.
+    // Values the loader wants whole (a master camera's index) need "step".
+    return a.get<double>() + (b.get<double>() - a.get<double>()) * t;
   }
   if (a.is_array() && b.is_array() && a.size() == b.size()) {
     Json out = Json::array();
@@ -143,8 +143,9 @@ Json animate_document(const Json& document, const Animation& animation, int fram
 std::string animation_source_at(const Animation& animation, const std::string& pointer) {
   for (const Track& t : animation.tracks)
     if (pointer_within(pointer, t.target) || pointer_within(t.target, pointer)) return t.where;
-  for (const Orbit& o : animation.orbits)
-    if (pointer_within(pointer, o.camera) || pointer_within(o.camera, pointer)) return o.where;
+  for (const Orbit& o : animation.orbits)  // an orbit writes its camera's eye, center and up
+    for (const char* key : {"/eye", "/center", "/up"})
+      if (pointer_within(pointer, o.camera + key) || pointer_within(o.camera + key, pointer)) return o.where;
   return "";
 }
 

@@ -18,8 +18,8 @@ struct TrackKey {
   nlohmann::json value;
 };
 
-// One animated value. Numbers and arrays of numbers interpolate component-wise (integers stay
-// integers), rotations {axis, degrees} and cameras {eye, center, up, ...} by quaternion slerp
+// One animated value. Numbers and arrays of numbers interpolate component-wise (as real numbers:
+// whole-number values such as an index need "step"), rotations {axis, degrees} and cameras {eye, center, up, ...} by quaternion slerp
 // on the short path, anything else steps.
 struct Track {
   std::string target;  // JSON pointer into the scene

@@ -1,49 +1,19 @@
 // The polyview program as users and schedulers see it: exit codes (0 ok, 1 retryable, 2 bad
 // input), one-line located messages, no output file after a failure, printed output paths.
-#include <gtest/gtest.h>
+#include <algorithm>
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <string>
-
+#include "cli_harness.h"
 #include "mesh/mesh.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
+using pv_test::run;
+using pv_test::RunResult;
 
-RunResult run(const std::string& args) {
-  RunResult r;
-  const std::string command = std::string(POLYVIEW_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer{};
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) r.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-class CliTest : public ::testing::Test {
+class CliTest : public pv_test::CliHarness {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("polyview_cli_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
   // Renders `scene_text` expecting exit 2, a message naming the scene and `pointer`, and no image.
   void expect_bad_scene(const std::string& scene_text, const std::string& pointer) {
     const fs::path scene = write("bad.json", scene_text);
@@ -54,7 +24,6 @@ class CliTest : public ::testing::Test {
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
     EXPECT_FALSE(fs::exists(image));
   }
-  fs::path dir_;
 };
 
 const char* kGood = R"({"output": {"width": 64, "height": 48}, "meshes": [{"procedural": "sphere"}]})";
