@@ -64,3 +64,21 @@ add_test(NAME check_report_in_browser
                  ${CMAKE_CURRENT_BINARY_DIR}/check_report)
 set_tests_properties(check_report_in_browser PROPERTIES FIXTURES_REQUIRED test_data TIMEOUT 300 SKIP_RETURN_CODE 77
                      ENVIRONMENT "POLYVIEW_DATA=${POLYVIEW_DATA_DIR}")
+
+# Known-answer sequences: frame i of an animated scene against a still scene placed by hand at
+# that frame (widgets paper Fig. 4: the default camera orbits in 60-degree steps; the still
+# scenes' eyes are rounded to 4 decimals, so a few silhouette pixels may move).
+#   name | sequence scene | still scenes' prefix | frames
+set(sequences "widgets_fig4_orbit|widgets_fig4_orbit|widgets_fig4_orbit_|4")
+foreach(sequence IN LISTS sequences)
+  string(REPLACE "|" ";" sequence "${sequence}")
+  list(GET sequence 0 name)
+  list(GET sequence 1 scene)
+  list(GET sequence 2 prefix)
+  list(GET sequence 3 frames)
+  add_test(NAME sequence_${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_sequence_agrees.sh $<TARGET_FILE:polyview>
+                   ${PROJECT_SOURCE_DIR}/scenes/${scene}.json ${PROJECT_SOURCE_DIR}/scenes/${prefix} ${frames}
+                   ${CMAKE_CURRENT_BINARY_DIR}/sequence_${name} --fail 0.1 --failpercent 0.1 --warn 0.004 --warnpercent 0.05)
+  set_tests_properties(sequence_${name} PROPERTIES TIMEOUT 300)
+endforeach()
