@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "input_error.h"
 #include "scene/animation.h"
 #include "scene/scene_source.h"
 
@@ -16,16 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using pv_test::input_error;
 
-template <typename F>
-std::string input_error(F f) {
-  try {
-    f();
-  } catch (const pv::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 const char* kScene = R"({
   "output": {"width": 32, "height": 24},

@@ -15,23 +15,15 @@
 #include "batch/sweep.h"
 #include "batch/task_selection.h"
 #include "core/error.h"
+#include "input_error.h"
 #include "core/version.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using pv::InputError;
+using pv_test::input_error;
 
-// The message of the InputError `f` throws ("" when it throws none).
-template <typename F>
-std::string input_error(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(FrameList, ParsesRangesStepsAndLists) {
   EXPECT_EQ(pv::parse_frame_list("7"), (std::vector<int>{7}));
