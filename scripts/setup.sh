@@ -12,6 +12,10 @@ packages=(
   libassimp-dev libgtest-dev libgmock-dev libbenchmark-dev
   libembree-dev   # Embree 3: ray casting (the keyframe panorama's ROI centers)
   chromium   # the golden HTML report is tested in headless Chromium (tests/golden/run_check_report.sh)
+  # tests/slurm: a real single-node Slurm cluster (scripts/slurm/local-cluster.sh). No debconf
+  # questions; their services are not started (slurmctld/slurmd need /etc/slurm/slurm.conf, which
+  # is not installed; under systemd munge would start its own munged on /run/munge, unused here).
+  slurmctld slurmd slurm-client munge
 )
 missing=()
 for p in "${packages[@]}"; do

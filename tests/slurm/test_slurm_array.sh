@@ -72,7 +72,8 @@ damage_frame=57  # this frame (task 5) is damaged after the first submission
 damage_task=$((damage_frame / chunk))
 expected_resubmit="$fail_task,$damage_task"
 
-# A 100-frame sequence: a small procedural mesh at 64x48, no MSAA, frames 0-99.
+# A 100-frame sequence: the camera orbits half-way round a small procedural mesh over frames
+# 0-99 (the animation range, so no --frames anywhere), 64x48, no MSAA.
 cd "$work"
 mkdir -p logs
 cat >scene.json <<'EOF'
@@ -83,10 +84,10 @@ cat >scene.json <<'EOF'
              "near": 0.1, "far": 20},
   "meshes": [{"procedural": "knotted_mug", "color": [0.8, 0.45, 0.2]}],
   "lights": [{"type": "directional", "direction": [0.4, 1.0, 0.6], "intensity": 1.0},
-             {"type": "headlight", "intensity": 0.3}]
+             {"type": "headlight", "intensity": 0.3}],
+  "animation": {"start": 0, "end": 99, "orbits": [{"camera": "/camera", "degrees": 180}]}
 }
 EOF
-frames_args=(--frames 0-99)
 out_pattern='farm/frame_####.png'  # the array tasks' -o (OUTPUT), also given to verify
 
 # The polyview the array tasks run: the real one, except that the task named by FAIL_TASK (set
@@ -105,7 +106,7 @@ step "starting the cluster"
 "$cluster_sh" start "$work/cluster" || fail "the local cluster did not start"
 export SLURM_CONF=$work/cluster/etc/slurm.conf
 
-tasks=$("$polyview" plan scene.json "${frames_args[@]}" --chunk-size "$chunk") || fail "polyview plan failed"
+tasks=$("$polyview" plan scene.json --chunk-size "$chunk") || fail "polyview plan failed"
 [ "$tasks" = 10 ] || fail "polyview plan printed '$tasks', expected 10 (100 frames, chunks of $chunk)"
 step "polyview plan: $tasks tasks"
 
@@ -127,7 +128,7 @@ wait_job() {
 step "submitting the array (task $fail_task will fail)"
 job=$(POLYVIEW=$work/polyview-wrapper.sh CHUNK=$chunk OUTPUT=$out_pattern FAIL_TASK=$fail_task \
   sbatch --parsable --array=0-$((tasks - 1)) --output="$work/logs/%A_%a.out" \
-  "$array_sbatch" scene.json "${frames_args[@]}") || fail "sbatch failed"
+  "$array_sbatch" scene.json) || fail "sbatch failed"
 job=${job%%;*}
 expect=""
 for i in $(seq 0 $((tasks - 1))); do
@@ -149,7 +150,7 @@ kept_inode=$(stat -c %i "$kept")
 
 step "polyview verify"
 set +e
-"$polyview" verify scene.json -o "$out_pattern" "${frames_args[@]}" --chunk-size "$chunk" >verify1.txt 2>verify1.err
+"$polyview" verify scene.json -o "$out_pattern" --chunk-size "$chunk" >verify1.txt 2>verify1.err
 rc=$?
 set -e
 cat verify1.txt
@@ -165,7 +166,7 @@ resubmit=${last#resubmit: }
 step "resubmitting only --array=$resubmit"
 job2=$(POLYVIEW=$work/polyview-wrapper.sh CHUNK=$chunk OUTPUT=$out_pattern \
   sbatch --parsable --array="$resubmit" --output="$work/logs/%A_%a.out" \
-  "$array_sbatch" scene.json "${frames_args[@]}") || fail "sbatch (resubmission) failed"
+  "$array_sbatch" scene.json) || fail "sbatch (resubmission) failed"
 job2=${job2%%;*}
 expect=""
 for i in ${resubmit//,/ }; do expect+="$i:COMPLETED:0 "; done
@@ -174,11 +175,11 @@ wait_job "$job2" "${expect% }"
 [ "$(stat -c %i "$kept")" = "$kept_inode" ] || fail "$kept was rewritten by the resubmission (--skip-existing should skip it)"
 
 step "polyview verify again"
-"$polyview" verify scene.json -o "$out_pattern" "${frames_args[@]}" --chunk-size "$chunk" >verify2.txt 2>&1 \
+"$polyview" verify scene.json -o "$out_pattern" --chunk-size "$chunk" >verify2.txt 2>&1 \
   || fail "verify after the resubmission exited $?: $(cat verify2.txt)"
 
 step "local single-process render"
-"$polyview" render scene.json "${frames_args[@]}" -o local/frame_####.png >local.txt 2>&1 \
+"$polyview" render scene.json -o local/frame_####.png >local.txt 2>&1 \
   || fail "local render failed: $(cat local.txt)"
 
 n_farm=$(find farm -name 'frame_*.png' | wc -l)
@@ -187,6 +188,8 @@ n_local=$(find local -name 'frame_*.png' | wc -l)
 for f in local/frame_*.png; do
   cmp -s "$f" "farm/${f#local/}" || fail "farm/${f#local/} differs from the local render $f"
 done
+
+cmp -s farm/frame_0000.png farm/frame_0050.png && fail "frames 0 and 50 are identical: the scene is not animated"
 
 ok=1
 step "PASS: 100 frames over $tasks array tasks, tasks $expected_resubmit resubmitted, byte-identical to the local render"
