@@ -34,6 +34,8 @@ own_work=1
 if [ $# -ge 2 ]; then
   work=$2
   own_work=0
+  # A run killed from outside (ctest's timeout kills without a trap) may have left its cluster.
+  [ -f "$work/cluster/etc/slurm.conf" ] && "$cluster_sh" stop "$work/cluster" >/dev/null 2>&1
   rm -rf "$work"
   mkdir -p "$work"
 else
@@ -115,7 +117,7 @@ step "polyview plan: $tasks tasks"
 wait_job() {
   local job=$1 expect=$2 t0=$SECONDS
   while [ -n "$(squeue -h -j "$job" -o %i 2>/dev/null)" ]; do
-    [ $((SECONDS - t0)) -lt 300 ] || fail "job $job still in squeue after 300 s: $(squeue -j "$job")"
+    [ $((SECONDS - t0)) -lt 240 ] || fail "job $job still in squeue after 240 s: $(squeue -j "$job")"
     sleep 0.2
   done
   local got
