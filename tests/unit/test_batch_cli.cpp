@@ -201,3 +201,40 @@ TEST_F(BatchCli, OtherFailuresExitOne) {
 }
 
 }  // namespace
+
+namespace {
+
+// A frame of a sequence, drawn by a renderer that moved there through set_scene from the frames
+// before, must be the bytes a fresh process draws for that frame's values set with -D.
+class SequenceCli : public BatchCli {
+ protected:
+  void expect_frame_equals_still(const std::string& scene, const std::string& target, const std::string& first,
+                                 const std::string& last, const std::string& middle) {
+    const std::string track = "-D '/animation={\"tracks\": [{\"target\": \"" + target + "\", \"keys\": [{\"frame\": 0, \"value\": " +
+                              first + "}, {\"frame\": 4, \"value\": " + last + "}]}]}'";
+    const std::string path = std::string(POLYVIEW_SOURCE_DIR) + "/scenes/" + scene + ".json";
+    const RunResult seq = run("render " + path + " " + track + " --frames 0-2 -D /output/width=160 -D /output/height=64 -o " +
+                              (dir_ / "seq/f_####.png").string());
+    ASSERT_EQ(seq.code, 0) << seq.output;
+    const RunResult still = run("render " + path + " -D '" + target + "=" + middle + "' --frame 2 -D /output/width=160 -D /output/height=64 -o " +
+                                (dir_ / "still/f_####.png").string());
+    ASSERT_EQ(still.code, 0) << still.output;
+    EXPECT_EQ(read_bytes(dir_ / "seq/f_0002.png"), read_bytes(dir_ / "still/f_0002.png")) << scene << " " << target;
+    EXPECT_NE(read_bytes(dir_ / "seq/f_0000.png"), read_bytes(dir_ / "seq/f_0002.png")) << "the track changes nothing";
+  }
+};
+
+TEST_F(SequenceCli, SinghFramesEqualStills) {
+  expect_frame_equals_still("singh_fig6_directional", "/cameras/1/center", "[1.0, 0.0, -2.5]", "[2.0, 0.0, -2.5]", "[1.5, 0.0, -2.5]");
+}
+
+TEST_F(SequenceCli, PanoramaFramesEqualStills) {
+  expect_frame_equals_still("panorama_fig15_occlusion_on", "/panorama/keyframes/1/eye", "[-0.25, 0.125, 0.5]",
+                            "[0.25, 0.125, 0.5]", "[0.0, 0.125, 0.5]");
+}
+
+TEST_F(SequenceCli, WidgetFramesEqualStills) {
+  expect_frame_equals_still("widgets_fig12_fisheye_1", "/widgets/0/magnification", "1.5", "2.5", "2.0");
+}
+
+}  // namespace
