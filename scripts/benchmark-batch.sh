@@ -44,6 +44,7 @@ echo "(the first $base_frames frames of both runs are byte-identical)"
 if command -v slurmctld >/dev/null && [ -x scripts/slurm/local-cluster.sh ]; then
   echo "== the same orbit as 2 array tasks on a local single-node Slurm cluster (CPUs=2)"
   cluster="$out/cluster"
+  chmod 755 "$out"  # munged, as the munge user, must reach the cluster folder
   scripts/slurm/local-cluster.sh start "$cluster" >/dev/null
   trap 'scripts/slurm/local-cluster.sh stop "$cluster" >/dev/null 2>&1 || true; rm -rf "$out"' EXIT
   # shellcheck disable=SC1091
