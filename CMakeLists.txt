@@ -29,6 +29,8 @@ find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)  # contact sheets: resizing, label text
 find_package(embree 3 REQUIRED CONFIG)  # libembree-dev: ray casting (lib/mesh/ray_caster.cpp)
+find_package(Qhull REQUIRED CONFIG)     # libqhull-dev: the spherical triangulation of object movie views (lib/ibr)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)  # libopencv-dev: image warps (lib/ibr)
 
 # Warnings as an interface target, not global flags.
 add_library(polyview_warnings INTERFACE)

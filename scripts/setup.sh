@@ -16,6 +16,7 @@ packages=(
   # questions; their services are not started (slurmctld/slurmd need /etc/slurm/slurm.conf, which
   # is not installed; under systemd munge would start its own munged on /run/munge, unused here).
   slurmctld slurmd slurm-client munge
+  libqhull-dev    # Qhull: the spherical triangulation of object movie views
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,6 +1,8 @@
 // Reading an image file back into pv::Image: linear, premultiplied RGBA (+ Z), whatever the file's
-// encoding. Used by the golden report (EXR shown as PNG) and the contact sheet.
+// encoding. Used by the golden report (EXR shown as PNG), the contact sheet and object movies; and
+// reading only its header, to check a file before trusting it.
 #include "image/image_io.h"
+#include "image/image_read.h"
 #include "image/oiio_module.h"
 #include "image/srgb.h"
 
@@ -39,6 +41,16 @@ ChannelMap map_channels(const OIIO::ImageSpec& spec) {
 }
 
 }  // namespace
+
+ImageHeader oiio_read_image_header(const std::filesystem::path& path) {
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) throw InputError(path.string(), "", "cannot read the image: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  ImageHeader header{spec.width, spec.height, spec.nchannels, spec.alpha_channel >= 0 || map_channels(spec).alpha >= 0,
+                     in->format_name()};
+  in->close();
+  return header;
+}
 
 Image oiio_read_image(const std::filesystem::path& path) {
   std::error_code ec;

@@ -9,10 +9,11 @@
 #include "image/compare.h"
 #include "image/image.h"
 #include "image/image_io.h"
+#include "image/image_read.h"
 
 namespace pv {
 
-inline constexpr int kOiioModuleAbi = 2;
+inline constexpr int kOiioModuleAbi = 3;
 
 // What the module exports (one C symbol returning this table).
 struct OiioModuleApi {
@@ -21,6 +22,7 @@ struct OiioModuleApi {
   CompareResult (*compare_images)(const std::string&, const std::string&, const CompareThresholds&,
                                   const std::string&, float) = nullptr;
   Image (*read_image)(const std::filesystem::path&) = nullptr;
+  ImageHeader (*read_image_header)(const std::filesystem::path&) = nullptr;
 };
 
 // Starts loading the module on a background thread, once; later calls return at once.
@@ -36,6 +38,7 @@ void oiio_write_image(const Image& image, const std::filesystem::path& path, Ima
 CompareResult oiio_compare_images(const std::string& a, const std::string& b, const CompareThresholds& t,
                                   const std::string& diff_path, float diff_scale);
 Image oiio_read_image(const std::filesystem::path& path);
+ImageHeader oiio_read_image_header(const std::filesystem::path& path);
 }  // namespace oiio_module
 
 }  // namespace pv

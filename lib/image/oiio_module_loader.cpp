@@ -85,6 +85,8 @@ CompareResult compare_images(const std::string& a, const std::string& b, const C
   return image_module().compare_images(a, b, t, diff_path, diff_scale);
 }
 
+ImageHeader read_image_header(const std::filesystem::path& path) { return image_module().read_image_header(path); }
+
 Image read_image(const std::filesystem::path& path) { return image_module().read_image(path); }
 
 }  // namespace pv

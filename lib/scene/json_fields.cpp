@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "core/error.h"
+#include "scene/scene_hash.h"
 
 namespace pv {
 namespace {
@@ -56,6 +59,22 @@ std::string nearest_name(std::string_view name, const std::vector<std::string>& 
     }
   }
   return best;
+}
+
+Json read_json_file(const std::filesystem::path& path, const std::string& what) {
+  const std::string file = path.string();
+  if (!std::filesystem::is_regular_file(path)) throw InputError(file, "", what + " not found");
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in.good() && !in.eof()) throw InputError(file, "", "cannot read the " + what);
+  try {
+    return Json::parse(text.str());
+  } catch (const Json::parse_error& e) {
+    throw InputError(file, json_error_location(text.str(), e.byte), std::string("invalid JSON: ") + e.what());
+  } catch (const Json::exception& e) {  // e.g. a number that overflows a double
+    throw InputError(file, "", std::string("invalid JSON: ") + e.what());
+  }
 }
 
 void require_finite(double value, const std::string& file, const std::string& pointer) {

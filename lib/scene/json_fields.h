@@ -2,6 +2,7 @@
 // its key; finish() rejects keys nobody asked for and suggests the nearest valid one.
 #pragma once
 
+#include <filesystem>
 #include <set>
 #include <string>
 #include <string_view>
@@ -51,6 +52,10 @@ class JsonFields {
   std::string pointer_, file_;
   std::set<std::string, std::less<>> known_;
 };
+
+// Reads and parses a JSON file. Throws InputError naming the file: "`what` not found", or
+// "invalid JSON" with the line and column of a syntax error. `what` says what the file is ("scene file").
+Json read_json_file(const std::filesystem::path& path, const std::string& what);
 
 // Checks a number read from JSON is finite (JSON cannot say NaN, but overrides and big exponents can).
 void require_finite(double value, const std::string& file, const std::string& pointer);

@@ -1,9 +1,7 @@
 #include "scene/scene_source.h"
 
-#include <fstream>
-#include <sstream>
-
 #include "core/error.h"
+#include "scene/json_fields.h"
 #include "scene/scene_hash.h"
 
 namespace pv {
@@ -46,21 +44,7 @@ void apply_override(Json& document, const ValueOverride& o, const std::string& f
   document[at] = o.value;
 }
 
-Json read_scene_document(const std::filesystem::path& path) {
-  const std::string file = path.string();
-  if (!std::filesystem::is_regular_file(path)) throw InputError(file, "", "scene file not found");
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!in.good() && !in.eof()) throw InputError(file, "", "cannot read the scene file");
-  try {
-    return Json::parse(text.str());
-  } catch (const Json::parse_error& e) {
-    throw InputError(file, json_error_location(text.str(), e.byte), std::string("invalid JSON: ") + e.what());
-  } catch (const Json::exception& e) {  // e.g. a number that overflows a double
-    throw InputError(file, "", std::string("invalid JSON: ") + e.what());
-  }
-}
+Json read_scene_document(const std::filesystem::path& path) { return read_json_file(path, "scene file"); }
 
 namespace {
 

@@ -1,0 +1,62 @@
+// Object movie manifest: ObjectMovie -> JSON -> manifest.json, written atomically.
+#include <unistd.h>
+
+#include <fstream>
+
+#include "core/error.h"
+#include "ibr/object_movie.h"
+
+namespace pv {
+namespace {
+
+nlohmann::json vector_json(const glm::dvec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
+
+}  // namespace
+
+nlohmann::json object_movie_json(const ObjectMovie& om) {
+  nlohmann::json views = nlohmann::json::array();
+  for (const OmView& v : om.views) {
+    const Intrinsics& k = v.intrinsics;
+    views.push_back({{"image", v.image},
+                     {"pan", v.pan},
+                     {"tilt", v.tilt},
+                     {"intrinsics", {{"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy},
+                                     {"width", k.width}, {"height", k.height}}}});
+  }
+  nlohmann::json out = {{"format", kManifestFormat},
+                        {"version", kManifestVersion},
+                        {"radius", om.radius},
+                        {"object_frame", {{"origin", vector_json(om.frame.origin)},
+                                          {"x", vector_json(om.frame.x)},
+                                          {"z", vector_json(om.frame.z)}}}};
+  if (!om.capture.source.empty())
+    out["capture"] = {{"source", om.capture.source}, {"jitter", om.capture.jitter}, {"seed", om.capture.seed}};
+  out["views"] = std::move(views);
+  return out;
+}
+
+void write_manifest(const ObjectMovie& om) {
+  const std::filesystem::path path = om.folder / kManifestName;
+  std::string tmp_name = ".";  // appended piecewise: GCC 12 warns falsely on "." + string
+  tmp_name += kManifestName;
+  tmp_name += ".tmp" + std::to_string(::getpid());
+  const std::filesystem::path tmp = om.folder / tmp_name;
+  std::error_code ec;
+  std::filesystem::create_directories(om.folder, ec);
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << object_movie_json(om).dump(2) << "\n";
+    out.close();
+    if (!out) {
+      std::filesystem::remove(tmp, ec);
+      throw RuntimeFailure(path.string() + ": cannot write the manifest");
+    }
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw RuntimeFailure(path.string() + ": cannot write the manifest: " + ec.message());
+  }
+}
+
+}  // namespace pv
