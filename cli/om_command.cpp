@@ -16,10 +16,8 @@ namespace pv::cli {
 namespace {
 
 struct CaptureParams {
-  std::string source, pan, tilt, size, output;
-  double radius = 0.0, fov = 30.0, jitter = 0.0;
-  unsigned seed = 0;
-  int samples = 4;
+  CaptureSettings settings;             // the options that need no parsing go straight in
+  std::string pan, tilt, size, output;  // parsed in run_capture
   std::string backend = "auto";
 };
 
@@ -42,16 +40,10 @@ void parse_size(const std::string& text, CaptureSettings& s) {
 }
 
 int run_capture(const CaptureParams& p) {
-  CaptureSettings s;
-  s.source = p.source;
+  CaptureSettings s = p.settings;
   s.pan = parse_angle_steps(p.pan, "--pan");
   s.tilt = parse_angle_steps(p.tilt, "--tilt");
   parse_size(p.size, s);
-  s.radius = p.radius;
-  s.fov_y = p.fov;
-  s.jitter = p.jitter;
-  s.seed = p.seed;
-  s.samples = p.samples;
   s.output = p.output;
   const ObjectMovie om = capture_object_movie(s, backend_from_option(p.backend), [](int done, int count) {
     std::fprintf(stderr, "\rcapture: view %d/%d", done, count);
@@ -109,18 +101,18 @@ Runner add_om_command(CLI::App& app) {
 
   auto capture = std::make_shared<CaptureParams>();
   CLI::App* c = om->add_subcommand("capture", "Render an object movie of a mesh or a scene's meshes; prints the manifest");
-  c->add_option("source", capture->source, "Scene (.json), mesh file, or built-in mesh (sphere, box, helix, knotted_mug)")->required();
+  c->add_option("source", capture->settings.source, "Scene (.json), mesh file, or built-in mesh (sphere, box, helix, knotted_mug)")->required();
   c->add_option("--pan", capture->pan, "Pan angles A:B:STEP in degrees (about the up axis; 0 = the first camera)")->required();
   c->add_option("--tilt", capture->tilt, "Tilt angles A:B:STEP in degrees, in [-90, 90]")->required();
   c->add_option("--size", capture->size, "Image size WxH in pixels")->required();
   c->add_option("-o,--output", capture->output, "Output folder (images and manifest.json)")->required();
-  c->add_option("--radius", capture->radius, "Acquisition sphere radius (world units; default: the object fills ~87%)")
+  c->add_option("--radius", capture->settings.radius, "Acquisition sphere radius (world units; default: the object fills ~87%)")
       ->check(CLI::PositiveNumber);
-  c->add_option("--fov", capture->fov, "Vertical field of view in degrees")->default_val(30.0);
-  c->add_option("--jitter", capture->jitter, "Perturb each angle by up to this many degrees (the manifest records the true angles)")
+  c->add_option("--fov", capture->settings.fov_y, "Vertical field of view in degrees")->default_val(30.0);
+  c->add_option("--jitter", capture->settings.jitter, "Perturb each angle by up to this many degrees (the manifest records the true angles)")
       ->check(CLI::NonNegativeNumber);
-  c->add_option("--seed", capture->seed, "Seed of the jitter")->check(CLI::Range(0u, 2147483647u));
-  c->add_option("--samples", capture->samples, "MSAA samples per pixel")->check(CLI::Range(1, 64))->default_val(4);
+  c->add_option("--seed", capture->settings.seed, "Seed of the jitter")->check(CLI::Range(0u, 2147483647u));
+  c->add_option("--samples", capture->settings.samples, "MSAA samples per pixel")->check(CLI::Range(1, 64))->default_val(4);
   add_backend_option(*c, capture->backend);
 
   auto validate = std::make_shared<ValidateParams>();

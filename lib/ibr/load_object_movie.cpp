@@ -42,10 +42,8 @@ OmView read_view(JsonFields& f) {
   if (v.image.empty()) f.fail("image", "is missing or empty; expected the view's image file name");
   v.pan = ranged(f, "pan", -360.0, 360.0, "degrees in [-360, 360]");
   v.tilt = ranged(f, "tilt", -90.0, 90.0, "degrees in [-90, 90]");
-  const Json* k = f.get("intrinsics");
-  if (!k) f.fail("intrinsics", "is missing; expected {fx, fy, cx, cy, width, height}");
-  JsonFields kf(*k, f.pointer("intrinsics"), f.file());
-  v.intrinsics = read_intrinsics(kf);
+  if (!f.has("intrinsics")) f.fail("intrinsics", "is missing; expected {fx, fy, cx, cy, width, height}");
+  f.optional_object("intrinsics", [&](JsonFields& k) { v.intrinsics = read_intrinsics(k); });
   f.finish();
   return v;
 }
@@ -148,14 +146,8 @@ ObjectMovie parse_object_movie(const Json& document, const std::string& manifest
   if (format != kManifestFormat) root.fail("format", "is \"" + format + "\"; expected \"" + kManifestFormat + "\"");
   root.integer("version", kManifestVersion, kManifestVersion, kManifestVersion);
   om.radius = ranged(root, "radius", 1e-12, 1e12, "the acquisition sphere's radius > 0");
-  if (const Json* f = root.get("object_frame")) {
-    JsonFields ff(*f, "/object_frame", manifest);
-    om.frame = read_frame(ff);
-  }
-  if (const Json* c = root.get("capture")) {
-    JsonFields cf(*c, "/capture", manifest);
-    om.capture = read_capture(cf);
-  }
+  root.optional_object("object_frame", [&](JsonFields& f) { om.frame = read_frame(f); });
+  root.optional_object("capture", [&](JsonFields& f) { om.capture = read_capture(f); });
   const Json* views = root.get("views");
   if (!views || !views->is_array() || views->empty()) root.fail("views", "expected an array of at least one view");
   for (size_t i = 0; i < views->size(); ++i) {

@@ -42,6 +42,15 @@ class JsonFields {
   glm::vec3 vec3(std::string_view key, glm::vec3 fallback);
   glm::vec4 vec4(std::string_view key, glm::vec4 fallback);
 
+  // Calls read(JsonFields&) with the fields of the object at `key`, when present (else nothing).
+  template <typename Read>
+  void optional_object(std::string_view key, Read read) {
+    if (const Json* v = get(key)) {
+      JsonFields fields(*v, pointer(key), file_);
+      read(fields);
+    }
+  }
+
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
   // Rejects the first key no getter asked for.
   void finish() const;
