@@ -11,6 +11,7 @@
 #include "mesh/mesh.h"
 #include "render/scene_renderer.h"
 #include "scene/scene.h"
+#include "scene/scene_hash.h"
 
 namespace pv {
 namespace {
@@ -119,6 +120,7 @@ ObjectMovie capture_object_movie(const CaptureSettings& s, Backend backend, cons
   const double rho = choose_radius(s, object.radius);
   preload_image_module();
   SceneRenderer renderer(scene, meshes, backend);  // one GL context for every view
+  const std::string base_hash = scene.hash;
 
   ObjectMovie om;
   om.folder = s.output;
@@ -135,7 +137,11 @@ ObjectMovie capture_object_movie(const CaptureSettings& s, Backend backend, cons
   for (size_t i = 0; i < directions.size(); ++i) {
     char name[32];
     std::snprintf(name, sizeof(name), "view_%04zu.png", i);
-    scene.camera = view_camera(directions[i], object, rho, s.fov_y);  // the renderer reads the scene's camera
+    scene.camera = view_camera(directions[i], object, rho, s.fov_y);
+    // The renderer keeps its own copy of the scene and takes a new one when its hash changes:
+    // the view's hash is that of the source scene's hash with the view's angles.
+    scene.hash = scene_hash({{"scene", base_hash}, {"pan", directions[i].pan}, {"tilt", directions[i].tilt}});
+    renderer.set_scene(scene);
     renderer.write(static_cast<int>(i), renderer.render(static_cast<int>(i)), s.output / name);
     om.views.push_back({name, directions[i].pan, directions[i].tilt, k});
     if (on_view) on_view(static_cast<int>(i) + 1, static_cast<int>(directions.size()));
