@@ -2,6 +2,7 @@
 // its key; finish() rejects keys nobody asked for and suggests the nearest valid one.
 #pragma once
 
+#include <filesystem>
 #include <set>
 #include <string>
 #include <string_view>
@@ -41,6 +42,15 @@ class JsonFields {
   glm::vec3 vec3(std::string_view key, glm::vec3 fallback);
   glm::vec4 vec4(std::string_view key, glm::vec4 fallback);
 
+  // Calls read(JsonFields&) with the fields of the object at `key`, when present (else nothing).
+  template <typename Read>
+  void optional_object(std::string_view key, Read read) {
+    if (const Json* v = get(key)) {
+      JsonFields fields(*v, pointer(key), file_);
+      read(fields);
+    }
+  }
+
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
   // Rejects the first key no getter asked for.
   void finish() const;
@@ -51,6 +61,10 @@ class JsonFields {
   std::string pointer_, file_;
   std::set<std::string, std::less<>> known_;
 };
+
+// Reads and parses a JSON file. Throws InputError naming the file: "`what` not found", or
+// "invalid JSON" with the line and column of a syntax error. `what` says what the file is ("scene file").
+Json read_json_file(const std::filesystem::path& path, const std::string& what);
 
 // Checks a number read from JSON is finite (JSON cannot say NaN, but overrides and big exponents can).
 void require_finite(double value, const std::string& file, const std::string& pointer);
