@@ -9,6 +9,8 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <memory>
 
 #include "core/error.h"
@@ -55,7 +57,10 @@ void write_frame_record(const FrameRecord& r, const std::string& output) {
                             {"frame", r.frame}, {"sweep", r.sweep}, {"output", r.output}, {"sha256", r.sha256},
                             {"bytes", r.bytes}, {"seconds", r.seconds}, {"written", r.written}};
   const fs::path path = record_path(output);
-  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
+  // ".NAME.tmpPID", as the image writer names its temporaries (appended: GCC 12 warns falsely on "." + string).
+  std::string tmp_name(1, '.');
+  tmp_name.append(path.filename().string()).append(".tmp").append(std::to_string(::getpid()));
+  const fs::path tmp = path.parent_path() / tmp_name;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out << j.dump(2) << '\n';
@@ -108,17 +113,22 @@ FrameState check_frame(const std::string& output, const std::string& scene_hash)
   return FrameState::Complete;
 }
 
-void remove_stale_temporaries(const std::string& output) {
-  const fs::path path(output);
-  const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  std::error_code ec;
-  for (const std::string& name : {path.filename().string(), fs::path(record_path(output)).filename().string()}) {
-    const std::string prefix = "." + name + ".tmp";
+void remove_stale_temporaries(const std::vector<std::string>& outputs) {
+  std::map<fs::path, std::set<std::string>> names;  // folder -> file names whose temporaries may go
+  for (const std::string& output : outputs) {
+    const fs::path path(output);
+    std::set<std::string>& in_folder = names[path.parent_path().empty() ? fs::path(".") : path.parent_path()];
+    in_folder.insert(path.filename().string());
+    in_folder.insert(fs::path(record_path(output)).filename().string());
+  }
+  for (const auto& [folder, files] : names) {
+    std::error_code ec;
     for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
       const std::string file = it->path().filename().string();
-      if (file.rfind(prefix, 0) != 0) continue;
-      const std::string pid_text = file.substr(prefix.size());
-      if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
+      const size_t tmp = file.rfind(".tmp");
+      if (file.size() < 2 || file[0] != '.' || tmp == std::string::npos || !files.count(file.substr(1, tmp - 1))) continue;
+      const std::string pid_text = file.substr(tmp + 4);
+      if (pid_text.empty() || pid_text.size() > 9 || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
       const long pid = std::stol(pid_text);
       if (pid == ::getpid()) continue;
       if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // still running (or not ours to judge)

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -43,7 +44,8 @@ std::optional<FrameRecord> read_frame_record(const std::string& output);
 // version. Damaged: the bytes differ from the record, or the record is unreadable.
 FrameState check_frame(const std::string& output, const std::string& scene_hash);
 
-// Removes ".NAME.tmpPID" files beside `output` left by a killed process (PID no longer running).
-void remove_stale_temporaries(const std::string& output);
+// Removes ".NAME.tmpPID" files beside the outputs (NAME = an output's or its record's file name)
+// left by a killed process (PID no longer running). Each folder is read once.
+void remove_stale_temporaries(const std::vector<std::string>& outputs);
 
 }  // namespace pv

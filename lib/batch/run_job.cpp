@@ -87,6 +87,9 @@ RunResult run_job(const JobPlan& plan, const std::vector<size_t>& items, const R
   FrameWriter writer(2);
   ActiveRenderer active;
   log.begin(items.size());
+  std::vector<std::string> outputs;
+  for (size_t index : items) outputs.push_back(plan.items[index].output);
+  remove_stale_temporaries(outputs);  // a killed run's partial files, before anything is written
   for (size_t index : items) {
     const JobItem& item = plan.items[index];
     if (options.skip_existing && check_frame(item.output, item.scene_hash) == FrameState::Complete) {
@@ -100,7 +103,6 @@ RunResult run_job(const JobPlan& plan, const std::vector<size_t>& items, const R
     ImageMetadata metadata;
     OutputSettings output;
     try {
-      remove_stale_temporaries(item.output);
       SceneRenderer& renderer = renderer_for(plan, item.combo, active, options, writer, result);
       auto clock = std::chrono::steady_clock::now();
       const Scene scene = item_scene(plan, item);

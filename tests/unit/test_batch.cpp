@@ -183,10 +183,12 @@ TEST_F(RecordTest, TellsCompleteMissingStaleAndDamaged) {
 TEST_F(RecordTest, RemovesOnlyTemporariesOfDeadProcesses) {
   const fs::path dead = dir_ / ".f_0001.png.tmp999999999";  // beyond pid_max: no such process
   const fs::path alive = dir_ / (".f_0001.png.tmp" + std::to_string(::getppid()));
+  const fs::path dead_record = dir_ / ".f_0001.png.record.json.tmp999999999";
   const fs::path other = dir_ / ".g_0001.png.tmp999999999";
-  for (const fs::path& p : {dead, alive, other}) std::ofstream(p) << "partial";
-  pv::remove_stale_temporaries(output_);
+  for (const fs::path& p : {dead, dead_record, alive, other}) std::ofstream(p) << "partial";
+  pv::remove_stale_temporaries({output_});
   EXPECT_FALSE(fs::exists(dead));
+  EXPECT_FALSE(fs::exists(dead_record));
   EXPECT_TRUE(fs::exists(alive));
   EXPECT_TRUE(fs::exists(other));
 }
