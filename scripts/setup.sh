@@ -11,6 +11,7 @@ packages=(
   libopenimageio-dev openimageio-tools libopenexr-dev libopencv-dev   # OIIO's CMake config names OpenCV's headers
   libassimp-dev libgtest-dev libgmock-dev libbenchmark-dev
   libembree-dev   # Embree 3: ray casting (the keyframe panorama's ROI centers)
+  libssl-dev      # OpenSSL libcrypto: sha256 of outputs for the per-frame records
   chromium   # the golden HTML report is tested in headless Chromium (tests/golden/run_check_report.sh)
   # tests/slurm: a real single-node Slurm cluster (scripts/slurm/local-cluster.sh). No debconf
   # questions; their services are not started (slurmctld/slurmd need /etc/slurm/slurm.conf, which
