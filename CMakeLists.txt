@@ -30,7 +30,7 @@ find_package(Threads REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)  # contact sheets: resizing, label text
 find_package(embree 3 REQUIRED CONFIG)  # libembree-dev: ray casting (lib/mesh/ray_caster.cpp)
 find_package(Qhull REQUIRED CONFIG)     # libqhull-dev: the spherical triangulation of object movie views (lib/ibr)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc)  # libopencv-dev: image warps (lib/ibr)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d ximgproc)  # libopencv-dev: image warps; SGBM (calib3d) and libopencv-contrib-dev: the global smoother (ximgproc) for disparity (lib/ibr)
 
 # Warnings as an interface target, not global flags.
 add_library(polyview_warnings INTERFACE)

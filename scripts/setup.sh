@@ -18,6 +18,8 @@ packages=(
   # is not installed; under systemd munge would start its own munged on /run/munge, unused here).
   slurmctld slurmd slurm-client munge
   libqhull-dev    # Qhull: the spherical triangulation of object movie views
+  libopencv-contrib-dev   # ximgproc: the global smoother of the disparity refinement (lib/ibr)
+  opencv-doc      # Middlebury Aloe stereo pair (disparity benchmark and test) and the bunny
 )
 missing=()
 for p in "${packages[@]}"; do
