@@ -1,5 +1,6 @@
-// Disparity of a rectified pair: a synthetic textured plane at known depth (d = f*|B|/Z), the
-// anchor matcher on it, bad input, and Middlebury's Aloe pair against plain StereoSGBM.
+// Disparity of a rectified pair: a synthetic textured plane at known depth (d =
+// f*|B|/Z), the anchor matcher on it, bad input, and Middlebury's Aloe pair
+// against plain StereoSGBM.
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -14,7 +15,8 @@
 
 namespace {
 
-// A rectified pair of a fronto-parallel textured plane (the object, masked) over black.
+// A rectified pair of a fronto-parallel textured plane (the object, masked)
+// over black.
 struct SyntheticPair {
   pv::GrayImage left, right;
   pv::Mask left_mask, right_mask;
@@ -26,18 +28,21 @@ constexpr int kW = 320, kH = 240, kX0 = 80, kX1 = 280, kY0 = 40, kY1 = 200;
 SyntheticPair make_pair(double focal, double baseline, double depth) {
   SyntheticPair p;
   p.disparity = float(focal * std::abs(baseline) / depth);
-  // Random texture, smoothed so that bilinear resampling is accurate to well under 0.1 px.
+  // Random texture, smoothed so that bilinear resampling is accurate to well
+  // under 0.1 px.
   cv::Mat noise(kH, kW + 64, CV_32F);
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> u(0.1f, 0.9f);
   for (int y = 0; y < noise.rows; ++y)
-    for (int x = 0; x < noise.cols; ++x) noise.at<float>(y, x) = u(rng);
+    for (int x = 0; x < noise.cols; ++x)
+      noise.at<float>(y, x) = u(rng);
   cv::GaussianBlur(noise, noise, cv::Size(0, 0), 1.2);
   cv::normalize(noise, noise, 0.05, 0.95, cv::NORM_MINMAX);
   // Left(x) = T(x + 16); Right(x) = T(x + 16 + d), so Left(x) = Right(x - d).
   cv::Mat mapx(kH, kW, CV_32F), mapy(kH, kW, CV_32F), l, r;
   for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x) mapx.at<float>(y, x) = float(x + 16), mapy.at<float>(y, x) = float(y);
+    for (int x = 0; x < kW; ++x)
+      mapx.at<float>(y, x) = float(x + 16), mapy.at<float>(y, x) = float(y);
   cv::remap(noise, l, mapx, mapy, cv::INTER_LINEAR);
   mapx += p.disparity;
   cv::remap(noise, r, mapx, mapy, cv::INTER_CUBIC);
@@ -48,9 +53,12 @@ SyntheticPair make_pair(double focal, double baseline, double depth) {
   for (int y = kY0; y < kY1; ++y)
     for (int x = 0; x < kW; ++x) {
       const size_t i = size_t(y) * kW + size_t(x);
-      if (x >= kX0 && x < kX1) p.left.values[i] = l.at<float>(y, x), p.left_mask[i] = 1;
-      const double xo = x + p.disparity;  // the object point seen at right pixel x
-      if (xo >= kX0 && xo < kX1) p.right.values[i] = r.at<float>(y, x), p.right_mask[i] = 1;
+      if (x >= kX0 && x < kX1)
+        p.left.values[i] = l.at<float>(y, x), p.left_mask[i] = 1;
+      const double xo =
+          x + p.disparity; // the object point seen at right pixel x
+      if (xo >= kX0 && xo < kX1)
+        p.right.values[i] = r.at<float>(y, x), p.right_mask[i] = 1;
     }
   return p;
 }
@@ -62,7 +70,8 @@ TEST(IbrDisparity, PlaneAtKnownDepthWithinHalfPixel) {
   o.num_disparities = 32;
   for (bool anchors : {false, true}) {
     o.anchors = anchors;
-    const pv::DisparityResult r = pv::compute_disparity(p.left, p.right, o, p.left_mask, p.right_mask);
+    const pv::DisparityResult r =
+        pv::compute_disparity(p.left, p.right, o, p.left_mask, p.right_mask);
     ASSERT_EQ(r.width, kW);
     int inside = 0, off = 0, unknown = 0;
     double worst = 0;
@@ -72,27 +81,34 @@ TEST(IbrDisparity, PlaneAtKnownDepthWithinHalfPixel) {
         continue;
       }
       ++inside;
-      if (std::isnan(r.disparity[i])) { ++unknown; continue; }
+      if (std::isnan(r.disparity[i])) {
+        ++unknown;
+        continue;
+      }
       const double e = std::abs(r.disparity[i] - p.disparity);
       worst = std::max(worst, e);
       off += e > 0.5;
     }
     EXPECT_EQ(unknown, 0) << "anchors " << anchors;
-    EXPECT_EQ(off, 0) << "anchors " << anchors << ": " << off << " of " << inside
-                      << " mask pixels off by > 0.5 px; worst " << worst;
+    EXPECT_EQ(off, 0) << "anchors " << anchors << ": " << off << " of "
+                      << inside << " mask pixels off by > 0.5 px; worst "
+                      << worst;
   }
 }
 
 TEST(IbrDisparity, AnchorsMatchTheSyntheticPair) {
-  const SyntheticPair p = make_pair(500.0, 0.25, 12.0);  // d = 10.4 px
+  const SyntheticPair p = make_pair(500.0, 0.25, 12.0); // d = 10.4 px
   pv::DisparityOptions o;
   o.num_disparities = 32;
   int corners = 0;
-  const std::vector<pv::Anchor> anchors = pv::match_anchors(p.left, p.right, o, p.left_mask, p.right_mask, &corners);
+  const std::vector<pv::Anchor> anchors = pv::match_anchors(
+      p.left, p.right, o, p.left_mask, p.right_mask, &corners);
   EXPECT_GT(corners, 100);
-  EXPECT_GT(anchors.size(), size_t(corners) / 4) << "kept " << anchors.size() << " of " << corners;
-  for (const pv::Anchor& a : anchors) {
-    EXPECT_NEAR(a.disparity, p.disparity, 0.5) << "anchor at " << a.x << "," << a.y;
+  EXPECT_GT(anchors.size(), size_t(corners) / 4)
+      << "kept " << anchors.size() << " of " << corners;
+  for (const pv::Anchor &a : anchors) {
+    EXPECT_NEAR(a.disparity, p.disparity, 0.5)
+        << "anchor at " << a.x << "," << a.y;
     EXPECT_TRUE(p.left_mask[size_t(a.y) * kW + size_t(a.x)]);
     EXPECT_GE(a.ncc, o.anchor_min_ncc);
   }
@@ -100,7 +116,8 @@ TEST(IbrDisparity, AnchorsMatchTheSyntheticPair) {
 
 TEST(IbrDisparity, BadInputThrowsInputError) {
   const SyntheticPair p = make_pair(500.0, 0.25, 10.0);
-  pv::GrayImage small{kW / 2, kH, std::vector<float>(size_t(kW / 2) * kH, 0.5f)};
+  pv::GrayImage small{kW / 2, kH,
+                      std::vector<float>(size_t(kW / 2) * kH, 0.5f)};
   EXPECT_THROW(pv::compute_disparity(p.left, small), pv::InputError);
   EXPECT_THROW(pv::compute_disparity(pv::GrayImage{}, p.right), pv::InputError);
   EXPECT_THROW(pv::compute_disparity(p.left, pv::GrayImage{}), pv::InputError);
@@ -108,19 +125,24 @@ TEST(IbrDisparity, BadInputThrowsInputError) {
   pv::GrayImage short_values = p.left;
   short_values.values.pop_back();
   EXPECT_THROW(pv::compute_disparity(short_values, p.right), pv::InputError);
-  EXPECT_THROW(pv::compute_disparity(p.left, p.right, {}, pv::Mask(10, 1)), pv::InputError);
+  EXPECT_THROW(pv::compute_disparity(p.left, p.right, {}, pv::Mask(10, 1)),
+               pv::InputError);
   try {
     pv::compute_disparity(p.left, small);
-  } catch (const pv::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("160x240"), std::string::npos) << e.what();
+  } catch (const pv::InputError &e) {
+    EXPECT_NE(std::string(e.what()).find("160x240"), std::string::npos)
+        << e.what();
   }
 }
 
-// Middlebury Aloe (Debian's opencv-doc): ours no worse than plain StereoSGBM at 1 and 2 px.
+// Middlebury Aloe (Debian's opencv-doc): ours no worse than plain StereoSGBM at
+// 1 and 2 px.
 TEST(IbrDisparity, AloeNoWorseThanStereoSGBM) {
   const std::string dir = "/usr/share/doc/opencv-doc/examples/data";
   if (!std::filesystem::exists(dir + "/aloeGT.png"))
-    GTEST_SKIP() << dir << "/aloe{L,R}.jpg, aloeGT.png missing: apt-get install opencv-doc (scripts/setup.sh)";
+    GTEST_SKIP() << dir
+                 << "/aloe{L,R}.jpg, aloeGT.png missing: apt-get install "
+                    "opencv-doc (scripts/setup.sh)";
   const cv::Mat l = cv::imread(dir + "/aloeL.jpg", cv::IMREAD_GRAYSCALE);
   const cv::Mat r = cv::imread(dir + "/aloeR.jpg", cv::IMREAD_GRAYSCALE);
   const cv::Mat gt = cv::imread(dir + "/aloeGT.png", cv::IMREAD_UNCHANGED);
@@ -129,26 +151,31 @@ TEST(IbrDisparity, AloeNoWorseThanStereoSGBM) {
   o.num_disparities = 80;
   const int area = o.block_size * o.block_size;
   cv::Mat fixed;
-  cv::StereoSGBM::create(0, o.num_disparities, o.block_size, 8 * area, 32 * area, 1, 63, o.uniqueness, 100, 2,
+  cv::StereoSGBM::create(0, o.num_disparities, o.block_size, 8 * area,
+                         32 * area, 1, 63, o.uniqueness, 100, 2,
                          cv::StereoSGBM::MODE_SGBM_3WAY)
       ->compute(l, r, fixed);
-  const pv::DisparityResult ours = pv::compute_disparity(pv::gray_from_u8(l.data, l.cols, l.rows, 1),
-                                                         pv::gray_from_u8(r.data, r.cols, r.rows, 1), o);
+  const pv::DisparityResult ours =
+      pv::compute_disparity(pv::gray_from_u8(l.data, l.cols, l.rows, 1),
+                            pv::gray_from_u8(r.data, r.cols, r.rows, 1), o);
   long known = 0, bad_sgbm[2] = {0, 0}, bad_ours[2] = {0, 0};
   for (int y = 0; y < gt.rows; ++y)
     for (int x = 0; x < gt.cols; ++x) {
       const int t = gt.at<std::uint8_t>(y, x);
-      if (t == 0) continue;
+      if (t == 0)
+        continue;
       ++known;
       const int v = fixed.at<short>(y, x);
       const double es = v < 0 ? 1e9 : std::abs(v / 16.0 - t);
       const float d = ours.disparity[size_t(y) * size_t(gt.cols) + size_t(x)];
       const double eo = std::isnan(d) ? 1e9 : std::abs(double(d) - t);
-      for (int k = 0; k < 2; ++k) bad_sgbm[k] += es > k + 1, bad_ours[k] += eo > k + 1;
+      for (int k = 0; k < 2; ++k)
+        bad_sgbm[k] += es > k + 1, bad_ours[k] += eo > k + 1;
     }
   for (int k = 0; k < 2; ++k)
-    EXPECT_LE(bad_ours[k], bad_sgbm[k]) << "bad > " << k + 1 << " px: ours " << 100.0 * bad_ours[k] / known
-                                        << "%, StereoSGBM " << 100.0 * bad_sgbm[k] / known << "%";
+    EXPECT_LE(bad_ours[k], bad_sgbm[k])
+        << "bad > " << k + 1 << " px: ours " << 100.0 * bad_ours[k] / known
+        << "%, StereoSGBM " << 100.0 * bad_sgbm[k] / known << "%";
 }
 
-}  // namespace
+} // namespace
