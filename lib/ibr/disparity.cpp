@@ -7,11 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <string>
-
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc/edge_filter.hpp>
+#include <string>
 
 #include "core/error.h"
 
@@ -20,71 +19,62 @@ namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
-void check_gray(const GrayImage &image, const char *name) {
+void check_gray(const GrayImage& image, const char* name) {
   if (image.width <= 0 || image.height <= 0)
-    throw InputError(
-        "", name,
-        "empty image; expected a width and height of at least 1 pixel");
+    throw InputError("", name, "empty image; expected a width and height of at least 1 pixel");
   if (image.values.size() != size_t(image.width) * size_t(image.height))
-    throw InputError(
-        "", name,
-        "has " + std::to_string(image.values.size()) +
-            " values; expected width*height = " +
-            std::to_string(size_t(image.width) * size_t(image.height)));
+    throw InputError("", name,
+                     "has " + std::to_string(image.values.size()) +
+                         " values; expected width*height = " +
+                         std::to_string(size_t(image.width) * size_t(image.height)));
 }
 
-void check_inputs(const GrayImage &left, const GrayImage &right,
-                  const DisparityOptions &o, const Mask &left_mask,
-                  const Mask &right_mask) {
+void check_inputs(const GrayImage& left, const GrayImage& right, const DisparityOptions& o,
+                  const Mask& left_mask, const Mask& right_mask) {
   check_gray(left, "left image");
   check_gray(right, "right image");
   if (left.width != right.width || left.height != right.height)
     throw InputError("", "right image",
-                     "is " + std::to_string(right.width) + "x" +
-                         std::to_string(right.height) +
-                         "; expected the left image's size " +
-                         std::to_string(left.width) + "x" +
+                     "is " + std::to_string(right.width) + "x" + std::to_string(right.height) +
+                         "; expected the left image's size " + std::to_string(left.width) + "x" +
                          std::to_string(left.height) + " (a rectified pair)");
   const size_t n = left.values.size();
   if (!left_mask.empty() && left_mask.size() != n)
-    throw InputError("", "left mask",
-                     "has " + std::to_string(left_mask.size()) +
-                         " values; expected " + std::to_string(n));
+    throw InputError(
+        "", "left mask",
+        "has " + std::to_string(left_mask.size()) + " values; expected " + std::to_string(n));
   if (!right_mask.empty() && right_mask.size() != n)
-    throw InputError("", "right mask",
-                     "has " + std::to_string(right_mask.size()) +
-                         " values; expected " + std::to_string(n));
-  if (o.num_disparities <= 0)
-    throw InputError("", "num_disparities", "must be positive");
+    throw InputError(
+        "", "right mask",
+        "has " + std::to_string(right_mask.size()) + " values; expected " + std::to_string(n));
+  if (o.num_disparities <= 0) throw InputError("", "num_disparities", "must be positive");
   if (o.block_size < 1 || o.block_size % 2 == 0)
     throw InputError("", "block_size", "must be odd and positive");
   if (o.anchor_window < 3 || o.anchor_window % 2 == 0)
     throw InputError("", "anchor_window", "must be odd and at least 3");
 }
 
-cv::Mat to_u8(const GrayImage &image) {
-  cv::Mat f(image.height, image.width, CV_32F,
-            const_cast<float *>(image.values.data()));
+cv::Mat to_u8(const GrayImage& image) {
+  cv::Mat f(image.height, image.width, CV_32F, const_cast<float*>(image.values.data()));
   cv::Mat u8;
   f.convertTo(u8, CV_8U, 255.0);
   return u8;
 }
 
-bool inside(const Mask &mask, int width, int x, int y) {
+bool inside(const Mask& mask, int width, int x, int y) {
   return mask.empty() || mask[size_t(y) * size_t(width) + size_t(x)] != 0;
 }
 
-int rounded_range(const DisparityOptions &o) {
-  return (o.num_disparities + 15) / 16 * 16;
-}
+int rounded_range(const DisparityOptions& o) { return (o.num_disparities + 15) / 16 * 16; }
 
 // SGBM disparities (pixels, float; NaN = none) of `a` against `b`, `a` being
 // the reference view.
-cv::Mat sgbm(const cv::Mat &a, const cv::Mat &b, const DisparityOptions &o) {
+// lr_check: SGBM's own disp12MaxDiff (-1 = none).
+cv::Mat sgbm(const cv::Mat& a, const cv::Mat& b, const DisparityOptions& o, int lr_check = -1) {
   const int area = o.block_size * o.block_size;
-  auto matcher = cv::StereoSGBM::create(
-      o.min_disparity, rounded_range(o), o.block_size, 8 * area, 32 * area, -1,
-      63, o.uniqueness, 100, 2, cv::StereoSGBM::MODE_SGBM_3WAY);
+  auto matcher =
+      cv::StereoSGBM::create(o.min_disparity, rounded_range(o), o.block_size, 8 * area, 32 * area,
+                             lr_check, 63, o.uniqueness, 100, 2, cv::StereoSGBM::MODE_SGBM_3WAY);
   cv::Mat fixed, out(a.size(), CV_32F);
   matcher->compute(a, b, fixed);
   for (int y = 0; y < a.rows; ++y)
@@ -97,40 +87,34 @@ cv::Mat sgbm(const cv::Mat &a, const cv::Mat &b, const DisparityOptions &o) {
 
 // Best NCC position of `templ` along the strip; returns the index and fills the
 // curve.
-int best_along(const cv::Mat &strip, const cv::Mat &templ,
-               std::vector<float> &curve) {
+int best_along(const cv::Mat& strip, const cv::Mat& templ, std::vector<float>& curve) {
   cv::Mat scores;
   cv::matchTemplate(strip, templ, scores, cv::TM_CCOEFF_NORMED);
   curve.assign(scores.ptr<float>(0), scores.ptr<float>(0) + scores.cols);
-  for (float &c : curve)
-    if (!std::isfinite(c))
-      c = -1.0f;
+  for (float& c : curve)
+    if (!std::isfinite(c)) c = -1.0f;
   return int(std::max_element(curve.begin(), curve.end()) - curve.begin());
 }
 
 // Matches the corner (x, y) of `a` along row y of `b` for x_b = x - sign*d, d
 // in the range. Returns the integer x_b, or -1; fills the curve.
-int match_row(const cv::Mat &a, const cv::Mat &b, int x, int y, int sign,
-              const DisparityOptions &o, std::vector<float> &curve, int &lo) {
+int match_row(const cv::Mat& a, const cv::Mat& b, int x, int y, int sign, const DisparityOptions& o,
+              std::vector<float>& curve, int& lo) {
   const int h = o.anchor_window / 2;
   const int d0 = o.min_disparity, d1 = o.min_disparity + o.num_disparities - 1;
   lo = std::max(h, sign > 0 ? x - d1 : x + d0);
   const int hi = std::min(b.cols - 1 - h, sign > 0 ? x - d0 : x + d1);
-  if (hi - lo < 2)
-    return -1;
-  const cv::Mat templ =
-      a(cv::Rect(x - h, y - h, o.anchor_window, o.anchor_window));
-  const cv::Mat strip =
-      b(cv::Rect(lo - h, y - h, hi - lo + o.anchor_window, o.anchor_window));
+  if (hi - lo < 2) return -1;
+  const cv::Mat templ = a(cv::Rect(x - h, y - h, o.anchor_window, o.anchor_window));
+  const cv::Mat strip = b(cv::Rect(lo - h, y - h, hi - lo + o.anchor_window, o.anchor_window));
   return lo + best_along(strip, templ, curve);
 }
 
-} // namespace
+}  // namespace
 
-std::vector<Anchor> match_anchors(const GrayImage &left, const GrayImage &right,
-                                  const DisparityOptions &o,
-                                  const Mask &left_mask, const Mask &right_mask,
-                                  int *corners_out) {
+std::vector<Anchor> match_anchors(const GrayImage& left, const GrayImage& right,
+                                  const DisparityOptions& o, const Mask& left_mask,
+                                  const Mask& right_mask, int* corners_out) {
   check_inputs(left, right, o, left_mask, right_mask);
   const cv::Mat l8 = to_u8(left), r8 = to_u8(right);
   cv::Mat mask;
@@ -138,71 +122,55 @@ std::vector<Anchor> match_anchors(const GrayImage &left, const GrayImage &right,
   // the silhouette, whose edge is not where the texture is in the other view
   // (it is rounded to whole pixels).
   if (!left_mask.empty()) {
-    const cv::Mat m(left.height, left.width, CV_8U,
-                    const_cast<std::uint8_t *>(left_mask.data()));
-    cv::erode(m != 0, mask,
-              cv::Mat::ones(o.anchor_window, o.anchor_window, CV_8U));
+    const cv::Mat m(left.height, left.width, CV_8U, const_cast<std::uint8_t*>(left_mask.data()));
+    cv::erode(m != 0, mask, cv::Mat::ones(o.anchor_window, o.anchor_window, CV_8U));
   }
   // The same in the right view, for the windows of the match and its two
   // neighbours (the sub-pixel fit).
   cv::Mat right_inside;
   if (!right_mask.empty()) {
-    const cv::Mat m(right.height, right.width, CV_8U,
-                    const_cast<std::uint8_t *>(right_mask.data()));
-    cv::erode(m != 0, right_inside,
-              cv::Mat::ones(o.anchor_window, o.anchor_window + 2, CV_8U));
+    const cv::Mat m(right.height, right.width, CV_8U, const_cast<std::uint8_t*>(right_mask.data()));
+    cv::erode(m != 0, right_inside, cv::Mat::ones(o.anchor_window, o.anchor_window + 2, CV_8U));
   }
   std::vector<cv::Point2f> corners;
-  cv::goodFeaturesToTrack(l8, corners, o.max_anchors, o.corner_quality,
-                          o.corner_distance, mask, 3);
-  if (corners_out)
-    *corners_out = int(corners.size());
+  cv::goodFeaturesToTrack(l8, corners, o.max_anchors, o.corner_quality, o.corner_distance, mask, 3);
+  if (corners_out) *corners_out = int(corners.size());
 
   const int h = o.anchor_window / 2;
   std::vector<Anchor> anchors;
   std::vector<float> curve, back;
-  for (const cv::Point2f &c : corners) {
+  for (const cv::Point2f& c : corners) {
     const int x = int(std::lround(c.x)), y = int(std::lround(c.y));
-    if (x < h || y < h || x >= left.width - h || y >= left.height - h)
-      continue;
+    if (x < h || y < h || x >= left.width - h || y >= left.height - h) continue;
     int lo = 0;
     const int xr = match_row(l8, r8, x, y, +1, o, curve, lo);
-    if (xr < 0)
-      continue;
+    if (xr < 0) continue;
     const int i = xr - lo;
     // Distinct: the best NCC beats everything outside +-2 px of it by the
     // margin.
     float second = -1.0f;
     for (int k = 0; k < int(curve.size()); ++k)
-      if (std::abs(k - i) > 2)
-        second = std::max(second, curve[k]);
-    if (curve[i] < o.anchor_min_ncc || curve[i] - second < o.anchor_margin)
-      continue;
-    if (!right_inside.empty() && !right_inside.at<std::uint8_t>(y, xr))
-      continue;
+      if (std::abs(k - i) > 2) second = std::max(second, curve[k]);
+    if (curve[i] < o.anchor_min_ncc || curve[i] - second < o.anchor_margin) continue;
+    if (!right_inside.empty() && !right_inside.at<std::uint8_t>(y, xr)) continue;
     // Consistent: matching back from the right lands on the corner.
     int back_lo = 0;
     const int xl = match_row(r8, l8, xr, y, -1, o, back, back_lo);
-    if (xl < 0 || std::abs(xl - x) > o.anchor_tolerance)
-      continue;
+    if (xl < 0 || std::abs(xl - x) > o.anchor_tolerance) continue;
     // Sub-pixel: a parabola through the NCC peak and its neighbours.
     float offset = 0.0f;
     if (i > 0 && i + 1 < int(curve.size())) {
       const float den = curve[i - 1] - 2.0f * curve[i] + curve[i + 1];
-      if (den < 0.0f)
-        offset =
-            std::clamp(0.5f * (curve[i - 1] - curve[i + 1]) / den, -0.5f, 0.5f);
+      if (den < 0.0f) offset = std::clamp(0.5f * (curve[i - 1] - curve[i + 1]) / den, -0.5f, 0.5f);
     }
-    anchors.push_back(
-        {float(x), float(y), float(x) - (float(xr) + offset), curve[i]});
+    anchors.push_back({float(x), float(y), float(x) - (float(xr) + offset), curve[i]});
   }
   return anchors;
 }
 
-DisparityResult compute_disparity(const GrayImage &left, const GrayImage &right,
-                                  const DisparityOptions &o,
-                                  const Mask &left_mask,
-                                  const Mask &right_mask) {
+DisparityResult compute_disparity(const GrayImage& left, const GrayImage& right,
+                                  const DisparityOptions& o, const Mask& left_mask,
+                                  const Mask& right_mask) {
   check_inputs(left, right, o, left_mask, right_mask);
   const int w = left.width, hgt = left.height;
   const cv::Mat l8 = to_u8(left), r8 = to_u8(right);
@@ -223,19 +191,15 @@ DisparityResult compute_disparity(const GrayImage &left, const GrayImage &right,
   for (int y = 0; y < hgt; ++y)
     for (int x = 0; x < w; ++x) {
       const float d = dl.at<float>(y, x);
-      if (!std::isfinite(d) || !inside(left_mask, w, x, y))
-        continue;
+      if (!std::isfinite(d) || !inside(left_mask, w, x, y)) continue;
       const int xr = int(std::lround(float(x) - d));
-      if (xr < 0 || xr >= w || !inside(right_mask, w, xr, y))
-        continue;
+      if (xr < 0 || xr >= w || !inside(right_mask, w, xr, y)) continue;
       // The right view's map has no values in its last min + range columns (its
       // search would leave the image): there the left value stands unchecked,
       // as SGBM's own check leaves it.
       const float d_back = dr.at<float>(y, xr);
       const bool unchecked = xr >= w - o.min_disparity - rounded_range(o);
-      if (!unchecked &&
-          (!std::isfinite(d_back) || std::abs(d_back - d) > o.lr_tolerance))
-        continue;
+      if (!unchecked && (!std::isfinite(d_back) || std::abs(d_back - d) > o.lr_tolerance)) continue;
       conf.at<float>(y, x) = 1.0f;
       d0.at<float>(y, x) = d;
       ++result.consistent_pixels;
@@ -244,22 +208,20 @@ DisparityResult compute_disparity(const GrayImage &left, const GrayImage &right,
   // 3. Anchors: they reject disagreeing SGBM pixels of their colour nearby,
   // then take their place.
   if (o.anchors)
-    result.anchors =
-        match_anchors(left, right, o, left_mask, right_mask, &result.corners);
-  for (const Anchor &a : result.anchors) {
+    result.anchors = match_anchors(left, right, o, left_mask, right_mask, &result.corners);
+  for (const Anchor& a : result.anchors) {
     const int ax = int(a.x), ay = int(a.y);
     const float grey = left.values[size_t(ay) * size_t(w) + size_t(ax)];
-    for (int y = std::max(0, ay - o.anchor_radius);
-         y <= std::min(hgt - 1, ay + o.anchor_radius); ++y)
-      for (int x = std::max(0, ax - o.anchor_radius);
-           x <= std::min(w - 1, ax + o.anchor_radius); ++x)
+    for (int y = std::max(0, ay - o.anchor_radius); y <= std::min(hgt - 1, ay + o.anchor_radius);
+         ++y)
+      for (int x = std::max(0, ax - o.anchor_radius); x <= std::min(w - 1, ax + o.anchor_radius);
+           ++x)
         if (conf.at<float>(y, x) > 0.0f &&
-            std::abs(left.values[size_t(y) * size_t(w) + size_t(x)] - grey) <
-                o.anchor_color &&
+            std::abs(left.values[size_t(y) * size_t(w) + size_t(x)] - grey) < o.anchor_color &&
             std::abs(d0.at<float>(y, x) - a.disparity) > o.anchor_reject)
           conf.at<float>(y, x) = 0.0f;
   }
-  for (const Anchor &a : result.anchors) {
+  for (const Anchor& a : result.anchors) {
     conf.at<float>(int(a.y), int(a.x)) = o.anchor_weight;
     d0.at<float>(int(a.y), int(a.x)) = a.disparity;
   }
@@ -271,10 +233,9 @@ DisparityResult compute_disparity(const GrayImage &left, const GrayImage &right,
   cv::Mat filled;
   if (o.refine) {
     cv::Mat num, den;
-    cv::ximgproc::fastGlobalSmootherFilter(
-        l8, d0.mul(conf), num, o.smooth_lambda, o.smooth_sigma_color);
-    cv::ximgproc::fastGlobalSmootherFilter(l8, conf, den, o.smooth_lambda,
+    cv::ximgproc::fastGlobalSmootherFilter(l8, d0.mul(conf), num, o.smooth_lambda,
                                            o.smooth_sigma_color);
+    cv::ximgproc::fastGlobalSmootherFilter(l8, conf, den, o.smooth_lambda, o.smooth_sigma_color);
     filled = num / cv::max(den, 1e-30);
     filled.setTo(kNaN, den < 1e-12);
   }
@@ -284,9 +245,8 @@ DisparityResult compute_disparity(const GrayImage &left, const GrayImage &right,
   result.disparity.assign(size_t(w) * size_t(hgt), kNaN);
   for (int y = 0; y < hgt; ++y)
     for (int x = 0; x < w; ++x) {
-      if (!inside(left_mask, w, x, y))
-        continue;
-      float &out = result.disparity[size_t(y) * size_t(w) + size_t(x)];
+      if (!inside(left_mask, w, x, y)) continue;
+      float& out = result.disparity[size_t(y) * size_t(w) + size_t(x)];
       if (conf.at<float>(y, x) > 0.0f)
         out = d0.at<float>(y, x);
       else if (o.refine)
@@ -295,48 +255,48 @@ DisparityResult compute_disparity(const GrayImage &left, const GrayImage &right,
   return result;
 }
 
-GrayImage gray_from_u8(const std::uint8_t *pixels, int width, int height,
-                       int channels) {
+std::vector<float> plain_sgbm_disparity(const GrayImage& left, const GrayImage& right,
+                                        const DisparityOptions& o) {
+  check_inputs(left, right, o, {}, {});
+  const cv::Mat d = sgbm(to_u8(left), to_u8(right), o, 1);
+  return std::vector<float>(d.begin<float>(), d.end<float>());
+}
+
+GrayImage gray_from_u8(const std::uint8_t* pixels, int width, int height, int channels) {
   if (!pixels || width <= 0 || height <= 0)
-    throw InputError(
-        "", "image",
-        "empty image; expected a width and height of at least 1 pixel");
+    throw InputError("", "image", "empty image; expected a width and height of at least 1 pixel");
   if (channels != 1 && channels != 3 && channels != 4)
     throw InputError("", "image",
-                     "has " + std::to_string(channels) +
-                         " channels; expected 1, 3 or 4");
-  GrayImage g{width, height,
-              std::vector<float>(size_t(width) * size_t(height))};
+                     "has " + std::to_string(channels) + " channels; expected 1, 3 or 4");
+  GrayImage g{width, height, std::vector<float>(size_t(width) * size_t(height))};
   for (size_t i = 0; i < g.values.size(); ++i) {
-    const std::uint8_t *p = pixels + i * size_t(channels);
-    const float v =
-        channels == 1 ? p[0] : 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2];
+    const std::uint8_t* p = pixels + i * size_t(channels);
+    const float v = channels == 1 ? p[0] : 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2];
     g.values[i] = v / 255.0f;
   }
   return g;
 }
 
-GrayImage gray_from_image(const Image &image) {
+GrayImage gray_from_image(const Image& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != size_t(image.width) * size_t(image.height) * 4)
-    throw InputError(
-        "", "image",
-        "empty image or wrong pixel count; expected width*height RGBA pixels");
+    throw InputError("", "image",
+                     "empty image or wrong pixel count; expected width*height RGBA pixels");
   GrayImage g{image.width, image.height,
               std::vector<float>(size_t(image.width) * size_t(image.height))};
   for (size_t i = 0; i < g.values.size(); ++i) {
-    const float *p = &image.rgba[i * 4];
+    const float* p = &image.rgba[i * 4];
     const float luma = 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2];
     g.values[i] = std::clamp(p[3] > 1e-6f ? luma / p[3] : 0.0f, 0.0f, 1.0f);
   }
   return g;
 }
 
-Mask mask_from_alpha(const Image &image) {
+Mask mask_from_alpha(const Image& image) {
   Mask m(size_t(image.width) * size_t(image.height));
   for (size_t i = 0; i < m.size() && i * 4 + 3 < image.rgba.size(); ++i)
     m[i] = image.rgba[i * 4 + 3] > 0.5f;
   return m;
 }
 
-} // namespace pv
+}  // namespace pv

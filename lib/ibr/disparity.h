@@ -15,7 +15,7 @@ namespace pv {
 struct GrayImage {
   int width = 0;
   int height = 0;
-  std::vector<float> values; // width*height
+  std::vector<float> values;  // width*height
 };
 
 // Per pixel: nonzero = inside the object. Empty = every pixel.
@@ -25,24 +25,22 @@ struct DisparityOptions {
   // Search range, pixels: d = x_left - x_right in [min_disparity, min_disparity
   // + num_disparities).
   int min_disparity = 0;
-  int num_disparities = 64; // rounded up to a multiple of 16 for SGBM
-  int block_size = 5;       // SGBM matching window, pixels (odd)
-  int uniqueness = 10; // SGBM: percent margin of the best cost over the second
-  float lr_tolerance =
-      1.0f; // left-right check: |d_L(x) - d_R(x - d_L(x))| <= this, pixels
+  int num_disparities = 64;   // rounded up to a multiple of 16 for SGBM
+  int block_size = 5;         // SGBM matching window, pixels (odd)
+  int uniqueness = 10;        // SGBM: percent margin of the best cost over the second
+  float lr_tolerance = 1.0f;  // left-right check: |d_L(x) - d_R(x - d_L(x))| <= this, pixels
   // Anchors: corners of the left image (goodFeaturesToTrack) matched along the
   // same row of the right image by normalised cross-correlation, kept when the
   // match is distinct and matching back from the right lands within
   // anchor_tolerance of the corner.
   bool anchors = true;
   int max_anchors = 3000;
-  double corner_quality = 0.005; // goodFeaturesToTrack's quality level
-  double corner_distance = 4.0;  // minimum distance between corners, pixels
-  int anchor_window = 11;        // NCC window, pixels (odd)
-  float anchor_min_ncc = 0.9f;   // best NCC at least this
-  float anchor_margin =
-      0.05f; // best NCC over the best outside +-2 px of it, at least this
-  float anchor_tolerance = 1.0f; // back-match consistency, pixels
+  double corner_quality = 0.005;  // goodFeaturesToTrack's quality level
+  double corner_distance = 4.0;   // minimum distance between corners, pixels
+  int anchor_window = 11;         // NCC window, pixels (odd)
+  float anchor_min_ncc = 0.9f;    // best NCC at least this
+  float anchor_margin = 0.05f;    // best NCC over the best outside +-2 px of it, at least this
+  float anchor_tolerance = 1.0f;  // back-match consistency, pixels
   // Refinement: an edge-aware global smoothing (ximgproc's fast global
   // smoother) of the consistent SGBM disparities, confidence-weighted, which
   // fills what the check rejected. Anchors carry anchor_weight times a pixel's
@@ -50,19 +48,19 @@ struct DisparityOptions {
   // that disagree with them by more than anchor_reject, and are written back
   // exactly afterwards (hard constraints).
   bool refine = true;
-  double smooth_lambda = 60.0;     // smoothness weight of the global smoother
-  double smooth_sigma_color = 5.0; // edge sensitivity, 8-bit grey levels
+  double smooth_lambda = 60.0;      // smoothness weight of the global smoother
+  double smooth_sigma_color = 5.0;  // edge sensitivity, 8-bit grey levels
   float anchor_weight = 20.0f;
-  int anchor_radius = 7;      // pixels
-  float anchor_reject = 3.0f; // pixels
-  float anchor_color = 0.06f; // grey difference (0..1) still "of their colour"
+  int anchor_radius = 7;       // pixels
+  float anchor_reject = 3.0f;  // pixels
+  float anchor_color = 0.06f;  // grey difference (0..1) still "of their colour"
 };
 
 // A corner of the left view and its match in the right view, on the same row.
 struct Anchor {
-  float x = 0, y = 0;  // left pixel (corner position, sub-pixel)
-  float disparity = 0; // x_left - x_right, pixels, sub-pixel
-  float ncc = 0;       // best normalised cross-correlation
+  float x = 0, y = 0;   // left pixel (corner position, sub-pixel)
+  float disparity = 0;  // x_left - x_right, pixels, sub-pixel
+  float ncc = 0;        // best normalised cross-correlation
 };
 
 struct DisparityResult {
@@ -70,34 +68,34 @@ struct DisparityResult {
   // Left view's disparity, pixels (x_left - x_right); NaN where unknown
   // (outside the mask, or rejected and not refined).
   std::vector<float> disparity;
-  std::vector<Anchor>
-      anchors;     // the anchors kept (empty when options.anchors is off)
-  int corners = 0; // corners detected before matching
-  int consistent_pixels = 0; // SGBM pixels that passed the left-right check
+  std::vector<Anchor> anchors;  // the anchors kept (empty when options.anchors is off)
+  int corners = 0;              // corners detected before matching
+  int consistent_pixels = 0;    // SGBM pixels that passed the left-right check
 };
 
 // Disparity of the left view of a rectified pair (same size, rows are epipolar
 // lines). Throws InputError for empty images, different sizes or masks of the
 // wrong size.
-DisparityResult compute_disparity(const GrayImage &left, const GrayImage &right,
-                                  const DisparityOptions &options = {},
-                                  const Mask &left_mask = {},
-                                  const Mask &right_mask = {});
+DisparityResult compute_disparity(const GrayImage& left, const GrayImage& right,
+                                  const DisparityOptions& options = {}, const Mask& left_mask = {},
+                                  const Mask& right_mask = {});
 
 // The anchors alone (what compute_disparity holds fixed).
-std::vector<Anchor> match_anchors(const GrayImage &left, const GrayImage &right,
-                                  const DisparityOptions &options = {},
-                                  const Mask &left_mask = {},
-                                  const Mask &right_mask = {},
-                                  int *corners = nullptr);
+std::vector<Anchor> match_anchors(const GrayImage& left, const GrayImage& right,
+                                  const DisparityOptions& options = {}, const Mask& left_mask = {},
+                                  const Mask& right_mask = {}, int* corners = nullptr);
+
+// The baseline: plain cv::StereoSGBM with the options' matching parameters and its own
+// left-right check (disp12MaxDiff 1), no refinement; NaN where it gives nothing.
+std::vector<float> plain_sgbm_disparity(const GrayImage& left, const GrayImage& right,
+                                        const DisparityOptions& options = {});
 
 // Grey from 8-bit pixels with `channels` interleaved channels (1, 3 or 4;
 // RGB(A) -> luma).
-GrayImage gray_from_u8(const std::uint8_t *pixels, int width, int height,
-                       int channels);
+GrayImage gray_from_u8(const std::uint8_t* pixels, int width, int height, int channels);
 // Grey (luma of the straight, not premultiplied, colour) of a polyview image.
-GrayImage gray_from_image(const Image &image);
+GrayImage gray_from_image(const Image& image);
 // The mask of a polyview image: alpha > 0.5.
-Mask mask_from_alpha(const Image &image);
+Mask mask_from_alpha(const Image& image);
 
-} // namespace pv
+}  // namespace pv

@@ -5,5 +5,5 @@ target_sources(bench_render PRIVATE bench_panorama.cpp)
 
 # Disparity on Middlebury's Aloe pair against StereoSGBM (scripts/benchmark-disparity.sh).
 add_executable(bench_disparity bench_disparity.cpp)
-target_link_libraries(bench_disparity PRIVATE pv_ibr opencv_core opencv_imgcodecs opencv_calib3d polyview_warnings)
+target_link_libraries(bench_disparity PRIVATE pv_ibr opencv_core opencv_imgcodecs polyview_warnings)
 target_include_directories(bench_disparity PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -1,17 +1,17 @@
 // Disparity of a rectified pair: a synthetic textured plane at known depth (d =
 // f*|B|/Z), the anchor matcher on it, bad input, and Middlebury's Aloe pair
 // against plain StereoSGBM.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
-#include <random>
-
-#include <gtest/gtest.h>
-#include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <random>
 
 #include "core/error.h"
 #include "ibr/disparity.h"
+#include "ibr/disparity_errors.h"
 
 namespace {
 
@@ -34,8 +34,7 @@ SyntheticPair make_pair(double focal, double baseline, double depth) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> u(0.1f, 0.9f);
   for (int y = 0; y < noise.rows; ++y)
-    for (int x = 0; x < noise.cols; ++x)
-      noise.at<float>(y, x) = u(rng);
+    for (int x = 0; x < noise.cols; ++x) noise.at<float>(y, x) = u(rng);
   cv::GaussianBlur(noise, noise, cv::Size(0, 0), 1.2);
   cv::normalize(noise, noise, 0.05, 0.95, cv::NORM_MINMAX);
   // Left(x) = T(x + 16); Right(x) = T(x + 16 + d), so Left(x) = Right(x - d).
@@ -53,12 +52,9 @@ SyntheticPair make_pair(double focal, double baseline, double depth) {
   for (int y = kY0; y < kY1; ++y)
     for (int x = 0; x < kW; ++x) {
       const size_t i = size_t(y) * kW + size_t(x);
-      if (x >= kX0 && x < kX1)
-        p.left.values[i] = l.at<float>(y, x), p.left_mask[i] = 1;
-      const double xo =
-          x + p.disparity; // the object point seen at right pixel x
-      if (xo >= kX0 && xo < kX1)
-        p.right.values[i] = r.at<float>(y, x), p.right_mask[i] = 1;
+      if (x >= kX0 && x < kX1) p.left.values[i] = l.at<float>(y, x), p.left_mask[i] = 1;
+      const double xo = x + p.disparity;  // the object point seen at right pixel x
+      if (xo >= kX0 && xo < kX1) p.right.values[i] = r.at<float>(y, x), p.right_mask[i] = 1;
     }
   return p;
 }
@@ -90,25 +86,22 @@ TEST(IbrDisparity, PlaneAtKnownDepthWithinHalfPixel) {
       off += e > 0.5;
     }
     EXPECT_EQ(unknown, 0) << "anchors " << anchors;
-    EXPECT_EQ(off, 0) << "anchors " << anchors << ": " << off << " of "
-                      << inside << " mask pixels off by > 0.5 px; worst "
-                      << worst;
+    EXPECT_EQ(off, 0) << "anchors " << anchors << ": " << off << " of " << inside
+                      << " mask pixels off by > 0.5 px; worst " << worst;
   }
 }
 
 TEST(IbrDisparity, AnchorsMatchTheSyntheticPair) {
-  const SyntheticPair p = make_pair(500.0, 0.25, 12.0); // d = 10.4 px
+  const SyntheticPair p = make_pair(500.0, 0.25, 12.0);  // d = 10.4 px
   pv::DisparityOptions o;
   o.num_disparities = 32;
   int corners = 0;
-  const std::vector<pv::Anchor> anchors = pv::match_anchors(
-      p.left, p.right, o, p.left_mask, p.right_mask, &corners);
+  const std::vector<pv::Anchor> anchors =
+      pv::match_anchors(p.left, p.right, o, p.left_mask, p.right_mask, &corners);
   EXPECT_GT(corners, 100);
-  EXPECT_GT(anchors.size(), size_t(corners) / 4)
-      << "kept " << anchors.size() << " of " << corners;
-  for (const pv::Anchor &a : anchors) {
-    EXPECT_NEAR(a.disparity, p.disparity, 0.5)
-        << "anchor at " << a.x << "," << a.y;
+  EXPECT_GT(anchors.size(), size_t(corners) / 4) << "kept " << anchors.size() << " of " << corners;
+  for (const pv::Anchor& a : anchors) {
+    EXPECT_NEAR(a.disparity, p.disparity, 0.5) << "anchor at " << a.x << "," << a.y;
     EXPECT_TRUE(p.left_mask[size_t(a.y) * kW + size_t(a.x)]);
     EXPECT_GE(a.ncc, o.anchor_min_ncc);
   }
@@ -116,8 +109,7 @@ TEST(IbrDisparity, AnchorsMatchTheSyntheticPair) {
 
 TEST(IbrDisparity, BadInputThrowsInputError) {
   const SyntheticPair p = make_pair(500.0, 0.25, 10.0);
-  pv::GrayImage small{kW / 2, kH,
-                      std::vector<float>(size_t(kW / 2) * kH, 0.5f)};
+  pv::GrayImage small{kW / 2, kH, std::vector<float>(size_t(kW / 2) * kH, 0.5f)};
   EXPECT_THROW(pv::compute_disparity(p.left, small), pv::InputError);
   EXPECT_THROW(pv::compute_disparity(pv::GrayImage{}, p.right), pv::InputError);
   EXPECT_THROW(pv::compute_disparity(p.left, pv::GrayImage{}), pv::InputError);
@@ -125,13 +117,11 @@ TEST(IbrDisparity, BadInputThrowsInputError) {
   pv::GrayImage short_values = p.left;
   short_values.values.pop_back();
   EXPECT_THROW(pv::compute_disparity(short_values, p.right), pv::InputError);
-  EXPECT_THROW(pv::compute_disparity(p.left, p.right, {}, pv::Mask(10, 1)),
-               pv::InputError);
+  EXPECT_THROW(pv::compute_disparity(p.left, p.right, {}, pv::Mask(10, 1)), pv::InputError);
   try {
     pv::compute_disparity(p.left, small);
-  } catch (const pv::InputError &e) {
-    EXPECT_NE(std::string(e.what()).find("160x240"), std::string::npos)
-        << e.what();
+  } catch (const pv::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("160x240"), std::string::npos) << e.what();
   }
 }
 
@@ -148,34 +138,21 @@ TEST(IbrDisparity, AloeNoWorseThanStereoSGBM) {
   const cv::Mat gt = cv::imread(dir + "/aloeGT.png", cv::IMREAD_UNCHANGED);
   ASSERT_FALSE(l.empty() || r.empty() || gt.empty());
   pv::DisparityOptions o;
-  o.num_disparities = 80;
-  const int area = o.block_size * o.block_size;
-  cv::Mat fixed;
-  cv::StereoSGBM::create(0, o.num_disparities, o.block_size, 8 * area,
-                         32 * area, 1, 63, o.uniqueness, 100, 2,
-                         cv::StereoSGBM::MODE_SGBM_3WAY)
-      ->compute(l, r, fixed);
-  const pv::DisparityResult ours =
-      pv::compute_disparity(pv::gray_from_u8(l.data, l.cols, l.rows, 1),
-                            pv::gray_from_u8(r.data, r.cols, r.rows, 1), o);
-  long known = 0, bad_sgbm[2] = {0, 0}, bad_ours[2] = {0, 0};
-  for (int y = 0; y < gt.rows; ++y)
-    for (int x = 0; x < gt.cols; ++x) {
-      const int t = gt.at<std::uint8_t>(y, x);
-      if (t == 0)
-        continue;
-      ++known;
-      const int v = fixed.at<short>(y, x);
-      const double es = v < 0 ? 1e9 : std::abs(v / 16.0 - t);
-      const float d = ours.disparity[size_t(y) * size_t(gt.cols) + size_t(x)];
-      const double eo = std::isnan(d) ? 1e9 : std::abs(double(d) - t);
-      for (int k = 0; k < 2; ++k)
-        bad_sgbm[k] += es > k + 1, bad_ours[k] += eo > k + 1;
-    }
-  for (int k = 0; k < 2; ++k)
-    EXPECT_LE(bad_ours[k], bad_sgbm[k])
-        << "bad > " << k + 1 << " px: ours " << 100.0 * bad_ours[k] / known
-        << "%, StereoSGBM " << 100.0 * bad_sgbm[k] / known << "%";
+  o.num_disparities = 224;  // the truth runs 43..211 px
+  const pv::GrayImage gl = pv::gray_from_u8(l.data, l.cols, l.rows, 1);
+  const pv::GrayImage gr = pv::gray_from_u8(r.data, r.cols, r.rows, 1);
+  std::vector<float> truth;
+  gt.reshape(1, 1).convertTo(truth, CV_32F);
+  const pv::DisparityErrors sgbm =
+      pv::measure_disparity(pv::plain_sgbm_disparity(gl, gr, o), truth, gt.cols);
+  const pv::DisparityErrors ours =
+      pv::measure_disparity(pv::compute_disparity(gl, gr, o).disparity, truth, gt.cols);
+  EXPECT_LE(ours.over_1px, sgbm.over_1px)
+      << "bad > 1 px: ours " << pv::percent(ours.over_1px, ours.known) << "%, StereoSGBM "
+      << pv::percent(sgbm.over_1px, sgbm.known) << "%";
+  EXPECT_LE(ours.over_2px, sgbm.over_2px)
+      << "bad > 2 px: ours " << pv::percent(ours.over_2px, ours.known) << "%, StereoSGBM "
+      << pv::percent(sgbm.over_2px, sgbm.known) << "%";
 }
 
-} // namespace
+}  // namespace
