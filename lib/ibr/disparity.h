@@ -1,6 +1,5 @@
-// polyview ibr: disparity of a rectified pair — OpenCV's semi-global matching,
-// a left-right consistency check, and anchor points (corners matched along the
-// epipolar line, held fixed).
+// polyview ibr: disparity of a rectified pair — OpenCV's semi-global matching, a left-right
+// consistency check, and anchor points (corners matched along the epipolar line, held fixed).
 #pragma once
 
 #include <cstdint>

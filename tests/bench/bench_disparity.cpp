@@ -9,9 +9,10 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
-#include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <vector>
+
+#include <opencv2/imgcodecs.hpp>
 
 #include "core/error.h"
 #include "ibr/disparity.h"

@@ -1,13 +1,13 @@
 // Disparity of a rectified pair: a synthetic textured plane at known depth (d =
 // f*|B|/Z), the anchor matcher on it, bad input, and Middlebury's Aloe pair
 // against plain StereoSGBM.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
+#include <random>
+
+#include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <random>
 
 #include "core/error.h"
 #include "ibr/disparity.h"
