@@ -27,10 +27,11 @@ find_package(assimp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc)  # contact sheets: resizing, label text
 find_package(embree 3 REQUIRED CONFIG)  # libembree-dev: ray casting (lib/mesh/ray_caster.cpp)
 find_package(Qhull REQUIRED CONFIG)     # libqhull-dev: the spherical triangulation of object movie views (lib/ibr)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d ximgproc)  # libopencv-dev: image warps; SGBM (calib3d) and libopencv-contrib-dev: the global smoother (ximgproc) for disparity (lib/ibr)
+# libopencv-dev: contact sheets (resizing, label text) and image warps (core, imgproc); SGBM
+# (calib3d) and, from libopencv-contrib-dev, the global smoother (ximgproc) for disparity (lib/ibr).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d ximgproc)
 
 # Warnings as an interface target, not global flags.
 add_library(polyview_warnings INTERFACE)
