@@ -19,12 +19,10 @@ struct VerifyParams {
 
 int run_verify(const VerifyParams& p) {
   const JobPlan plan = plan_from_params(p.job);
-  TaskSelection selection = selection_from_params(p.job);
+  const TaskSelection selection = selection_from_params(p.job);  // task_of_item reads only the split
   const bool by_task = selection.chunk_size > 0 || selection.shard_count > 0;
   std::set<int> resubmit;
   nlohmann::json bad = nlohmann::json::array();
-  selection.task_index = -1;  // every task's items
-  selection.shard_index = selection.shard_count > 0 ? -1 : selection.shard_index;
   for (size_t i = 0; i < plan.items.size(); ++i) {
     const JobItem& item = plan.items[i];
     const FrameState state = check_frame(item.output, item.scene_hash);

@@ -1,6 +1,7 @@
 #include "batch/run_job.h"
 
 #include <chrono>
+#include <cstdint>
 #include <ctime>
 #include <filesystem>
 #include <future>
@@ -37,12 +38,12 @@ std::string renderer_key(const Scene& base) {
 }
 
 struct ActiveRenderer {
+  size_t combo = SIZE_MAX;  // the combination last asked for (its key is then known)
   std::string key;
   Scene base;  // the scene it was made for (its lifetime covers the renderer's)
   std::unique_ptr<SceneRenderer> renderer;
 };
 
-// Makes the renderer for a combination unless the current one serves it.
 double seconds_since(std::chrono::steady_clock::time_point& last) {
   const auto now = std::chrono::steady_clock::now();
   const double seconds = std::chrono::duration<double>(now - last).count();
@@ -50,8 +51,12 @@ double seconds_since(std::chrono::steady_clock::time_point& last) {
   return seconds;
 }
 
+// Makes the renderer for a combination unless the current one serves it. Frames of the same
+// combination come in a row, so its base scene is read once, not per frame.
 SceneRenderer& renderer_for(const JobPlan& plan, size_t combo, ActiveRenderer& active, const RunOptions& options,
                             FrameWriter& writer, RunResult& result) {
+  if (active.renderer && combo == active.combo) return *active.renderer;
+  active.combo = combo;
   Scene base = combo_base_scene(plan, combo);
   const std::string key = renderer_key(base);
   if (active.renderer && key == active.key) return *active.renderer;

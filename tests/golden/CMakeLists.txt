@@ -33,6 +33,16 @@ foreach(case singh_fig4_known_answer)
   set_tests_properties(known_answer_${case} PROPERTIES TIMEOUT 300)
 endforeach()
 
+# Splits a "a|b|c" table row into the variables named after it.
+macro(pv_table_row row)
+  string(REPLACE "|" ";" _pv_fields "${row}")
+  set(_pv_index 0)
+  foreach(_pv_name ${ARGN})
+    list(GET _pv_fields ${_pv_index} ${_pv_name})
+    math(EXPR _pv_index "${_pv_index} + 1")
+  endforeach()
+endmacro()
+
 # Singh's depth remap (a viewport's z0, z1) changes what occludes what: at one pixel the visible
 # surface, told by its mesh's colour (8-bit sRGB as stored in the PNG), must change between two
 # scenes that differ only in one camera's depth range.
@@ -41,14 +51,7 @@ set(pixel_flips
     "singh_fig9_depth_flip|singh_fig9_head_panorama|singh_fig9_depth_flip|242|206|0.73,0.67,0.61|0.76,0.26,0.22"
     "singh_case2_cube_inside_out|singh_case2_cube|singh_case2_cube_inside_out|240|160|0.88,0.23,0.81|0.56,0.78,0.27")
 foreach(flip IN LISTS pixel_flips)
-  string(REPLACE "|" ";" flip "${flip}")
-  list(GET flip 0 name)
-  list(GET flip 1 before)
-  list(GET flip 2 after)
-  list(GET flip 3 x)
-  list(GET flip 4 y)
-  list(GET flip 5 rgb_before)
-  list(GET flip 6 rgb_after)
+  pv_table_row("${flip}" name before after x y rgb_before rgb_after)
   add_test(NAME pixel_flip_${name}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_pixel_flip.sh $<TARGET_FILE:polyview>
                    ${PROJECT_SOURCE_DIR}/scenes/${before}.json ${PROJECT_SOURCE_DIR}/scenes/${after}.json
@@ -71,11 +74,7 @@ set_tests_properties(check_report_in_browser PROPERTIES FIXTURES_REQUIRED test_d
 #   name | sequence scene | still scenes' prefix | frames
 set(sequences "widgets_fig4_orbit|widgets_fig4_orbit|widgets_fig4_orbit_|4")
 foreach(sequence IN LISTS sequences)
-  string(REPLACE "|" ";" sequence "${sequence}")
-  list(GET sequence 0 name)
-  list(GET sequence 1 scene)
-  list(GET sequence 2 prefix)
-  list(GET sequence 3 frames)
+  pv_table_row("${sequence}" name scene prefix frames)
   add_test(NAME sequence_${name}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_sequence_agrees.sh $<TARGET_FILE:polyview>
                    ${PROJECT_SOURCE_DIR}/scenes/${scene}.json ${PROJECT_SOURCE_DIR}/scenes/${prefix} ${frames}
