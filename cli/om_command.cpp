@@ -1,6 +1,7 @@
-// polyview om capture|validate|rectify: object movies (the augmented-panoramas paper).
+// polyview om capture|validate|prepare|rectify: object movies (the augmented-panoramas paper).
 //   capture SCENE_OR_MESH --pan A:B:STEP --tilt A:B:STEP --size WxH -o DIR: renders an object movie;
 //   validate DIR: checks a manifest and its images, prints the views' range and triangles;
+//   prepare DIR: t-DBVM's per-triangle depth maps, cached in DIR/prepared (prepare_cache.h);
 //   rectify DIR --pan P --tilt T -o DIR: the triangle holding a direction, its weights, and its
 //   three views rectified (eq. 3) as PNGs.
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include "cli/backend_option.h"
 #include "cli/commands.h"
 #include "ibr/capture_object_movie.h"
+#include "ibr/prepare_cache.h"
 #include "ibr/rectification.h"
 #include "image/image_io.h"
 #include "image/oiio_module.h"
@@ -23,6 +25,12 @@ struct CaptureParams {
 
 struct ValidateParams {
   std::string folder;
+};
+
+struct PrepareParams {
+  std::string folder;
+  PrepareOptions options;
+  bool no_anchors = false;
 };
 
 struct RectifyParams {
@@ -71,6 +79,26 @@ int run_validate(const ValidateParams& p) {
   return kExitOk;
 }
 
+int run_prepare(const PrepareParams& p) {
+  preload_image_module();
+  const ObjectMovie om = load_object_movie(p.folder);
+  const ViewTriangulation t = triangulate_views(om);
+  PrepareOptions options = p.options;
+  options.depth.matching.anchors = !p.no_anchors;
+  const PrepareSummary s = prepare_object_movie(
+      om, t, options,
+      [](int done, int count) {
+        std::fprintf(stderr, "\rprepare: triangle %d/%d", done, count);
+        if (done == count) std::fprintf(stderr, "\n");
+      },
+      [](const std::string& warning) { std::fprintf(stderr, "\n%s\n", warning.c_str()); });
+  std::printf("%s: %d triangles: %d computed (%d repaired), %d up to date", om.manifest.c_str(), s.triangles,
+              s.computed, s.repaired, s.reused);
+  if (s.computed > 0) std::printf(", %.2f s per computed triangle", s.compute_seconds / s.computed);
+  std::printf("\n");
+  return kExitOk;
+}
+
 int run_rectify(const RectifyParams& p) {
   preload_image_module();
   const ObjectMovie om = load_object_movie(p.folder);
@@ -96,7 +124,7 @@ int run_rectify(const RectifyParams& p) {
 }  // namespace
 
 Runner add_om_command(CLI::App& app) {
-  CLI::App* om = app.add_subcommand("om", "Object movies: capture, validate, rectify");
+  CLI::App* om = app.add_subcommand("om", "Object movies: capture, validate, prepare, rectify");
   om->require_subcommand(1);
 
   auto capture = std::make_shared<CaptureParams>();
@@ -119,6 +147,15 @@ Runner add_om_command(CLI::App& app) {
   CLI::App* v = om->add_subcommand("validate", "Check an object movie's manifest and images; print its range and triangles");
   v->add_option("folder", validate->folder, "Object movie folder (or its manifest.json)")->required();
 
+  auto prepare = std::make_shared<PrepareParams>();
+  CLI::App* pr = om->add_subcommand("prepare", "Compute and cache each triangle's rectification and depth maps (t-DBVM)");
+  pr->add_option("folder", prepare->folder, "Object movie folder (or its manifest.json)")->required();
+  pr->add_flag("--force", prepare->options.force, "Recompute every triangle, even those up to date");
+  pr->add_flag("--no-anchors", prepare->no_anchors, "Match without the anchor-point term (for comparison)");
+  pr->add_option("--max-disparities", prepare->options.depth.max_disparities,
+                 "Search range per pair at matching resolution, pixels (wider pairs are matched scaled down)")
+      ->check(CLI::Range(16, 1024))->default_val(256);
+
   auto rectify = std::make_shared<RectifyParams>();
   CLI::App* r = om->add_subcommand("rectify", "Write the rectified views (eq. 3) of the triangle holding a direction");
   r->add_option("folder", rectify->folder, "Object movie folder (or its manifest.json)")->required();
@@ -129,6 +166,7 @@ Runner add_om_command(CLI::App& app) {
   return [=] {
     if (c->parsed()) return run_capture(*capture);
     if (v->parsed()) return run_validate(*validate);
+    if (pr->parsed()) return run_prepare(*prepare);
     return run_rectify(*rectify);
   };
 }

@@ -1,6 +1,5 @@
 #include "batch/frame_record.h"
 
-#include <openssl/evp.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -13,7 +12,9 @@
 #include <set>
 #include <memory>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/file_hash.h"
 #include "core/version.h"
 
 namespace pv {
@@ -32,51 +33,11 @@ const char* frame_state_name(FrameState state) {
 
 std::string record_path(const std::string& output) { return output + ".record.json"; }
 
-std::string sha256_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return "";
-  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), EVP_MD_CTX_free);
-  if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1) return "";
-  std::vector<char> buffer(1 << 16);
-  while (in) {
-    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    if (in.gcount() > 0) EVP_DigestUpdate(ctx.get(), buffer.data(), static_cast<size_t>(in.gcount()));
-  }
-  if (in.bad()) return "";
-  unsigned char digest[EVP_MAX_MD_SIZE];
-  unsigned int length = 0;
-  EVP_DigestFinal_ex(ctx.get(), digest, &length);
-  static const char* hex = "0123456789abcdef";
-  std::string out;
-  for (unsigned int i = 0; i < length; ++i) out += {hex[digest[i] >> 4], hex[digest[i] & 15]};
-  return out;
-}
-
 void write_frame_record(const FrameRecord& r, const std::string& output) {
   const nlohmann::json j = {{"polyview", r.polyview}, {"scene", r.scene}, {"scene_hash", r.scene_hash},
                             {"frame", r.frame}, {"sweep", r.sweep}, {"output", r.output}, {"sha256", r.sha256},
                             {"bytes", r.bytes}, {"seconds", r.seconds}, {"written", r.written}};
-  const fs::path path = record_path(output);
-  // ".NAME.tmpPID", as the image writer names its temporaries (appended: GCC 12 warns falsely on "." + string).
-  std::string tmp_name(1, '.');
-  tmp_name.append(path.filename().string()).append(".tmp").append(std::to_string(::getpid()));
-  const fs::path tmp = path.parent_path() / tmp_name;
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << j.dump(2) << '\n';
-    out.close();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw RuntimeFailure("cannot write the record " + path.string() + " (disk full or read-only?)");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw RuntimeFailure("cannot write the record " + path.string() + ": " + ec.message());
-  }
+  write_text_atomically(record_path(output), j.dump(2) + "\n", "the record");
 }
 
 std::optional<FrameRecord> read_frame_record(const std::string& output) {

@@ -30,8 +30,6 @@ const char* frame_state_name(FrameState state);  // "complete" | "missing" | "da
 
 std::string record_path(const std::string& output);
 
-// Hex sha256 of a file's bytes; "" when it cannot be read.
-std::string sha256_file(const std::string& path);
 
 // Writes the record atomically (temporary file + rename). Throws RuntimeFailure on I/O errors.
 void write_frame_record(const FrameRecord& record, const std::string& output);

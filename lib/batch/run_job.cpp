@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "batch/frame_record.h"
+#include "core/file_hash.h"
 #include "batch/frame_writer.h"
 #include "core/error.h"
 #include "core/version.h"

@@ -3,7 +3,8 @@
 # with the renderer is pv_ibr_capture.
 add_library(pv_ibr STATIC load_object_movie.cpp write_manifest.cpp view_geometry.cpp captured_range.cpp
                           view_triangulation.cpp rectification.cpp capture_plan.cpp disparity.cpp
-                          disparity_errors.cpp)
+                          disparity_errors.cpp triangle_depth.cpp
+                          prepare_cache.cpp)
 target_link_libraries(pv_ibr PUBLIC pv_core pv_image pv_scene glm::glm nlohmann_json::nlohmann_json
                       PRIVATE Qhull::qhull_r opencv_core opencv_imgproc opencv_calib3d opencv_ximgproc polyview_warnings)
 target_include_directories(pv_ibr PRIVATE ${OpenCV_INCLUDE_DIRS})

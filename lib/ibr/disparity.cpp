@@ -169,36 +169,54 @@ std::vector<Anchor> match_anchors(const GrayImage& left, const GrayImage& right,
   return anchors;
 }
 
-DisparityResult compute_disparity(const GrayImage& left, const GrayImage& right,
-                                  const DisparityOptions& o, const Mask& left_mask,
-                                  const Mask& right_mask) {
-  check_inputs(left, right, o, left_mask, right_mask);
-  const int w = left.width, hgt = left.height;
-  const cv::Mat l8 = to_u8(left), r8 = to_u8(right);
+namespace {
+
+GrayImage mirrored(const GrayImage& image) {
+  GrayImage out = image;
+  for (int y = 0; y < image.height; ++y)
+    std::reverse(out.values.begin() + ptrdiff_t(y) * image.width,
+                 out.values.begin() + ptrdiff_t(y + 1) * image.width);
+  return out;
+}
+
+Mask mirrored(const Mask& mask, int width) {
+  Mask out = mask;
+  for (size_t row = 0; row + size_t(width) <= out.size(); row += size_t(width))
+    std::reverse(out.begin() + ptrdiff_t(row), out.begin() + ptrdiff_t(row) + width);
+  return out;
+}
+
+void mirror_result(DisparityResult& r) {
+  for (size_t row = 0; row < r.disparity.size(); row += size_t(r.width)) {
+    std::reverse(r.disparity.begin() + ptrdiff_t(row), r.disparity.begin() + ptrdiff_t(row) + r.width);
+    std::reverse(r.checked.begin() + ptrdiff_t(row), r.checked.begin() + ptrdiff_t(row) + r.width);
+  }
+  for (Anchor& a : r.anchors) a.x = float(r.width - 1) - a.x;
+}
+
+// Steps 2-5 for the reference view `ref` of a pair whose SGBM maps are d_ref
+// (ref's) and d_other (the other view's, mirrored back), `other` lying to the
+// reference's right (x_other = x_ref - d).
+DisparityResult refine_reference(const GrayImage& ref, const GrayImage& other, const cv::Mat& d_ref,
+                                 const cv::Mat& d_other, const DisparityOptions& o,
+                                 const Mask& ref_mask, const Mask& other_mask) {
+  const int w = ref.width, hgt = ref.height;
   DisparityResult result;
   result.width = w;
   result.height = hgt;
 
-  // 1. SGBM with the left view as reference, and with the right one (both
-  // images mirrored).
-  const cv::Mat dl = sgbm(l8, r8, o);
-  cv::Mat lf, rf, dr;
-  cv::flip(l8, lf, 1);
-  cv::flip(r8, rf, 1);
-  cv::flip(sgbm(rf, lf, o), dr, 1);
-
-  // 2. Left-right check: the right view's disparity at x - d_L agrees with d_L.
+  // 2. Left-right check: the other view's disparity at x - d agrees with d.
   cv::Mat conf(hgt, w, CV_32F, 0.0f), d0(hgt, w, CV_32F, 0.0f);
   for (int y = 0; y < hgt; ++y)
     for (int x = 0; x < w; ++x) {
-      const float d = dl.at<float>(y, x);
-      if (!std::isfinite(d) || !inside(left_mask, w, x, y)) continue;
+      const float d = d_ref.at<float>(y, x);
+      if (!std::isfinite(d) || !inside(ref_mask, w, x, y)) continue;
       const int xr = int(std::lround(float(x) - d));
-      if (xr < 0 || xr >= w || !inside(right_mask, w, xr, y)) continue;
-      // The right view's map has no values in its last min + range columns (its
-      // search would leave the image): there the left value stands unchecked,
+      if (xr < 0 || xr >= w || !inside(other_mask, w, xr, y)) continue;
+      // The other view's map has no values in its last min + range columns
+      // (its search would leave the image): there the value stands unchecked,
       // as SGBM's own check leaves it.
-      const float d_back = dr.at<float>(y, xr);
+      const float d_back = d_other.at<float>(y, xr);
       const bool unchecked = xr >= w - o.min_disparity - rounded_range(o);
       if (!unchecked && (!std::isfinite(d_back) || std::abs(d_back - d) > o.lr_tolerance)) continue;
       conf.at<float>(y, x) = 1.0f;
@@ -208,17 +226,14 @@ DisparityResult compute_disparity(const GrayImage& left, const GrayImage& right,
 
   // 3. Anchors: they reject disagreeing SGBM pixels of their colour nearby,
   // then take their place.
-  if (o.anchors)
-    result.anchors = match_anchors(left, right, o, left_mask, right_mask, &result.corners);
+  if (o.anchors) result.anchors = match_anchors(ref, other, o, ref_mask, other_mask, &result.corners);
   for (const Anchor& a : result.anchors) {
     const int ax = int(a.x), ay = int(a.y);
-    const float grey = left.values[size_t(ay) * size_t(w) + size_t(ax)];
-    for (int y = std::max(0, ay - o.anchor_radius); y <= std::min(hgt - 1, ay + o.anchor_radius);
-         ++y)
-      for (int x = std::max(0, ax - o.anchor_radius); x <= std::min(w - 1, ax + o.anchor_radius);
-           ++x)
+    const float grey = ref.values[size_t(ay) * size_t(w) + size_t(ax)];
+    for (int y = std::max(0, ay - o.anchor_radius); y <= std::min(hgt - 1, ay + o.anchor_radius); ++y)
+      for (int x = std::max(0, ax - o.anchor_radius); x <= std::min(w - 1, ax + o.anchor_radius); ++x)
         if (conf.at<float>(y, x) > 0.0f &&
-            std::abs(left.values[size_t(y) * size_t(w) + size_t(x)] - grey) < o.anchor_color &&
+            std::abs(ref.values[size_t(y) * size_t(w) + size_t(x)] - grey) < o.anchor_color &&
             std::abs(d0.at<float>(y, x) - a.disparity) > o.anchor_reject)
           conf.at<float>(y, x) = 0.0f;
   }
@@ -228,15 +243,14 @@ DisparityResult compute_disparity(const GrayImage& left, const GrayImage& right,
   }
 
   // 4. Refinement: min sum c (d - d0)^2 + lambda * edge-aware smoothness, as
-  // the ratio of the
-  //    smoothed c*d0 and the smoothed c (a normalised fast global smoother,
-  //    guided by the left view).
+  // the ratio of the smoothed c*d0 and the smoothed c (a normalised fast
+  // global smoother, guided by the reference view).
   cv::Mat filled;
   if (o.refine) {
+    const cv::Mat guide = to_u8(ref);
     cv::Mat num, den;
-    cv::ximgproc::fastGlobalSmootherFilter(l8, d0.mul(conf), num, o.smooth_lambda,
-                                           o.smooth_sigma_color);
-    cv::ximgproc::fastGlobalSmootherFilter(l8, conf, den, o.smooth_lambda, o.smooth_sigma_color);
+    cv::ximgproc::fastGlobalSmootherFilter(guide, d0.mul(conf), num, o.smooth_lambda, o.smooth_sigma_color);
+    cv::ximgproc::fastGlobalSmootherFilter(guide, conf, den, o.smooth_lambda, o.smooth_sigma_color);
     filled = num / cv::max(den, 1e-30);
     filled.setTo(kNaN, den < 1e-12);
   }
@@ -244,16 +258,49 @@ DisparityResult compute_disparity(const GrayImage& left, const GrayImage& right,
   // 5. Output: consistent SGBM pixels as they are, the rest refined; anchors
   // exactly.
   result.disparity.assign(size_t(w) * size_t(hgt), kNaN);
+  result.checked.assign(size_t(w) * size_t(hgt), 0);
   for (int y = 0; y < hgt; ++y)
     for (int x = 0; x < w; ++x) {
-      if (!inside(left_mask, w, x, y)) continue;
-      float& out = result.disparity[size_t(y) * size_t(w) + size_t(x)];
+      if (!inside(ref_mask, w, x, y)) continue;
+      const size_t i = size_t(y) * size_t(w) + size_t(x);
       if (conf.at<float>(y, x) > 0.0f)
-        out = d0.at<float>(y, x);
+        result.disparity[i] = d0.at<float>(y, x), result.checked[i] = 1;
       else if (o.refine)
-        out = filled.at<float>(y, x);
+        result.disparity[i] = filled.at<float>(y, x);
     }
   return result;
+}
+
+}  // namespace
+
+DisparityResult compute_disparity(const GrayImage& left, const GrayImage& right,
+                                  const DisparityOptions& o, const Mask& left_mask,
+                                  const Mask& right_mask) {
+  return compute_pair_disparity(left, right, o, left_mask, right_mask, false).left;
+}
+
+PairDisparity compute_pair_disparity(const GrayImage& left, const GrayImage& right,
+                                     const DisparityOptions& o, const Mask& left_mask,
+                                     const Mask& right_mask, bool both) {
+  check_inputs(left, right, o, left_mask, right_mask);
+  // 1. SGBM with the left view as reference, and with the right one (both
+  // images mirrored, so the right view is the mirrored pair's left).
+  const cv::Mat l8 = to_u8(left), r8 = to_u8(right);
+  cv::Mat lf, rf, dr, dr_mirrored, dl_mirrored;
+  cv::flip(l8, lf, 1);
+  cv::flip(r8, rf, 1);
+  const cv::Mat dl = sgbm(l8, r8, o);
+  dr_mirrored = sgbm(rf, lf, o);
+  cv::flip(dr_mirrored, dr, 1);
+  PairDisparity out;
+  out.left = refine_reference(left, right, dl, dr, o, left_mask, right_mask);
+  if (both) {
+    cv::flip(dl, dl_mirrored, 1);
+    out.right = refine_reference(mirrored(right), mirrored(left), dr_mirrored, dl_mirrored, o,
+                                 mirrored(right_mask, right.width), mirrored(left_mask, left.width));
+    mirror_result(out.right);
+  }
+  return out;
 }
 
 std::vector<float> plain_sgbm_disparity(const GrayImage& left, const GrayImage& right,

@@ -67,6 +67,9 @@ struct DisparityResult {
   // Left view's disparity, pixels (x_left - x_right); NaN where unknown
   // (outside the mask, or rejected and not refined).
   std::vector<float> disparity;
+  // 1 where the value is an SGBM value that passed the left-right check (or an
+  // anchor), 0 where it was filled by the refinement or is unknown.
+  std::vector<std::uint8_t> checked;
   std::vector<Anchor> anchors;  // the anchors kept (empty when options.anchors is off)
   int corners = 0;              // corners detected before matching
   int consistent_pixels = 0;    // SGBM pixels that passed the left-right check
@@ -78,6 +81,16 @@ struct DisparityResult {
 DisparityResult compute_disparity(const GrayImage& left, const GrayImage& right,
                                   const DisparityOptions& options = {}, const Mask& left_mask = {},
                                   const Mask& right_mask = {});
+
+// Both views of a pair as reference from the same two SGBM runs: `left` is
+// compute_disparity's result; `right` (when `both`) the right view's, with the
+// same sign (x_left - x_right at right pixels) and anchors in right pixels.
+struct PairDisparity {
+  DisparityResult left, right;
+};
+PairDisparity compute_pair_disparity(const GrayImage& left, const GrayImage& right,
+                                     const DisparityOptions& options, const Mask& left_mask,
+                                     const Mask& right_mask, bool both = true);
 
 // The anchors alone (what compute_disparity holds fixed).
 std::vector<Anchor> match_anchors(const GrayImage& left, const GrayImage& right,

@@ -1,9 +1,5 @@
 // Object movie manifest: ObjectMovie -> JSON -> manifest.json, written atomically.
-#include <unistd.h>
-
-#include <fstream>
-
-#include "core/error.h"
+#include "core/atomic_file.h"
 #include "ibr/object_movie.h"
 
 namespace pv {
@@ -36,27 +32,7 @@ nlohmann::json object_movie_json(const ObjectMovie& om) {
 }
 
 void write_manifest(const ObjectMovie& om) {
-  const std::filesystem::path path = om.folder / kManifestName;
-  std::string tmp_name = ".";  // appended piecewise: GCC 12 warns falsely on "." + string
-  tmp_name += kManifestName;
-  tmp_name += ".tmp" + std::to_string(::getpid());
-  const std::filesystem::path tmp = om.folder / tmp_name;
-  std::error_code ec;
-  std::filesystem::create_directories(om.folder, ec);
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << object_movie_json(om).dump(2) << "\n";
-    out.close();
-    if (!out) {
-      std::filesystem::remove(tmp, ec);
-      throw RuntimeFailure(path.string() + ": cannot write the manifest");
-    }
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw RuntimeFailure(path.string() + ": cannot write the manifest: " + ec.message());
-  }
+  write_text_atomically(om.folder / kManifestName, object_movie_json(om).dump(2) + "\n", "the manifest");
 }
 
 }  // namespace pv

@@ -30,7 +30,7 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageFor
 
 // Reads `path` into linear, premultiplied RGBA (+ depth from a Z channel): 8/16-bit files are
 // taken as sRGB-encoded with straight alpha (as polyview writes PNG), float files (EXR) as linear
-// premultiplied. Grey is spread to RGB; no alpha channel means opaque. Extra channels are dropped.
+// premultiplied. Grey is spread to RGB; no alpha channel means opaque. Other named channels are kept in `channels`.
 // Throws InputError naming the file when it is missing or not a readable image.
 Image read_image(const std::filesystem::path& path);
 

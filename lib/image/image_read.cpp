@@ -83,6 +83,15 @@ Image oiio_read_image(const std::filesystem::path& path) {
     dst[3] = a;
     if (m.depth >= 0) image.depth[p] = src[m.depth];
   }
+  // Named channels other than R G B A Z (e.g. the t-DBVM cache's inverse depths) come along.
+  for (int c = 0; c < spec.nchannels; ++c) {
+    const std::string& name = spec.channelnames[static_cast<size_t>(c)];
+    if (name.empty() || name == "R" || name == "G" || name == "B" || name == "A" || name == "Z") continue;
+    if (c == m.rgb[0] || c == m.rgb[1] || c == m.rgb[2] || c == m.alpha) continue;  // taken by position
+    ImageChannel extra{name, std::vector<float>(n)};
+    for (size_t p = 0; p < n; ++p) extra.values[p] = pixels[p * stride + static_cast<size_t>(c)];
+    image.channels.push_back(std::move(extra));
+  }
   return image;
 }
 

@@ -11,6 +11,7 @@
 
 #include "batch/frame_list.h"
 #include "batch/frame_record.h"
+#include "core/file_hash.h"
 #include "batch/output_pattern.h"
 #include "batch/sweep.h"
 #include "batch/task_selection.h"
