@@ -41,6 +41,6 @@ add_dependencies(test_batch_cli polyview)
 pv_unit_test(test_ibr SOURCES test_ibr_object_movie.cpp test_ibr_triangulation.cpp test_ibr_rectification.cpp
              test_ibr_disparity.cpp test_ibr_triangle_depth.cpp LIBS pv_ibr opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(test_ibr PRIVATE POLYVIEW_BINARY="$<TARGET_FILE:polyview>")  # cli_harness.h (its folders only)
-pv_unit_test(test_ibr_capture SOURCES test_ibr_capture.cpp LIBS pv_ibr_capture opencv_core opencv_imgproc)
+pv_unit_test(test_ibr_capture SOURCES test_ibr_capture.cpp test_ibr_prepare.cpp LIBS pv_ibr_capture opencv_core opencv_imgproc)
 target_compile_definitions(test_ibr_capture PRIVATE POLYVIEW_BINARY="$<TARGET_FILE:polyview>")
 add_dependencies(test_ibr_capture polyview)
