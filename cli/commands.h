@@ -25,5 +25,6 @@ Runner add_verify_command(CLI::App& app);
 Runner add_check_command(CLI::App& app);
 Runner add_contact_command(CLI::App& app);
 Runner add_om_command(CLI::App& app);
+Runner add_morph_command(CLI::App& app);
 
 }  // namespace pv::cli

@@ -7,3 +7,7 @@ target_sources(bench_render PRIVATE bench_panorama.cpp)
 add_executable(bench_disparity bench_disparity.cpp)
 target_link_libraries(bench_disparity PRIVATE pv_ibr opencv_core opencv_imgcodecs polyview_warnings)
 target_include_directories(bench_disparity PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# t-DBVM novel views against the renderer's ground truth, and their speed (scripts/benchmark-tdbvm.sh).
+add_executable(bench_tdbvm bench_tdbvm.cpp)
+target_link_libraries(bench_tdbvm PRIVATE pv_ibr_capture polyview_warnings)
