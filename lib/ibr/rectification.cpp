@@ -83,7 +83,8 @@ Rectification rectify_triangle(const ObjectMovie& om, const ViewTriangle& triang
     if (score <= best) continue;
     best = score;
     r.rotation = candidate;
-    for (int k = 0; k < 3; ++k) r.views[k] = triangle.views[order[k]], r.centers[k] = C[order[k]];
+    for (int k = 0; k < 3; ++k)
+      r.views[k] = triangle.views[order[k]], r.centers[k] = C[order[k]], r.view_rotations[k] = R[order[k]];
   }
   const Intrinsics& first = om.views[r.views[0]].intrinsics;
   r.K = intrinsic_matrix(first);

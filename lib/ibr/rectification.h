@@ -18,6 +18,8 @@ struct Rectification {
   // least rotated from the three views (largest sum of trace(R_r R_i^T)) is chosen.
   std::array<int, 3> views{0, 0, 0};
   std::array<glm::dvec3, 3> centers{};  // C_i, ORF
+  // R_i (camera_rotation of each view's pan and tilt; at a pole the center alone does not give it).
+  std::array<glm::dmat3, 3> view_rotations{};
   // R_r: ORF -> rectified camera coordinates (x right, y down, z forward). z is the normal of the
   // plane through the three centers, pointing at the object; x along C1 -> C2; y = z x x.
   glm::dmat3 rotation{1.0};
