@@ -149,15 +149,42 @@ ObjectMovie ViewRenderer::object_movie(const CaptureSettings& s) const {
   return om;
 }
 
-Image ViewRenderer::render(const PanTilt& direction) {
-  const LinearCamera camera = view_camera(direction, object_center_, object_radius_, rho_, fov_y_);
+Image ViewRenderer::render(const PanTilt& direction, double distance) {
+  if (distance == 0.0) distance = rho_;
+  if (!(distance > object_radius_))
+    throw InputError("", "distance", "is " + std::to_string(distance) + "; expected more than the object's bounding "
+                     "sphere radius (" + std::to_string(object_radius_) + ")");
+  // The view's hash is that of the source scene's hash with the view's angles.
+  nlohmann::json key = {{"scene", base_hash_}, {"pan", direction.pan}, {"tilt", direction.tilt}};
+  if (distance != rho_) key["distance"] = distance;
+  return render_camera(view_camera(direction, object_center_, object_radius_, distance, fov_y_), scene_hash(key));
+}
+
+Image ViewRenderer::render(const glm::dvec3& center, const glm::dmat3& rotation) {
+  const double distance = glm::length(center);
+  if (!(distance > object_radius_))
+    throw InputError("", "center", "is " + std::to_string(distance) + " from the object's center; expected more than "
+                     "its bounding sphere radius (" + std::to_string(object_radius_) + ")");
+  const glm::dmat3 to_orf = glm::transpose(rotation);  // columns: right, down, forward
+  LinearCamera camera;
+  camera.eye = glm::vec3(object_center_ + kOrfToWorld * center);
+  camera.center = glm::vec3(object_center_ + kOrfToWorld * (center + distance * to_orf[2]));
+  camera.up = glm::vec3(kOrfToWorld * -to_orf[1]);
+  camera.fov_y = static_cast<float>(fov_y_);
+  camera.near = static_cast<float>(std::max(distance - 1.02 * object_radius_, 1e-3 * distance));
+  camera.far = static_cast<float>(distance + 1.02 * object_radius_);
+  nlohmann::json key = {{"scene", base_hash_}, {"center", {center.x, center.y, center.z}}, {"rotation", nlohmann::json::array()}};
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) key["rotation"].push_back(rotation[c][r]);
+  return render_camera(camera, scene_hash(key));
+}
+
+Image ViewRenderer::render_camera(const LinearCamera& camera, const std::string& hash) {
   scene_.camera = camera;
-  // The renderer keeps its own copy of the scene and takes a new one when its hash changes:
-  // the view's hash is that of the source scene's hash with the view's angles.
-  scene_.hash = scene_hash({{"scene", base_hash_}, {"pan", direction.pan}, {"tilt", direction.tilt}});
+  scene_.hash = hash;  // the renderer keeps its own copy of the scene and takes a new one when its hash changes
   renderer_->set_scene(scene_);
   Image image = renderer_->render(0);
-  // The background reports the far plane, which lies beyond every vertex (rho + 1.02 r).
+  // The background reports the far plane, which lies beyond every vertex (distance + 1.02 r).
   const float background = camera.far * (1.0f - 1e-5f);
   for (float& d : image.depth)
     if (!(d < background)) d = std::numeric_limits<float>::quiet_NaN();

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "camera/camera.h"
 #include "gpu/context.h"
 #include "ibr/capture_settings.h"
 #include "ibr/object_movie.h"
@@ -38,11 +39,16 @@ class ViewRenderer {
   // An object movie of this capture (folder, radius, frame, capture record) with no views yet.
   ObjectMovie object_movie(const CaptureSettings& settings) const;
 
-  // The view from `direction` (ORF; the camera on the sphere looking at the origin, as
-  // camera_rotation): premultiplied linear RGBA, alpha = coverage (transparent background), and
-  // depth = view depth along the camera's axis in ORF units (the ORF is the world moved and
-  // turned, same scale), NaN where the pixel shows no surface. Depth is one MSAA sample's.
-  Image render(const PanTilt& direction);
+  // The view from `direction` (ORF; the camera at `distance` from the origin, 0 = rho, on the
+  // sphere, looking at the origin as camera_rotation): premultiplied linear RGBA, alpha =
+  // coverage (transparent background), and depth = view depth along the camera's axis in ORF
+  // units (the ORF is the world moved and turned, same scale), NaN where the pixel shows no
+  // surface. Depth is one MSAA sample's. `distance` must exceed the object's bounding radius.
+  Image render(const PanTilt& direction, double distance = 0.0);
+  // The view of a camera anywhere outside the object: `center` (ORF) and `rotation` (ORF ->
+  // camera, rows right, down, forward as camera_rotation), with the capture's intrinsics; as
+  // render(direction) otherwise. For the truth of a morph whose camera does not look at the origin.
+  Image render(const glm::dvec3& center, const glm::dmat3& rotation);
   // Writes the view last rendered as an 8-bit PNG (atomically) with its camera's metadata;
   // `view` is its index (the metadata's frame number).
   void write_png(int view, const Image& image, const std::filesystem::path& path) const;
@@ -57,6 +63,8 @@ class ViewRenderer {
   ObjectFrame frame_;
   Intrinsics intrinsics_;
   std::unique_ptr<SceneRenderer> renderer_;
+
+  Image render_camera(const LinearCamera& camera, const std::string& hash);
 };
 
 }  // namespace pv

@@ -44,3 +44,4 @@ target_compile_definitions(test_ibr PRIVATE POLYVIEW_BINARY="$<TARGET_FILE:polyv
 pv_unit_test(test_ibr_capture SOURCES test_ibr_capture.cpp LIBS pv_ibr_capture opencv_core opencv_imgproc)
 target_compile_definitions(test_ibr_capture PRIVATE POLYVIEW_BINARY="$<TARGET_FILE:polyview>")
 add_dependencies(test_ibr_capture polyview)
+pv_unit_test(test_ibr_morph SOURCES test_ibr_morph.cpp LIBS pv_ibr_capture)
