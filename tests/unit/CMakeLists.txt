@@ -39,7 +39,8 @@ pv_unit_test(test_batch_cli SOURCES test_batch_cli.cpp LIBS nlohmann_json::nlohm
 target_compile_definitions(test_batch_cli PRIVATE POLYVIEW_BINARY="$<TARGET_FILE:polyview>")
 add_dependencies(test_batch_cli polyview)
 pv_unit_test(test_ibr SOURCES test_ibr_object_movie.cpp test_ibr_triangulation.cpp test_ibr_rectification.cpp
-             test_ibr_disparity.cpp test_ibr_triangle_depth.cpp LIBS pv_ibr opencv_core opencv_imgproc opencv_imgcodecs)
+             test_ibr_disparity.cpp test_ibr_triangle_depth.cpp
+             test_ibr_direction_path.cpp LIBS pv_ibr opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(test_ibr PRIVATE POLYVIEW_BINARY="$<TARGET_FILE:polyview>")  # cli_harness.h (its folders only)
 pv_unit_test(test_ibr_capture SOURCES test_ibr_capture.cpp test_ibr_prepare.cpp LIBS pv_ibr_capture opencv_core opencv_imgproc)
 target_compile_definitions(test_ibr_capture PRIVATE POLYVIEW_BINARY="$<TARGET_FILE:polyview>")

@@ -1,6 +1,7 @@
 // `polyview om prepare` as users see it: the first run computes every triangle's depth maps, a
 // second run with nothing changed does nothing, a damaged cache entry is recomputed with a
-// warning, and a changed view recomputes the triangles that use it.
+// warning, and a changed view recomputes the triangles that use it. And `polyview morph`: a
+// view, a captured direction giving that view's image, a path of frames, and bad input.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include <regex>
 
 #include "cli_harness.h"
+#include "image/image_read.h"
 
 namespace {
 
@@ -80,6 +82,51 @@ TEST_F(Prepare, BadObjectMovieExitsTwo) {
   EXPECT_EQ(r.code, 2) << r.output;
   r = run_polyview("om prepare " + (dir_ / "none").string() + " --max-disparities 8");
   EXPECT_EQ(r.code, 2) << r.output;
+}
+
+TEST_F(Prepare, MorphWritesViewsAndPathsAndRejectsBadInput) {
+  const fs::path om = dir_ / "om";
+  RunResult r = run_polyview("om capture knotted_mug --pan 0:60:30 --tilt 0:30:30 --size 96x72 -o " + om.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_EQ(run_polyview("om prepare " + om.string()).code, 0);
+
+  // A novel view: the OM's size, with the object in it.
+  r = run_polyview("morph " + om.string() + " --pan 17 --tilt 12 -o " + (dir_ / "view.png").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("not prepared"), std::string::npos) << r.output;
+  const pv::Image view = pv::read_image(dir_ / "view.png");
+  EXPECT_EQ(view.width, 96);
+  EXPECT_EQ(view.height, 72);
+  double coverage = 0;
+  for (size_t i = 3; i < view.rgba.size(); i += 4) coverage += view.rgba[i];
+  EXPECT_GT(coverage, 0.05 * 96 * 72);
+
+  // A captured direction gives that view's image.
+  r = run_polyview("morph " + om.string() + " --pan 30 --tilt 0 -o " + (dir_ / "captured.png").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const pv::Image captured = pv::read_image(dir_ / "captured.png"), original = pv::read_image(om / "view_0001.png");
+  ASSERT_EQ(captured.rgba.size(), original.rgba.size());
+  EXPECT_EQ(captured.rgba, original.rgba);
+
+  // A path: one file per frame.
+  r = run_polyview("morph " + om.string() + " --path 5:5,55:25 --frames 4 -o " + (dir_ / "seq" / "m_####.png").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (int f = 0; f < 4; ++f) EXPECT_TRUE(fs::exists(dir_ / "seq" / ("m_000" + std::to_string(f) + ".png"))) << r.output;
+
+  // Outside the captured range: exit 2, the range stated, nothing written (also for a path
+  // that leaves it after frames inside).
+  r = run_polyview("morph " + om.string() + " --pan 200 --tilt 10 -o " + (dir_ / "out.png").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("is outside the captured range (pan 0..60"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "out.png"));
+  r = run_polyview("morph " + om.string() + " --path 5:5,120:10 --frames 5 -o " + (dir_ / "seq2" / "m_####.png").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "seq2"));
+  // Bad options.
+  EXPECT_EQ(run_polyview("morph " + om.string() + " --pan 10 --tilt 10 -o " + (dir_ / "v.jpg").string()).code, 2);
+  EXPECT_EQ(run_polyview("morph " + om.string() + " --path 5:5,55:25 --frames 3 -o " + (dir_ / "one.png").string()).code, 2);
+  EXPECT_EQ(run_polyview("morph " + om.string() + " --path 5:5,abc --frames 3 -o " + (dir_ / "m_####.png").string()).code, 2);
+  EXPECT_EQ(run_polyview("morph " + om.string() + " -o " + (dir_ / "v.png").string()).code, 2);
 }
 
 }  // namespace
