@@ -3,7 +3,7 @@
 # needs no GL; rendering an object movie's views with the renderer (capture, truth) is pv_ibr_capture.
 add_library(pv_ibr STATIC load_object_movie.cpp write_manifest.cpp view_geometry.cpp captured_range.cpp
                           view_triangulation.cpp rectification.cpp capture_plan.cpp disparity.cpp
-                          disparity_errors.cpp triangle_depth.cpp prepare_cache.cpp direction_path.cpp
+                          disparity_errors.cpp triangle_depth.cpp triangle_anchors.cpp prepare_cache.cpp direction_path.cpp
                           view_ssim.cpp morph.cpp novel_view_warp.cpp true_depth.cpp view_error.cpp
                           novel_views.cpp)
 target_link_libraries(pv_ibr PUBLIC pv_core pv_image pv_scene glm::glm nlohmann_json::nlohmann_json
