@@ -26,5 +26,7 @@ Runner add_check_command(CLI::App& app);
 Runner add_contact_command(CLI::App& app);
 Runner add_om_command(CLI::App& app);
 Runner add_morph_command(CLI::App& app);
+Runner add_dewarp_command(CLI::App& app);
+Runner add_srf_command(CLI::App& app);
 
 }  // namespace pv::cli

@@ -5,7 +5,10 @@ set(shader_entries
   widgets_glsl=${CMAKE_CURRENT_SOURCE_DIR}/widgets.glsl
   mesh_vert=${CMAKE_CURRENT_SOURCE_DIR}/mesh.vert
   mesh_frag=${CMAKE_CURRENT_SOURCE_DIR}/mesh.frag
-  singh_vertices_comp=${CMAKE_CURRENT_SOURCE_DIR}/singh_vertices.comp)
+  singh_vertices_comp=${CMAKE_CURRENT_SOURCE_DIR}/singh_vertices.comp
+  pano_mapping_glsl=${CMAKE_CURRENT_SOURCE_DIR}/pano_mapping.glsl
+  dewarp_vert=${CMAKE_CURRENT_SOURCE_DIR}/dewarp.vert
+  dewarp_frag=${CMAKE_CURRENT_SOURCE_DIR}/dewarp.frag)
 set(shader_files)
 foreach(entry IN LISTS shader_entries)
   string(REGEX REPLACE "^[^=]*=" "" path "${entry}")

@@ -9,4 +9,7 @@ extern const char* const widgets_glsl;     // shared widget volumes and weights 
 extern const char* const mesh_vert;
 extern const char* const mesh_frag;
 extern const char* const singh_vertices_comp;  // Singh's per-vertex compute pass
+extern const char* const pano_mapping_glsl;    // shared panorama direction -> texture mapping (also compiled as C++)
+extern const char* const dewarp_vert;          // full-viewport triangle of the panorama dewarp
+extern const char* const dewarp_frag;          // the dewarp's per-pixel panorama lookup
 }  // namespace pv::shaders

@@ -39,7 +39,11 @@ namespace pv {
   X(NAMEDFRAMEBUFFERDRAWBUFFERS, NamedFramebufferDrawBuffers)                                   \
   X(CLEARNAMEDFRAMEBUFFERIV, ClearNamedFramebufferiv) X(CLEARNAMEDFRAMEBUFFERUIV, ClearNamedFramebufferuiv) \
   X(VERTEXATTRIB4F, VertexAttrib4f) X(DISPATCHCOMPUTE, DispatchCompute) X(MEMORYBARRIER, MemoryBarrier) \
-  X(PROGRAMUNIFORM1UI, ProgramUniform1ui)
+  X(PROGRAMUNIFORM1UI, ProgramUniform1ui) X(PROGRAMUNIFORM1I, ProgramUniform1i)                \
+  X(PROGRAMUNIFORM2F, ProgramUniform2f) X(BINDTEXTUREUNIT, BindTextureUnit)                     \
+  X(CREATETEXTURES, CreateTextures) X(DELETETEXTURES, DeleteTextures)                           \
+  X(TEXTURESTORAGE2D, TextureStorage2D) X(TEXTURESUBIMAGE2D, TextureSubImage2D)                 \
+  X(GENERATETEXTUREMIPMAP, GenerateTextureMipmap) X(TEXTUREPARAMETERI, TextureParameteri)
 
 struct GlApi {
 #define PV_GL_MEMBER(type, name) PFNGL##type##PROC name = nullptr;

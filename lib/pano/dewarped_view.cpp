@@ -1,0 +1,67 @@
+#include "pano/dewarped_view.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "pano/pano_mapping.h"
+
+namespace pv {
+
+void validate_view(const DewarpedView& v, const std::string& source) {
+  auto text = [](double x) {
+    char s[32];
+    std::snprintf(s, sizeof(s), "%g", x);
+    return std::string(s);
+  };
+  if (!std::isfinite(v.pan)) throw InputError(source, "pan", "must be a finite number of degrees");
+  if (!(v.tilt >= -90.0 && v.tilt <= 90.0))
+    throw InputError(source, "tilt", "must be in [-90, 90] degrees, got " + text(v.tilt));
+  if (v.focal_px > 0.0) {
+    if (!std::isfinite(v.focal_px)) throw InputError(source, "focal", "must be a finite number of pixels");
+  } else if (!(v.fov_y > 0.0 && v.fov_y < 180.0)) {
+    throw InputError(source, "fov", "the vertical field of view must be in (0, 180) degrees, got " + text(v.fov_y));
+  }
+  if (v.width < 1 || v.height < 1 || v.width > 16384 || v.height > 16384)
+    throw InputError(source, "size",
+                     "must be 1..16384 pixels each way, got " + std::to_string(v.width) + "x" + std::to_string(v.height));
+}
+
+double focal_length_px(const DewarpedView& v) {
+  if (v.focal_px > 0.0) return v.focal_px;
+  return 0.5 * v.height / std::tan(glm::radians(v.fov_y) / 2.0);
+}
+
+PinholeCamera view_camera(const DewarpedView& v) {
+  PinholeCamera c;
+  c.width = v.width;
+  c.height = v.height;
+  const double f = focal_length_px(v);
+  c.K = glm::dmat3(1.0);
+  c.K[0][0] = c.K[1][1] = f;  // glm is column-major: K[2] is the third column (cx, cy, 1)
+  c.K[2][0] = 0.5 * (v.width - 1);
+  c.K[2][1] = 0.5 * (v.height - 1);
+  const double p = glm::radians(v.pan), t = glm::radians(v.tilt);
+  const glm::dvec3 forward = pano_direction(v.pan, v.tilt);
+  // d forward / d tilt: the PRF's z projected onto the image plane, defined at the poles too
+  // (there the image's up is the meridian of the view's pan).
+  const glm::dvec3 up(-std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t));
+  const glm::dvec3 right = glm::cross(forward, up);
+  c.R = glm::transpose(glm::dmat3(right, -up, forward));  // rows r, -u, f
+  return c;
+}
+
+glm::dmat3 pixel_to_world(const PinholeCamera& c) {
+  return glm::transpose(c.R) * glm::inverse(c.K);
+}
+
+glm::dvec3 ray_of_pixel(const PinholeCamera& c, const glm::dvec2& pixel) {
+  return glm::normalize(pixel_to_world(c) * glm::dvec3(pixel, 1.0));
+}
+
+std::optional<glm::dvec2> pixel_of_direction(const PinholeCamera& c, const glm::dvec3& direction) {
+  const glm::dvec3 q = c.K * (c.R * direction);
+  if (!(q.z > 0.0)) return std::nullopt;
+  return glm::dvec2(q.x / q.z, q.y / q.z);
+}
+
+}  // namespace pv

@@ -1,0 +1,53 @@
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "core/error.h"
+#include "image/image_io.h"
+#include "pano/panorama.h"
+
+namespace pv {
+
+std::string_view projection_name(PanoProjection projection) {
+  return projection == PanoProjection::Cylindrical ? "cylindrical" : "equirectangular";
+}
+
+bool parse_projection(std::string_view name, PanoProjection& projection) {
+  for (PanoProjection p : {PanoProjection::Equirectangular, PanoProjection::Cylindrical})
+    if (projection_name(p) == name) {
+      projection = p;
+      return true;
+    }
+  return false;
+}
+
+double cylinder_tan_half(const Panorama& panorama) {
+  return std::tan(panorama.vfov * M_PI / 360.0);
+}
+
+Panorama load_panorama(const std::filesystem::path& path, PanoProjection projection, double vfov) {
+  Panorama p;
+  p.file = path.string();
+  p.projection = projection;
+  p.image = read_image(path);  // InputError naming the file when missing or unreadable
+  const int w = p.image.width, h = p.image.height;
+  const std::string size = std::to_string(w) + "x" + std::to_string(h);
+  if (w <= 0 || h <= 0 || p.image.rgba.size() != static_cast<size_t>(w) * h * 4)
+    throw InputError(p.file, "", "the image is empty (" + size + "); expected a panorama");
+  if (projection == PanoProjection::Equirectangular) {
+    if (std::abs(w - 2 * h) > 1) {
+      char found[64];
+      std::snprintf(found, sizeof(found), "%.4g:1", static_cast<double>(w) / h);
+      throw InputError(p.file, "", "an equirectangular panorama is 2:1 (360 x 180 degrees), found " + size + " (" +
+                                       found + "); expected width = 2 x height, or --projection cylindrical");
+    }
+    return p;
+  }
+  if (!(vfov >= 0.0 && vfov < 180.0))
+    throw InputError(p.file, "vfov", "a cylinder's vertical field of view must be in (0, 180) degrees, got " +
+                                         std::to_string(vfov));
+  p.vfov = vfov > 0.0 ? vfov : 360.0 / M_PI * std::atan(M_PI * h / w);
+  return p;
+}
+
+}  // namespace pv

@@ -1,0 +1,6 @@
+// Dewarp vertex program: one triangle that covers the whole viewport (no vertex buffer; the
+// corners come from gl_VertexID: (-1,-1), (3,-1), (-1,3) in clip space).
+void main() {
+  vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}
