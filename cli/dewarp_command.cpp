@@ -51,10 +51,10 @@ int run_dewarp(const DewarpParams& p) {
                     {"view", view_text(view)},
                     {"exposure", exr ? "linear" : std::to_string(p.view.exposure)}};
   write_image(image, out, exr ? ImageFormat::Exr : ImageFormat::Png, exr ? 32 : 8, metadata);
-  std::fprintf(stderr, "dewarp: %s, %s; %d mip levels, up to %d trilinear probes a pixel; GPU set-up and render %.0f ms (%s)\n",
+  std::fprintf(stderr,
+               "dewarp: %s, %s; %d mip levels, up to %d trilinear probes a pixel; GPU set-up and render %.0f ms (%s)\n",
                view_text(view).c_str(), std::string(projection_name(pano.projection)).c_str(),
-               dewarper.filtering().mip_levels, dewarper.filtering().max_probes, ms,
-               context->info().renderer.c_str());
+               dewarper.filtering().mip_levels, dewarper.filtering().max_probes, ms, context->info().renderer.c_str());
   std::printf("%s\n", p.output.c_str());
   return kExitOk;
 }
@@ -63,10 +63,12 @@ int run_dewarp(const DewarpParams& p) {
 
 Runner add_dewarp_command(CLI::App& app) {
   auto p = std::make_shared<DewarpParams>();
-  CLI::App* cmd = app.add_subcommand("dewarp", "Render a pinhole view (pan, tilt, fov) of an equirectangular or cylindrical panorama");
+  CLI::App* cmd = app.add_subcommand(
+      "dewarp", "Render a pinhole view (pan, tilt, fov) of an equirectangular or cylindrical panorama");
   cmd->add_option("panorama", p->view.pano, "Panorama image (EXR, HDR, PNG, JPEG: any OpenImageIO reads)")->required();
   add_pano_view_options(*cmd, p->view);
-  cmd->add_option("-o,--output", p->output, "Output image: .png (8-bit sRGB after --exposure) or .exr (linear float)")->required();
+  cmd->add_option("-o,--output", p->output, "Output image: .png (8-bit sRGB after --exposure) or .exr (linear float)")
+      ->required();
   return [p] { return run_dewarp(*p); };
 }
 

@@ -27,7 +27,8 @@ std::vector<double> parse_numbers(const std::string& text, const char* option, c
     const size_t comma = text.find(',', start);
     std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     const bool last = comma == std::string::npos;
-    if (last && !unit.empty() && item.size() > unit.size() && item.compare(item.size() - unit.size(), unit.size(), unit) == 0) {
+    if (last && !unit.empty() && item.size() > unit.size() &&
+        item.compare(item.size() - unit.size(), unit.size(), unit) == 0) {
       item.resize(item.size() - unit.size());
       if (had_unit) *had_unit = true;
     }
@@ -70,12 +71,15 @@ DewarpedView parse_view(const std::string& view, const std::string& size) {
   const std::vector<double> n =
       parse_numbers(view, "--view", "PAN,TILT,FOV; expected e.g. 30,-10,60 (degrees) or 30,-10,800px", "px", &focal);
   if (n.size() != 3)
-    throw InputError("--view", "", quoted(view) + " has " + std::to_string(n.size()) +
-                                       " numbers; expected PAN,TILT,FOV, e.g. 30,-10,60");
+    throw InputError(
+        "--view", "",
+        quoted(view) + " has " + std::to_string(n.size()) + " numbers; expected PAN,TILT,FOV, e.g. 30,-10,60");
   v.pan = n[0];
   v.tilt = n[1];
-  if (focal) v.focal_px = n[2] > 0.0 ? n[2] : -1.0;
-  else v.fov_y = n[2];
+  if (focal)
+    v.focal_px = n[2] > 0.0 ? n[2] : -1.0;
+  else
+    v.fov_y = n[2];
   if (focal && !(n[2] > 0.0)) throw InputError("--view", "focal", "the focal length must be > 0 pixels");
   int w = 0, h = 0;
   char x = 0, extra = 0;
@@ -93,8 +97,9 @@ SrfClicks parse_points(const std::string& text) {
   const std::vector<double> n =
       parse_numbers(text, "--points", "OX,OY,XX,XY,YX,YY,ZX,ZY; expected eight pixel coordinates");
   if (n.size() != 8)
-    throw InputError("--points", "", quoted(text) + " has " + std::to_string(n.size()) +
-                                         " numbers; expected eight: OX,OY,XX,XY,YX,YY,ZX,ZY (view pixels)");
+    throw InputError("--points", "",
+                     quoted(text) + " has " + std::to_string(n.size()) +
+                         " numbers; expected eight: OX,OY,XX,XY,YX,YY,ZX,ZY (view pixels)");
   return SrfClicks{{n[0], n[1]}, {n[2], n[3]}, {n[4], n[5]}, {n[6], n[7]}};
 }
 

@@ -2,9 +2,8 @@
 // (--view PAN,TILT,FOV --size WxH), the exposure of 8-bit output and the GL backend.
 #pragma once
 
-#include <string>
-
 #include <CLI/CLI.hpp>
+#include <string>
 
 #include "pano/dewarped_view.h"
 #include "pano/panorama.h"
@@ -15,9 +14,9 @@ namespace pv::cli {
 struct PanoViewOptions {
   std::string pano;  // panorama file
   std::string projection = "equirectangular";
-  double vfov = 0.0;  // cylindrical: vertical field of view, degrees (0 = from the aspect)
-  std::string view;   // PAN,TILT,FOV (degrees) or PAN,TILT,Fpx (focal length in pixels)
-  std::string size;   // WxH
+  double vfov = 0.0;      // cylindrical: vertical field of view, degrees (0 = from the aspect)
+  std::string view;       // PAN,TILT,FOV (degrees) or PAN,TILT,Fpx (focal length in pixels)
+  std::string size;       // WxH
   double exposure = 0.0;  // EV: 8-bit output is sRGB(clamp(2^EV x radiance))
   std::string backend = "auto";
 };

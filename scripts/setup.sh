@@ -20,6 +20,7 @@ packages=(
   libqhull-dev    # Qhull: the spherical triangulation of object movie views
   libopencv-contrib-dev   # ximgproc: the global smoother of the disparity refinement (lib/ibr)
   opencv-doc      # Middlebury Aloe stereo pair (disparity benchmark and test) and the bunny
+  blender-data    # equirectangular HDR panoramas (studiolights/world/*.exr): the dewarp and SRF tests
 )
 missing=()
 for p in "${packages[@]}"; do

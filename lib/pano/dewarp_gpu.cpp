@@ -18,9 +18,10 @@ PanoramaDewarper::PanoramaDewarper(GlContext& context, const Panorama& panorama)
   const Image& image = panorama.image;
   const int limit = context.info().max_texture_size;
   if (image.width > limit || image.height > limit)
-    throw InputError(panorama.file, "", "the panorama (" + std::to_string(image.width) + "x" +
-                                            std::to_string(image.height) + ") exceeds the GPU's largest texture (" +
-                                            std::to_string(limit) + " pixels a side); expected a smaller image");
+    throw InputError(panorama.file, "",
+                     "the panorama (" + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                         ") exceeds the GPU's largest texture (" + std::to_string(limit) +
+                         " pixels a side); expected a smaller image");
   filtering_.mip_levels = 1 + static_cast<int>(std::floor(std::log2(std::max(image.width, image.height))));
   filtering_.max_probes = kMaxProbes;
   gl_.CreateTextures(GL_TEXTURE_2D, 1, &texture_);
@@ -49,7 +50,8 @@ PanoramaDewarper::~PanoramaDewarper() {
 
 Image PanoramaDewarper::render(const DewarpedView& view) {
   const glm::mat3 to_world(pixel_to_world(view_camera(view)));
-  gl_.ProgramUniformMatrix3fv(program_, gl_.GetUniformLocation(program_, "pixel_to_world"), 1, GL_FALSE, &to_world[0][0]);
+  gl_.ProgramUniformMatrix3fv(program_, gl_.GetUniformLocation(program_, "pixel_to_world"), 1, GL_FALSE,
+                              &to_world[0][0]);
   gl_.ProgramUniform4fv(program_, gl_.GetUniformLocation(program_, "pano_map"), 1, &map_[0]);
   gl_.ProgramUniform2f(program_, gl_.GetUniformLocation(program_, "view_size"), static_cast<float>(view.width),
                        static_cast<float>(view.height));

@@ -22,8 +22,9 @@ void validate_view(const DewarpedView& v, const std::string& source) {
     throw InputError(source, "fov", "the vertical field of view must be in (0, 180) degrees, got " + text(v.fov_y));
   }
   if (v.width < 1 || v.height < 1 || v.width > 16384 || v.height > 16384)
-    throw InputError(source, "size",
-                     "must be 1..16384 pixels each way, got " + std::to_string(v.width) + "x" + std::to_string(v.height));
+    throw InputError(
+        source, "size",
+        "must be 1..16384 pixels each way, got " + std::to_string(v.width) + "x" + std::to_string(v.height));
 }
 
 double focal_length_px(const DewarpedView& v) {
@@ -50,9 +51,7 @@ PinholeCamera view_camera(const DewarpedView& v) {
   return c;
 }
 
-glm::dmat3 pixel_to_world(const PinholeCamera& c) {
-  return glm::transpose(c.R) * glm::inverse(c.K);
-}
+glm::dmat3 pixel_to_world(const PinholeCamera& c) { return glm::transpose(c.R) * glm::inverse(c.K); }
 
 glm::dvec3 ray_of_pixel(const PinholeCamera& c, const glm::dvec2& pixel) {
   return glm::normalize(pixel_to_world(c) * glm::dvec3(pixel, 1.0));

@@ -2,10 +2,9 @@
 // panorama center C_P, and its camera (K, R) to project PRF points into it and pixels back to rays.
 #pragma once
 
+#include <glm/glm.hpp>
 #include <optional>
 #include <string>
-
-#include <glm/glm.hpp>
 
 namespace pv {
 

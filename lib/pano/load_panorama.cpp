@@ -21,9 +21,7 @@ bool parse_projection(std::string_view name, PanoProjection& projection) {
   return false;
 }
 
-double cylinder_tan_half(const Panorama& panorama) {
-  return std::tan(panorama.vfov * M_PI / 360.0);
-}
+double cylinder_tan_half(const Panorama& panorama) { return std::tan(panorama.vfov * M_PI / 360.0); }
 
 Panorama load_panorama(const std::filesystem::path& path, PanoProjection projection, double vfov) {
   Panorama p;
@@ -38,14 +36,15 @@ Panorama load_panorama(const std::filesystem::path& path, PanoProjection project
     if (std::abs(w - 2 * h) > 1) {
       char found[64];
       std::snprintf(found, sizeof(found), "%.4g:1", static_cast<double>(w) / h);
-      throw InputError(p.file, "", "an equirectangular panorama is 2:1 (360 x 180 degrees), found " + size + " (" +
-                                       found + "); expected width = 2 x height, or --projection cylindrical");
+      throw InputError(p.file, "",
+                       "an equirectangular panorama is 2:1 (360 x 180 degrees), found " + size + " (" + found +
+                           "); expected width = 2 x height, or --projection cylindrical");
     }
     return p;
   }
   if (!(vfov >= 0.0 && vfov < 180.0))
-    throw InputError(p.file, "vfov", "a cylinder's vertical field of view must be in (0, 180) degrees, got " +
-                                         std::to_string(vfov));
+    throw InputError(p.file, "vfov",
+                     "a cylinder's vertical field of view must be in (0, 180) degrees, got " + std::to_string(vfov));
   p.vfov = vfov > 0.0 ? vfov : 360.0 / M_PI * std::atan(M_PI * h / w);
   return p;
 }

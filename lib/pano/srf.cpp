@@ -125,8 +125,10 @@ SrfResult solve_srf(const PinholeCamera& camera, const SrfClicks& clicks, const 
   for (double a : roots) {
     SrfSolution s;
     std::string why;
-    if (solution_of_root(a, r, s, why)) result.solutions.push_back(s);
-    else result.rejected.push_back(why);
+    if (solution_of_root(a, r, s, why))
+      result.solutions.push_back(s);
+    else
+      result.rejected.push_back(why);
   }
   if (result.solutions.empty()) {
     std::string reasons;

@@ -3,10 +3,9 @@
 // The two roots of a quadratic are the Necker pair; both are returned (docs/PANORAMAS.md).
 #pragma once
 
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "pano/dewarped_view.h"
 
@@ -19,14 +18,14 @@ struct SrfClicks {
 };
 
 struct SrfSolution {
-  glm::dvec3 depths{0.0};    // a, b, c: X = a r_X, Y = b r_Y, Z = c r_Z (PRF units, |O| = 1000)
-  glm::dvec3 origin{0.0};    // O = 1000 r_O (PRF)
-  glm::dvec3 ends[3] = {};   // X, Y, Z (PRF)
+  glm::dvec3 depths{0.0};        // a, b, c: X = a r_X, Y = b r_Y, Z = c r_Z (PRF units, |O| = 1000)
+  glm::dvec3 origin{0.0};        // O = 1000 r_O (PRF)
+  glm::dvec3 ends[3] = {};       // X, Y, Z (PRF)
   glm::dvec3 edge_lengths{0.0};  // |X - O|, |Y - O|, |Z - O|, in the same units
   // SRF -> PRF: columns are the SRF's unit axes x = O->X, y = O->Y, z = O->Z when right-handed,
   // z = -(O->Z) when left-handed, so it is always a proper rotation.
   glm::dmat3 rotation{1.0};
-  bool right_handed = true;  // (X - O) x (Y - O) points along Z - O
+  bool right_handed = true;                  // (X - O) x (Y - O) points along Z - O
   double orthogonality_error_degrees = 0.0;  // the largest |angle - 90| between two edges
 };
 

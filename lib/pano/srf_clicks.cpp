@@ -1,5 +1,7 @@
 // The degenerate-click checks of solve_srf, in view pixels: before any ray is cast, so the
 // message can name the clicked points the user sees.
+#include "pano/srf_clicks.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -7,7 +9,6 @@
 
 #include "core/error.h"
 #include "pano/srf.h"
-#include "pano/srf_clicks.h"
 
 namespace pv {
 namespace {

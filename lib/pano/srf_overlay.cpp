@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 #include "image/srgb.h"
@@ -81,8 +80,10 @@ Image draw_srf_overlay(const Image& view, const PinholeCamera& camera, const Srf
                              {{o, x, x + z - o, z}, cv::Scalar(230, 160, 70)},   // x-z
                              {{o, y, y + z - o, z}, cv::Scalar(200, 120, 40)}};  // y-z
   for (Face& f : faces) f.depth = (camera.R * (0.25 * (f.corners[0] + f.corners[1] + f.corners[2] + f.corners[3]))).z;
-  std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) { return a.depth > b.depth; });
-  for (const Face& f : faces) {  // far to near, each over what is behind it
+  // Far to near, each over what is behind it; but the x-y face last, so its colour stays its own.
+  std::sort(faces.begin() + 1, faces.end(), [](const Face& a, const Face& b) { return a.depth > b.depth; });
+  std::rotate(faces.begin(), faces.begin() + 1, faces.end());
+  for (const Face& f : faces) {
     const std::vector<cv::Point> polygon = project_polygon(camera, f.corners);
     if (polygon.size() < 3) continue;
     cv::Mat layer = image.clone();
@@ -107,7 +108,8 @@ Image draw_srf_overlay(const Image& view, const PinholeCamera& camera, const Srf
   }
   const std::string caption = s.right_handed ? "right-handed" : "left-handed";
   cv::putText(image, caption, cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
-  cv::putText(image, caption, cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  cv::putText(image, caption, cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(255, 255, 255), 1,
+              cv::LINE_AA);
   return to_linear(image);
 }
 

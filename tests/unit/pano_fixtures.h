@@ -37,8 +37,8 @@ inline pv::Panorama smooth_panorama(int width, int height) {
 
 inline const char* kInteriorExr = "/usr/share/blender/datafiles/studiolights/world/interior.exr";
 
-#define PV_REQUIRE_INTERIOR_EXR()                                                                              \
-  if (!std::filesystem::exists(pv_test::kInteriorExr))                                                         \
+#define PV_REQUIRE_INTERIOR_EXR()                      \
+  if (!std::filesystem::exists(pv_test::kInteriorExr)) \
   GTEST_SKIP() << pv_test::kInteriorExr << " is absent: install Debian's blender-data (scripts/setup.sh lists it)"
 
 }  // namespace pv_test

@@ -27,9 +27,7 @@ class PanoCli : public CliHarness {
   std::string out(const std::string& name) const { return (dir_ / name).string(); }
 };
 
-nlohmann::json json_of(const std::string& output) {
-  return nlohmann::json::parse(output.substr(output.find('{')));
-}
+nlohmann::json json_of(const std::string& output) { return nlohmann::json::parse(output.substr(output.find('{'))); }
 
 TEST_F(PanoCli, DewarpWritesPngAndLinearExr) {
   const std::string pano = smooth_exr();
@@ -92,8 +90,9 @@ TEST_F(PanoCli, DewarpBadInputIsLocated) {
   pv::write_image(strip, dir_ / "strip.png", pv::ImageFormat::Png, 8, pv::ImageMetadata{});
   r = run("dewarp " + out("strip.png") + " --view 0,0,60 --size 16x16 -o " + out("a.png"));
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find(out("strip.png") + ": an equirectangular panorama is 2:1 (360 x 180 degrees), found 90x30 (3:1)"),
-            std::string::npos)
+  EXPECT_NE(
+      r.output.find(out("strip.png") + ": an equirectangular panorama is 2:1 (360 x 180 degrees), found 90x30 (3:1)"),
+      std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "a.png"));
   EXPECT_FALSE(fs::exists(dir_ / "a.exr"));
@@ -118,7 +117,8 @@ SyntheticBox box_clicks() {
   const pv::PinholeCamera camera = pv::view_camera(v);
   const double t = glm::radians(25.0);
   SyntheticBox box;
-  box.axes = glm::dmat3(glm::dvec3(std::cos(t), std::sin(t), 0), glm::dvec3(-std::sin(t), std::cos(t), 0), glm::dvec3(0, 0, 1));
+  box.axes = glm::dmat3(glm::dvec3(std::cos(t), std::sin(t), 0), glm::dvec3(-std::sin(t), std::cos(t), 0),
+                        glm::dvec3(0, 0, 1));
   const glm::dvec3 o = 3.0 * pv::pano_direction(32, -30);
   const glm::dvec3 corners[4] = {o, o + 0.8 * box.axes[0], o + 0.5 * box.axes[1], o + 0.6 * box.axes[2]};
   for (const glm::dvec3& c : corners) {
@@ -169,7 +169,8 @@ TEST_F(PanoCli, SrfDegenerateClicksExitTwo) {
   const std::string args = "srf --pano " + pano + " --view 0,0,60 --size 640x480 -o " + out("bad") + " --points ";
   RunResult r = run(args + "320,240,320,240,200,300,330,100");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("--points: OX: repeated point: O (320, 240) and X (320, 240)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--points: OX: repeated point: O (320, 240) and X (320, 240)"), std::string::npos)
+      << r.output;
   r = run(args + "320,240,420,240,520,240,330,100");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("--points: OXY: collinear points"), std::string::npos) << r.output;
@@ -185,11 +186,24 @@ TEST_F(PanoCli, SrfDegenerateClicksExitTwo) {
 
 TEST_F(PanoCli, SrfOnTheInteriorDesk) {
   PV_REQUIRE_INTERIOR_EXR();
-  // docs/PANORAMAS.md: the near right corner of the hotel room's desk (its top), along the
-  // desk's front and side edges and down its leg.
-  RunResult r = run(std::string("srf --pano ") + kInteriorExr + " --view " + "-60,-30,60 --size 640x480 --json --points " +
-                    "0,0,0,0,0,0,0,0 -o " + out("desk"));
-  (void)r;
+  // docs/PANORAMAS.md: the desk top's front right corner O, along its side edge towards the wall
+  // (X) and its front edge (Y), and up the line of the cabinet's front right edge (Z), read off
+  // the view's pixels. The desk is level, so the default's z should be near the PRF's up.
+  const RunResult r =
+      run(std::string("srf --pano ") + kInteriorExr +
+          " --view -58,-32,50 --size 640x480 --points 536.5,272.5,517,240,300,279,564,162.5 --json -o " + out("desk"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json j = json_of(r.output);
+  ASSERT_EQ(j["solutions"].size(), 2u);
+  const nlohmann::json& chosen = j["solutions"][0];
+  EXPECT_EQ(chosen["handedness"], "right");
+  auto tilt_of_z = [](const nlohmann::json& s) {  // degrees between the SRF's z and the PRF's up
+    return glm::degrees(std::acos(s["rotation"][2][2].get<double>()));
+  };
+  EXPECT_LT(tilt_of_z(chosen), 5.0) << r.output;              // measured 2.0
+  EXPECT_GT(tilt_of_z(j["solutions"][1]), 45.0) << r.output;  // the Necker twin: 113
+  EXPECT_TRUE(fs::exists(out("desk_right.png")));
+  EXPECT_TRUE(fs::exists(out("desk_left.png")));
 }
 
 }  // namespace

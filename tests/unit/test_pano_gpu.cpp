@@ -16,8 +16,8 @@ namespace pv {
 namespace {
 
 struct Difference {
-  double max = 0.0;       // largest |gpu - cpu| over pixels and channels
-  double p999 = 0.0;      // its 99.9th percentile
+  double max = 0.0;   // largest |gpu - cpu| over pixels and channels
+  double p999 = 0.0;  // its 99.9th percentile
   double mean = 0.0;
   int worst_x = 0, worst_y = 0;
 };
@@ -76,8 +76,8 @@ TEST_F(DewarpGpu, MatchesTheCpuReferenceWhereItMagnifies) {
   for (const DewarpedView& v : {make_view(0, 0, 40, 256, 192), make_view(180, 10, 40, 256, 192),
                                 make_view(-135, 45, 30, 240, 180), make_view(70, -50, 35, 200, 200)}) {
     const Difference d = compare(dewarper.render(v), dewarp_cpu(pano, v));
-    std::printf("smooth pan %g tilt %g: max %.3g p99.9 %.3g mean %.3g at (%d, %d)\n", v.pan, v.tilt, d.max, d.p999, d.mean,
-                d.worst_x, d.worst_y);
+    std::printf("smooth pan %g tilt %g: max %.3g p99.9 %.3g mean %.3g at (%d, %d)\n", v.pan, v.tilt, d.max, d.p999,
+                d.mean, d.worst_x, d.worst_y);
     // Measured 5e-6 on llvmpipe (float filter weights); hardware with 8-bit weights is within 1e-4 here.
     EXPECT_LT(d.max, 1e-4) << "pan " << v.pan << " tilt " << v.tilt;
   }
@@ -91,10 +91,11 @@ TEST_F(DewarpGpu, NoLineAtTheSeamWhereItMinifies) {
   PanoramaDewarper dewarper(*context_, pano);
   // Odd widths put the seam inside a 2x2 quad of pixels (with an even width centered on the
   // seam it falls between quads, and the broken derivatives would go unseen).
-  for (const DewarpedView& v : {make_view(179, 0, 90, 33, 33), make_view(180, 30, 90, 33, 31), make_view(-180, -40, 80, 45, 31)}) {
+  for (const DewarpedView& v :
+       {make_view(179, 0, 90, 33, 33), make_view(180, 30, 90, 33, 31), make_view(-180, -40, 80, 45, 31)}) {
     const Difference d = compare(dewarper.render(v), dewarp_cpu(pano, v));
-    std::printf("seam pan %g tilt %g: max %.3g p99.9 %.3g mean %.3g at (%d, %d)\n", v.pan, v.tilt, d.max, d.p999, d.mean,
-                d.worst_x, d.worst_y);
+    std::printf("seam pan %g tilt %g: max %.3g p99.9 %.3g mean %.3g at (%d, %d)\n", v.pan, v.tilt, d.max, d.p999,
+                d.mean, d.worst_x, d.worst_y);
     // Without the unwrapping the seam column is off by 0.3-0.4 (the panorama's average).
     EXPECT_LT(d.max, 5e-3) << "pan " << v.pan << " tilt " << v.tilt << " at (" << d.worst_x << ", " << d.worst_y << ")";
   }

@@ -2,7 +2,6 @@
 // texture mapping shared with the dewarp program, the dewarped view's camera (rays and pixels
 // agree, the field of view is edge to edge), the CPU dewarp, and load_panorama's checks.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <fstream>
@@ -37,15 +36,17 @@ TEST(PanoMapping, PanIsToTheRightTiltIsUpZIsUp) {
 
 TEST(PanoMapping, TextureCoordinatesOfBothProjections) {
   const glm::vec4 equirect(0, 0, 0, 0);
-  auto uv = [](double pan, double tilt, glm::vec4 map) { return glsl::pv_pano_uv(glm::vec3(pano_direction(pan, tilt)), map); };
-  EXPECT_NEAR(uv(0, 0, equirect).x, 0.5f, 1e-6);   // the center column
-  EXPECT_NEAR(uv(0, 0, equirect).y, 0.5f, 1e-6);   // the horizon
+  auto uv = [](double pan, double tilt, glm::vec4 map) {
+    return glsl::pv_pano_uv(glm::vec3(pano_direction(pan, tilt)), map);
+  };
+  EXPECT_NEAR(uv(0, 0, equirect).x, 0.5f, 1e-6);    // the center column
+  EXPECT_NEAR(uv(0, 0, equirect).y, 0.5f, 1e-6);    // the horizon
   EXPECT_NEAR(uv(90, 0, equirect).x, 0.75f, 1e-6);  // right of center
   EXPECT_NEAR(uv(-90, 0, equirect).x, 0.25f, 1e-6);
   EXPECT_NEAR(uv(0, 45, equirect).y, 0.25f, 1e-6);  // up is towards the top row
   EXPECT_NEAR(uv(0, -90, equirect).y, 1.0f, 1e-6);
-  const glm::vec4 cylinder(1, 1, 0, 0);  // vfov 90: tan(45) = 1
-  EXPECT_NEAR(uv(0, 45, cylinder).y, 0.0f, 1e-6);  // the top edge
+  const glm::vec4 cylinder(1, 1, 0, 0);                      // vfov 90: tan(45) = 1
+  EXPECT_NEAR(uv(0, 45, cylinder).y, 0.0f, 1e-6);            // the top edge
   EXPECT_NEAR(uv(30, -26.565051, cylinder).y, 0.75f, 1e-6);  // tan = -0.5
 }
 
@@ -91,10 +92,13 @@ TEST(DewarpedView, StraightUpIsDefined) {
 TEST(DewarpedView, BadViewsAreNamed) {
   DewarpedView v;
   v.tilt = 95;
-  EXPECT_EQ(pv_test::input_error([&] { validate_view(v, "--view"); }), "--view: tilt: must be in [-90, 90] degrees, got 95");
+  EXPECT_EQ(pv_test::input_error([&] { validate_view(v, "--view"); }),
+            "--view: tilt: must be in [-90, 90] degrees, got 95");
   v.tilt = 0;
   v.fov_y = 180;
-  EXPECT_NE(pv_test::input_error([&] { validate_view(v, "--view"); }).find("--view: fov: the vertical field of view must be in (0, 180)"),
+  EXPECT_NE(pv_test::input_error([&] {
+              validate_view(v, "--view");
+            }).find("--view: fov: the vertical field of view must be in (0, 180)"),
             std::string::npos);
 }
 
@@ -148,8 +152,9 @@ class LoadPanorama : public ::testing::Test {
 TEST_F(LoadPanorama, EquirectangularIsTwoToOne) {
   const fs::path wide = image(300, 100);
   EXPECT_EQ(pv_test::input_error([&] { load_panorama(wide, PanoProjection::Equirectangular); }),
-            wide.string() + ": an equirectangular panorama is 2:1 (360 x 180 degrees), found 300x100 (3:1); expected "
-                            "width = 2 x height, or --projection cylindrical");
+            wide.string() +
+                ": an equirectangular panorama is 2:1 (360 x 180 degrees), found 300x100 (3:1); expected "
+                "width = 2 x height, or --projection cylindrical");
   const Panorama p = load_panorama(image(201, 100), PanoProjection::Equirectangular);  // one pixel off is fine
   EXPECT_EQ(p.image.width, 201);
   EXPECT_NEAR(p.image.rgba[0], 0.5f, 0.003f);
@@ -161,17 +166,21 @@ TEST_F(LoadPanorama, CylinderVerticalFieldOfView) {
   EXPECT_NEAR(square.vfov, 360.0 / M_PI * std::atan(M_PI / 3.0), 1e-9);  // square pixels on the horizon
   EXPECT_NEAR(cylinder_tan_half(square), M_PI / 3.0, 1e-12);
   EXPECT_EQ(load_panorama(strip, PanoProjection::Cylindrical, 50.0).vfov, 50.0);
-  EXPECT_NE(pv_test::input_error([&] { load_panorama(strip, PanoProjection::Cylindrical, 190.0); })
-                .find(": vfov: a cylinder's vertical field of view must be in (0, 180) degrees"),
+  EXPECT_NE(pv_test::input_error([&] {
+              load_panorama(strip, PanoProjection::Cylindrical, 190.0);
+            }).find(": vfov: a cylinder's vertical field of view must be in (0, 180) degrees"),
             std::string::npos);
 }
 
 TEST_F(LoadPanorama, MissingAndUnreadableFilesAreNamed) {
   const fs::path missing = dir_ / "missing.exr";
-  EXPECT_EQ(pv_test::input_error([&] { load_panorama(missing, PanoProjection::Equirectangular); }).rfind(missing.string(), 0), 0u);
+  EXPECT_EQ(
+      pv_test::input_error([&] { load_panorama(missing, PanoProjection::Equirectangular); }).rfind(missing.string(), 0),
+      0u);
   const fs::path junk = dir_ / "junk.png";
   std::ofstream(junk) << "not an image";
-  EXPECT_EQ(pv_test::input_error([&] { load_panorama(junk, PanoProjection::Equirectangular); }).rfind(junk.string(), 0), 0u);
+  EXPECT_EQ(pv_test::input_error([&] { load_panorama(junk, PanoProjection::Equirectangular); }).rfind(junk.string(), 0),
+            0u);
 }
 
 }  // namespace

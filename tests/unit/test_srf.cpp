@@ -93,7 +93,8 @@ TEST(Srf, SyntheticCuboidsGiveBackTheirRotation) {
     EXPECT_LT(error, 0.1) << "trial " << trials << " view pan " << view.pan << " tilt " << view.tilt;
     EXPECT_NEAR(glm::length(chosen.origin), kSrfOriginDistance, 1e-9);
     const double scale = kSrfOriginDistance / glm::length(truth.origin);
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(chosen.edge_lengths[k], truth.lengths[k] * scale, 1e-6 * kSrfOriginDistance);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(chosen.edge_lengths[k], truth.lengths[k] * scale, 1e-6 * kSrfOriginDistance);
     if (r.solutions.size() == 2) {
       ++both;
       EXPECT_FALSE(r.solutions[1].right_handed) << "the Necker pair has opposite handedness";
@@ -102,15 +103,17 @@ TEST(Srf, SyntheticCuboidsGiveBackTheirRotation) {
       ASSERT_EQ(r.rejected.size(), 1u) << "a root dropped says why";
       EXPECT_NE(r.rejected[0].find("behind the panorama center"), std::string::npos) << r.rejected[0];
     }
-    for (const SrfSolution& s : r.solutions) worst_orthogonality = std::max(worst_orthogonality, s.orthogonality_error_degrees);
+    for (const SrfSolution& s : r.solutions)
+      worst_orthogonality = std::max(worst_orthogonality, s.orthogonality_error_degrees);
   }
   EXPECT_EQ(trials, 300);
   EXPECT_LT(degenerate, trials / 20);
   // The mirror root of a cuboid in front is almost always in front too.
   EXPECT_GT(both, trials * 9 / 10) << both << " of " << trials;
   EXPECT_LT(worst_orthogonality, 1e-6);
-  std::printf("srf: %d trials (%d degenerate draws skipped), both Necker solutions in %d; worst rotation error %.3g deg\n",
-              trials, degenerate, both, worst);
+  std::printf(
+      "srf: %d trials (%d degenerate draws skipped), both Necker solutions in %d; worst rotation error %.3g deg\n",
+      trials, degenerate, both, worst);
 }
 
 TEST(Srf, LeftHandedLabelsAreTheSecondSolution) {
@@ -144,7 +147,8 @@ TEST(Srf, LeftHandedLabelsAreTheSecondSolution) {
 
 TEST(Srf, TheRotationIsProper) {
   DewarpedView view;
-  const SrfResult r = solve_srf(view_camera(view), SrfClicks{{320, 300}, {480, 340}, {170, 350}, {325, 120}}, "--points");
+  const SrfResult r =
+      solve_srf(view_camera(view), SrfClicks{{320, 300}, {480, 340}, {170, 350}, {325, 120}}, "--points");
   for (const SrfSolution& s : r.solutions) {
     EXPECT_NEAR(glm::determinant(s.rotation), 1.0, 1e-9);
     const glm::dmat3 i = glm::transpose(s.rotation) * s.rotation;
