@@ -46,6 +46,17 @@ struct Box {
 
 glm::mat3 to_float(const glm::dmat3& m) { return glm::mat3(m); }
 
+// floor and ceil to int without a libm call (the build targets baseline x86-64, without SSE4.1's
+// roundss); for |x| < 2^31, which every position here is (view_object drops wild ones).
+inline int floor_int(float x) {
+  const int i = static_cast<int>(x);
+  return i - (x < static_cast<float>(i));
+}
+inline int ceil_int(float x) {
+  const int i = static_cast<int>(x);
+  return i + (x > static_cast<float>(i));
+}
+
 inline glm::vec2 apply(const glm::mat3& H, float x, float y) {
   const glm::vec3 q = H * glm::vec3(x, y, 1.0f);
   return glm::vec2(q.x, q.y) / q.z;
@@ -74,6 +85,7 @@ struct ViewObject {
   Box source;
   std::vector<float> s;
   std::vector<glm::vec2> at;
+  Box target;  // the output pixels its cells can reach (clipped to the output)
 };
 
 // The silhouette's partial-alpha border (alpha > 0, s NaN) takes the largest s of its valid
@@ -107,11 +119,19 @@ ViewObject view_object(const PreparedTriangle& p, int k, const NovelWarp& warp) 
   const std::vector<float>& s_in = p.inverse_depth[k];
   const int canvas_width = view.width;
   ViewObject o;
+  // The object's box: where s is known (reading s is a quarter of reading RGBA), grown by the
+  // border the dilation may reach.
   const Box region = search_region(p, k);
-  for (int y = region.y0; y <= region.y1; ++y)
-    for (int x = region.x0; x <= region.x1; ++x)
-      if (view.rgba[(size_t(y) * canvas_width + x) * 4 + 3] > 0.0f) o.source.add(x, y);
+  for (int y = region.y0; y <= region.y1; ++y) {
+    const float* row = &s_in[size_t(y) * canvas_width];
+    int first = region.x0, last = region.x1;
+    while (first <= last && !(row[first] > 0.0f)) ++first;
+    while (last > first && !(row[last] > 0.0f)) --last;
+    if (first <= last) o.source.add(first, y), o.source.add(last, y);
+  }
   if (o.source.empty()) return o;
+  o.source = {std::max(o.source.x0 - kDilationPasses, 0), std::max(o.source.y0 - kDilationPasses, 0),
+              std::min(o.source.x1 + kDilationPasses, canvas_width - 1), std::min(o.source.y1 + kDilationPasses, view.height - 1)};
   const int w = o.source.width(), h = o.source.height();
   o.s.assign(size_t(w) * h, kNaN);
   std::vector<int> pending;
@@ -134,83 +154,114 @@ ViewObject view_object(const PreparedTriangle& p, int k, const NovelWarp& warp) 
       if (!(s > 0.0f)) continue;
       const glm::vec3 u = D * glm::vec3(static_cast<float>(o.source.x0 + x) + shift.x * s,
                                         static_cast<float>(o.source.y0 + y) + shift.y * s, 1.0f);
-      if (u.z > 0.0f) o.at[i] = glm::vec2(u.x, u.y) / u.z;
-      else o.s[i] = kNaN;  // behind the novel camera
+      const glm::vec2 at = glm::vec2(u.x, u.y) / u.z;
+      if (!(u.z > 0.0f && std::abs(at.x) < 1e6f && std::abs(at.y) < 1e6f)) {
+        o.s[i] = kNaN;  // behind the novel camera, or far outside the output
+        continue;
+      }
+      o.at[i] = at;
+      o.target.add(floor_int(at.x), floor_int(at.y));
+      o.target.add(ceil_int(at.x), ceil_int(at.y));
     }
+  o.target = {std::max(o.target.x0, 0), std::max(o.target.y0, 0), std::min(o.target.x1, warp.width - 1),
+              std::min(o.target.y1, warp.height - 1)};
   return o;
 }
 
-// One view's inverse depth in the output (0 = no sample) and the box of the pixels written.
-struct WarpedDepth {
+// Part of one view forward-warped: inverse depth over the work box of the output (0 = none).
+struct DepthTile {
+  const Box* box = nullptr;
   std::vector<float> s;
-  Box box;
+  void write(int x, int y, float value) {
+    if (x < box->x0 || y < box->y0 || x > box->x1 || y > box->y1) return;
+    float& target = s[size_t(y - box->y0) * box->width() + size_t(x - box->x0)];
+    if (value > target) target = value;
+  }
 };
 
-inline void write_nearest(int width, WarpedDepth& d, int x, int y, float s) {
-  float& target = d.s[size_t(y) * width + x];
-  if (s > target) target = s;
-  d.box.add(x, y);
+// A triangle's barycentric set-up: the weights of a and b at p are u . (x, y, 1) and
+// v . (x, y, 1); the third is 1 - both.
+struct Barycentric {
+  glm::vec3 u{0.0f}, v{0.0f};
+  bool valid = false;
+};
+
+inline Barycentric barycentric(glm::vec2 a, glm::vec2 b, glm::vec2 c) {
+  const float area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+  Barycentric t;
+  if (std::abs(area) < 1e-8f) return t;
+  const float inv = 1.0f / area;
+  t.u = glm::vec3(b.y - c.y, c.x - b.x, b.x * c.y - c.x * b.y) * inv;
+  t.v = glm::vec3(c.y - a.y, a.x - c.x, c.x * a.y - a.x * c.y) * inv;
+  t.valid = true;
+  return t;
 }
 
-// Rasterises triangle (a, b, c) with its corners' s: pixel centres inside, edges included (a
-// shared edge's pixels go to both triangles; the depth test keeps the larger).
-void raster_triangle(int width, int height, WarpedDepth& d, glm::vec2 a, glm::vec2 b, glm::vec2 c, float sa, float sb,
-                     float sc) {
-  const float area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
-  if (std::abs(area) < 1e-8f) return;
-  const float inv = 1.0f / area;
-  const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({a.x, b.x, c.x}))));
-  const int x1 = std::min(width - 1, static_cast<int>(std::floor(std::max({a.x, b.x, c.x}))));
-  const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({a.y, b.y, c.y}))));
-  const int y1 = std::min(height - 1, static_cast<int>(std::floor(std::max({a.y, b.y, c.y}))));
+// Rasterises a warped 2x2 cell (corners q00, q10, q01, q11 with their s) as the triangles
+// (00, 10, 11) and (00, 11, 01): pixel centres inside, edges included (a shared edge's pixels
+// go to both; the depth test keeps the larger).
+void raster_cell(DepthTile& d, glm::vec2 lo, glm::vec2 hi, const glm::vec2 q[4], const float s[4]) {
+  const int x0 = std::max(d.box->x0, ceil_int(lo.x)), x1 = std::min(d.box->x1, floor_int(hi.x));
+  const int y0 = std::max(d.box->y0, ceil_int(lo.y)), y1 = std::min(d.box->y1, floor_int(hi.y));
+  if (x0 > x1 || y0 > y1) return;  // holds no pixel centre
+  const Barycentric first = barycentric(q[0], q[1], q[3]);
+  Barycentric second;
+  bool second_ready = false;
   constexpr float kEdge = -1e-5f;
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
-      const float px = static_cast<float>(x), py = static_cast<float>(y);
-      const float u = ((b.x - px) * (c.y - py) - (c.x - px) * (b.y - py)) * inv;  // weight of a
-      const float v = ((c.x - px) * (a.y - py) - (a.x - px) * (c.y - py)) * inv;  // weight of b
-      const float t = 1.0f - u - v;
-      if (u < kEdge || v < kEdge || t < kEdge) continue;
-      write_nearest(width, d, x, y, u * sa + v * sb + t * sc);
+      const glm::vec3 p(static_cast<float>(x), static_cast<float>(y), 1.0f);
+      if (first.valid) {
+        const float u = glm::dot(first.u, p), v = glm::dot(first.v, p), w = 1.0f - u - v;
+        if (u >= kEdge && v >= kEdge && w >= kEdge) {
+          d.write(x, y, u * s[0] + v * s[1] + w * s[3]);
+          continue;
+        }
+      }
+      if (!second_ready) second = barycentric(q[0], q[3], q[2]), second_ready = true;
+      if (!second.valid) continue;
+      const float u = glm::dot(second.u, p), v = glm::dot(second.v, p), w = 1.0f - u - v;
+      if (u >= kEdge && v >= kEdge && w >= kEdge) d.write(x, y, u * s[0] + v * s[3] + w * s[2]);
     }
 }
 
-// View `o` forward-warped into the output: every 2x2 cell of object pixels as two triangles
-// unless it spans a depth edge; pixels in no such cell splat to their nearest output pixel.
-WarpedDepth warp_inverse_depth(const ViewObject& o, int width, int height, float magnification) {
-  const float max_span = kMaxCellStretch * std::max(1.0f, magnification);
-  WarpedDepth d;
-  d.s.assign(size_t(width) * height, 0.0f);
-  if (o.source.empty()) return d;
+// Source rows [row_begin, row_end) of view `o` forward-warped into `d`: every 2x2 cell of
+// object pixels whose top row is there, as two triangles, unless it spans a depth edge; pixels
+// of those rows in no such cell splat to their nearest output pixel. (A pixel of the first row
+// may be in a cell of the rows before: splatting it too changes nothing, the test keeps the max.)
+void warp_rows(const ViewObject& o, int row_begin, int row_end, float max_span, DepthTile& d) {
   const int w = o.source.width(), h = o.source.height();
-  std::vector<uint8_t> in_cell(o.s.size(), 0);
-  for (int y = 0; y + 1 < h; ++y)
+  std::vector<uint8_t> in_cell(size_t(row_end - row_begin + 1) * w, 0);
+  for (int y = row_begin; y < row_end && y + 1 < h; ++y)
     for (int x = 0; x + 1 < w; ++x) {
       const size_t i = size_t(y) * w + x;
       const float s00 = o.s[i], s10 = o.s[i + 1], s01 = o.s[i + w], s11 = o.s[i + w + 1];
       if (!(s00 > 0.0f && s10 > 0.0f && s01 > 0.0f && s11 > 0.0f)) continue;
-      const glm::vec2 q00 = o.at[i], q10 = o.at[i + 1], q01 = o.at[i + w], q11 = o.at[i + w + 1];
-      const glm::vec2 lo = glm::min(glm::min(q00, q10), glm::min(q01, q11));
-      const glm::vec2 hi = glm::max(glm::max(q00, q10), glm::max(q01, q11));
+      const glm::vec2 q[4] = {o.at[i], o.at[i + 1], o.at[i + w], o.at[i + w + 1]};
+      const glm::vec2 lo = glm::min(glm::min(q[0], q[1]), glm::min(q[2], q[3]));
+      const glm::vec2 hi = glm::max(glm::max(q[0], q[1]), glm::max(q[2], q[3]));
       if (hi.x - lo.x > max_span || hi.y - lo.y > max_span) continue;
-      in_cell[i] = in_cell[i + 1] = in_cell[i + w] = in_cell[i + w + 1] = 1;
-      if (std::ceil(lo.x) > hi.x || std::ceil(lo.y) > hi.y) continue;  // holds no pixel centre
-      raster_triangle(width, height, d, q00, q10, q11, s00, s10, s11);
-      raster_triangle(width, height, d, q00, q11, q01, s00, s11, s01);
+      const size_t c = size_t(y - row_begin) * w + x;
+      in_cell[c] = in_cell[c + 1] = in_cell[c + w] = in_cell[c + w + 1] = 1;
+      const float corner_s[4] = {s00, s10, s01, s11};
+      raster_cell(d, lo, hi, q, corner_s);
     }
-  for (size_t i = 0; i < o.s.size(); ++i) {
-    if (in_cell[i] || !(o.s[i] > 0.0f)) continue;
-    const int x = static_cast<int>(std::floor(o.at[i].x + 0.5f)), y = static_cast<int>(std::floor(o.at[i].y + 0.5f));
-    if (x >= 0 && y >= 0 && x < width && y < height) write_nearest(width, d, x, y, o.s[i]);
-  }
-  return d;
+  for (int y = row_begin; y < row_end; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t i = size_t(y) * w + x;
+      if (in_cell[size_t(y - row_begin) * w + x] || !(o.s[i] > 0.0f)) continue;
+      d.write(floor_int(o.at[i].x + 0.5f), floor_int(o.at[i].y + 0.5f), o.s[i]);
+    }
 }
 
 // Bilinear premultiplied RGBA at (x, y); transparent outside the image.
 inline void sample_bilinear(const Image& image, float x, float y, float out[4]) {
-  const float fx = std::floor(x), fy = std::floor(y);
-  const int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
-  const float ax = x - fx, ay = y - fy;
+  if (!(std::abs(x) < 1e6f && std::abs(y) < 1e6f)) {
+    out[0] = out[1] = out[2] = out[3] = 0.0f;
+    return;
+  }
+  const int ix = floor_int(x), iy = floor_int(y);
+  const float ax = x - static_cast<float>(ix), ay = y - static_cast<float>(iy);
   const float weights[4] = {(1 - ax) * (1 - ay), ax * (1 - ay), (1 - ax) * ay, ax * ay};
   out[0] = out[1] = out[2] = out[3] = 0.0f;
   for (int t = 0; t < 4; ++t) {
@@ -285,17 +336,33 @@ void fill_holes(Image& image, std::vector<uint8_t>& known, std::vector<int> hole
 Image warp_to_novel_view(const PreparedTriangle& p, const NovelWarp& warp, const std::array<double, 3>& weights,
                          const MorphOptions& o) {
   const int width = warp.width, height = warp.height;
-  std::array<WarpedDepth, 3> depth;
-  cv::parallel_for_(cv::Range(0, 3), [&](const cv::Range& range) {
-    for (int k = range.start; k < range.end; ++k) depth[k] = warp_inverse_depth(view_object(p, k, warp), width, height, static_cast<float>(warp.magnification));
-  });
   Image image;
   image.width = width;
   image.height = height;
   image.rgba.assign(size_t(width) * height * 4, 0.0f);
-  Box box;
-  for (const WarpedDepth& d : depth) box.add(d.box);
+  std::array<ViewObject, 3> objects;
+  cv::parallel_for_(cv::Range(0, 3), [&](const cv::Range& range) {
+    for (int k = range.start; k < range.end; ++k) objects[k] = view_object(p, k, warp);
+  });
+  Box box;  // the output's work region
+  for (const ViewObject& v : objects) box.add(v.target);
   if (box.empty()) return image;
+  // Each view's rows in kParts bands, rasterised in parallel into tiles of their own (merged
+  // by the depth test in the blend), so two cores share three views evenly.
+  constexpr int kParts = 2;
+  std::array<std::array<DepthTile, kParts>, 3> tiles;
+  const float max_span = kMaxCellStretch * std::max(1.0f, static_cast<float>(warp.magnification));
+  cv::parallel_for_(cv::Range(0, 3 * kParts), [&](const cv::Range& range) {
+    for (int task = range.start; task < range.end; ++task) {
+      const ViewObject& v = objects[task / kParts];
+      DepthTile& tile = tiles[task / kParts][task % kParts];
+      tile.box = &box;
+      tile.s.assign(size_t(box.width()) * box.height(), 0.0f);
+      if (v.source.empty()) continue;
+      const int rows = v.source.height(), part = task % kParts;
+      warp_rows(v, rows * part / kParts, rows * (part + 1) / kParts, max_span, tile);
+    }
+  });
   std::vector<uint8_t> known(size_t(width) * height, 0);
 
   // Blend (premultiplied, by weight) the samples within the tolerance of the nearest, and the
@@ -316,8 +383,12 @@ Image warp_to_novel_view(const PreparedTriangle& p, const NovelWarp& warp, const
   cv::parallel_for_(cv::Range(box.y0, box.y1 + 1), [&](const cv::Range& rows) {
     for (int y = rows.start; y < rows.end; ++y)
       for (int x = box.x0; x <= box.x1; ++x) {
-        const size_t j = size_t(y) * width + x;
-        const float s[3] = {depth[0].s[j], depth[1].s[j], depth[2].s[j]};
+        const size_t j = size_t(y) * width + x, t = size_t(y - box.y0) * box.width() + size_t(x - box.x0);
+        float s[3];
+        for (int k = 0; k < 3; ++k) {
+          s[k] = 0.0f;
+          for (const DepthTile& tile : tiles[k]) s[k] = std::max(s[k], tile.s[t]);
+        }
         const float nearest = std::max({s[0], s[1], s[2]});
         if (!(nearest > 0.0f)) continue;
         const glm::vec2 q = apply(to_rectified, static_cast<float>(x), static_cast<float>(y));

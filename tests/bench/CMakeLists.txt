@@ -11,3 +11,7 @@ target_include_directories(bench_disparity PRIVATE ${OpenCV_INCLUDE_DIRS})
 # t-DBVM novel views against the renderer's ground truth, and their speed (scripts/benchmark-tdbvm.sh).
 add_executable(bench_tdbvm bench_tdbvm.cpp)
 target_link_libraries(bench_tdbvm PRIVATE pv_ibr_capture polyview_warnings)
+
+# The t-DBVM morph at 640x480 from a prepared triangle in memory (true depths from the renderer).
+add_executable(bench_morph bench_morph.cpp)
+target_link_libraries(bench_morph PRIVATE pv_ibr_capture benchmark::benchmark polyview_warnings)
