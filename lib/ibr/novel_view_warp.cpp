@@ -296,39 +296,84 @@ std::vector<int> find_holes(const std::vector<uint8_t>& known, int width, const 
   return holes;
 }
 
-// Fills holes ring by ring with the mean of their known 8-neighbours (premultiplied RGBA).
-void fill_holes(Image& image, std::vector<uint8_t>& known, std::vector<int> holes) {
+// Where the three views' pixels are, for an output pixel and an inverse depth.
+struct ViewSampler {
+  const PreparedTriangle* p = nullptr;
+  glm::mat3 to_rectified{1.0f};           // output pixel -> rectified novel pixel
+  std::array<glm::mat3, 3> to_original{};  // H_k^-1
+  std::array<glm::vec2, 3> shift{};
+  std::array<float, 3> weight{};           // blend weights (floored)
+
+  // View k's premultiplied RGBA where the point of output pixel (x, y) at inverse depth s is.
+  void sample(int k, glm::vec2 q, float s, float c[4]) const {
+    const glm::vec2 source = apply(to_original[k], q.x - shift[k].x * s, q.y - shift[k].y * s);
+    sample_bilinear(p->originals[k], source.x, source.y, c);
+  }
+  glm::vec2 rectified(int x, int y) const { return apply(to_rectified, static_cast<float>(x), static_cast<float>(y)); }
+  // Whether the views of more than half the weight show background where that point falls.
+  bool shows_background(int x, int y, float s) const {
+    const glm::vec2 q = rectified(x, y);
+    float background = 0.0f, total = 0.0f;
+    for (int k = 0; k < 3; ++k) {
+      float c[4];
+      sample(k, q, s, c);
+      background += c[3] < kBackgroundAlpha ? weight[k] : 0.0f;
+      total += weight[k];
+    }
+    return background > 0.5f * total;
+  }
+};
+
+// Fills holes ring by ring with the mean of their known 8-neighbours (premultiplied RGBA), at
+// the mean of their inverse depths (`surface` over `box`, 0 = none) - unless the views show
+// background where that point would be (a gap between parts of the object, not a hole): then
+// it stays transparent.
+void fill_holes(const ViewSampler& views, const Box& box, std::vector<float>& surface, Image& image,
+                std::vector<uint8_t>& known, std::vector<int> holes) {
   const int w = image.width, h = image.height;
-  std::vector<std::pair<int, std::array<float, 4>>> found;
+  struct Fill {
+    int i;
+    std::array<float, 4> c;
+    float s;
+  };
+  std::vector<Fill> found;
+  auto surface_at = [&](int x, int y) -> float& { return surface[size_t(y - box.y0) * box.width() + size_t(x - box.x0)]; };
   while (!holes.empty()) {
     found.clear();
     size_t kept = 0;
     for (const int i : holes) {
       const int x = i % w, y = i / w;
       std::array<float, 4> sum{0, 0, 0, 0};
-      int n = 0;
+      float s = 0.0f;
+      int n = 0, with_s = 0;
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
           const int nx = x + dx, ny = y + dy;
-          if (nx < 0 || ny < 0 || nx >= w || ny >= h || !known[size_t(ny) * w + nx]) continue;
+          if (nx < box.x0 || ny < box.y0 || nx > box.x1 || ny > box.y1 || !known[size_t(ny) * w + nx]) continue;
           const float* c = &image.rgba[(size_t(ny) * w + nx) * 4];
           for (int ch = 0; ch < 4; ++ch) sum[ch] += c[ch];
           ++n;
+          if (surface_at(nx, ny) > 0.0f) s += surface_at(nx, ny), ++with_s;
         }
-      if (n == 0) {
+      if (n == 0 || with_s == 0) {
         holes[kept++] = i;
         continue;
       }
-      for (float& v : sum) v /= static_cast<float>(n);
-      found.push_back({i, sum});
+      s /= static_cast<float>(with_s);
+      if (views.shows_background(x, y, s)) sum = {0, 0, 0, 0};
+      else
+        for (float& v : sum) v /= static_cast<float>(n);
+      found.push_back({i, sum, s});
     }
     if (found.empty()) break;  // unreachable from any sample: stays transparent
     holes.resize(kept);
-    for (const auto& [i, c] : found) {
-      std::copy(c.begin(), c.end(), &image.rgba[size_t(i) * 4]);
-      known[i] = 1;
+    for (const Fill& f : found) {
+      std::copy(f.c.begin(), f.c.end(), &image.rgba[size_t(f.i) * 4]);
+      known[f.i] = 1;
+      surface_at(f.i % w, f.i / w) = f.s;
     }
   }
+  (void)h;
 }
 
 }  // namespace
@@ -371,15 +416,15 @@ Image warp_to_novel_view(const PreparedTriangle& p, const NovelWarp& warp, const
   // is the views' consensus, not the union of their errors; a view with neither (the point is
   // hidden from it) is left out and the others renormalised.
   const float tolerance = static_cast<float>(1.0 + o.depth_tolerance);  // Z_k <= Z_nearest (1 + tol)
-  const glm::mat3 to_rectified = to_float(glm::inverse(warp.derectification));
-  std::array<glm::mat3, 3> to_original;
-  std::array<glm::vec2, 3> shift;
-  std::array<float, 3> blend_weight;
+  ViewSampler views;
+  views.p = &p;
+  views.to_rectified = to_float(glm::inverse(warp.derectification));
   for (int k = 0; k < 3; ++k) {
-    to_original[k] = to_float(glm::inverse(p.rectification.homographies[k]));
-    shift[k] = glm::vec2(warp.shifts[k]);
-    blend_weight[k] = std::max(static_cast<float>(weights[k]), kMinBlendWeight);
+    views.to_original[k] = to_float(glm::inverse(p.rectification.homographies[k]));
+    views.shift[k] = glm::vec2(warp.shifts[k]);
+    views.weight[k] = std::max(static_cast<float>(weights[k]), kMinBlendWeight);
   }
+  std::vector<float> surface(size_t(box.width()) * box.height(), 0.0f);  // the nearest s per pixel
   cv::parallel_for_(cv::Range(box.y0, box.y1 + 1), [&](const cv::Range& rows) {
     for (int y = rows.start; y < rows.end; ++y)
       for (int x = box.x0; x <= box.x1; ++x) {
@@ -391,25 +436,24 @@ Image warp_to_novel_view(const PreparedTriangle& p, const NovelWarp& warp, const
         }
         const float nearest = std::max({s[0], s[1], s[2]});
         if (!(nearest > 0.0f)) continue;
-        const glm::vec2 q = apply(to_rectified, static_cast<float>(x), static_cast<float>(y));
+        const glm::vec2 q = views.rectified(x, y);
         float sum[4] = {0, 0, 0, 0}, total = 0.0f;
         for (int k = 0; k < 3; ++k) {
           const bool sampled = s[k] * tolerance >= nearest;
           if (!sampled && s[k] > 0.0f) continue;  // it sees a farther surface: the nearest is hidden from it
-          const float sk = sampled ? s[k] : nearest;
-          const glm::vec2 source = apply(to_original[k], q.x - shift[k].x * sk, q.y - shift[k].y * sk);
           float c[4];
-          sample_bilinear(p.originals[k], source.x, source.y, c);
+          views.sample(k, q, sampled ? s[k] : nearest, c);
           if (!sampled && !(c[3] < kBackgroundAlpha)) continue;  // no vote: hidden from view k
           if (!sampled) c[0] = c[1] = c[2] = c[3] = 0.0f;
-          for (int ch = 0; ch < 4; ++ch) sum[ch] += blend_weight[k] * c[ch];
-          total += blend_weight[k];
+          for (int ch = 0; ch < 4; ++ch) sum[ch] += views.weight[k] * c[ch];
+          total += views.weight[k];
         }
         for (int ch = 0; ch < 4; ++ch) image.rgba[j * 4 + ch] = sum[ch] / total;
         known[j] = 1;
+        surface[t] = nearest;
       }
   });
-  if (o.hole_size > 0) fill_holes(image, known, find_holes(known, width, box, o.hole_size));
+  if (o.hole_size > 0) fill_holes(views, box, surface, image, known, find_holes(known, width, box, o.hole_size));
   return image;
 }
 

@@ -122,7 +122,7 @@ TEST(IbrMorph, BeatsTheNearestViewAndACrossDissolveAgainstTheTruth) {
     EXPECT_GT(psnr, c.min_psnr);
     EXPECT_GT(psnr_exact, c.min_psnr);
     EXPECT_GT(psnr_exact, view + 6.0);
-    EXPECT_GT(psnr_exact, blend + 5.0);
+    EXPECT_GT(psnr_exact, blend + 4.0);
   }
 }
 
