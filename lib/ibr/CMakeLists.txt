@@ -4,7 +4,7 @@
 add_library(pv_ibr STATIC load_object_movie.cpp write_manifest.cpp view_geometry.cpp captured_range.cpp
                           view_triangulation.cpp rectification.cpp capture_plan.cpp disparity.cpp
                           disparity_errors.cpp triangle_depth.cpp triangle_anchors.cpp prepare_cache.cpp direction_path.cpp
-                          view_ssim.cpp morph.cpp novel_view_warp.cpp true_depth.cpp view_error.cpp
+                          view_ssim.cpp morph.cpp novel_view_warp.cpp view_mesh_warp.cpp true_depth.cpp view_error.cpp
                           novel_views.cpp)
 target_link_libraries(pv_ibr PUBLIC pv_core pv_image pv_scene glm::glm nlohmann_json::nlohmann_json
                       PRIVATE Qhull::qhull_r opencv_core opencv_imgproc opencv_calib3d opencv_ximgproc polyview_warnings)
