@@ -146,6 +146,46 @@ void fill_holes(const ViewSampler& views, const PixelBox& box, std::vector<float
   }
 }
 
+// Blend (premultiplied, by weight) the samples within the tolerance of the nearest, and the
+// views that see background there: a view with no sample at the pixel whose image is empty
+// (alpha 0) where the nearest sample's point falls in it votes transparent. So a silhouette
+// is the views' consensus, not the union of their errors; a view with neither (the point is
+// hidden from it) is left out and the others renormalised. Sets `known` and `surface` (the
+// nearest s) where a pixel has a sample.
+template <typename Tiles>
+void blend_views(const ViewSampler& views, const Tiles& tiles, const PixelBox& box, float tolerance, Image& image,
+                 std::vector<uint8_t>& known, std::vector<float>& surface) {
+  const int width = image.width;
+  cv::parallel_for_(cv::Range(box.y0, box.y1 + 1), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y)
+      for (int x = box.x0; x <= box.x1; ++x) {
+        const size_t j = size_t(y) * width + x, t = size_t(y - box.y0) * box.width() + size_t(x - box.x0);
+        float s[3];
+        for (int k = 0; k < 3; ++k) {
+          s[k] = 0.0f;
+          for (const DepthTile& tile : tiles[k]) s[k] = std::max(s[k], tile.s[t]);
+        }
+        const float nearest = std::max({s[0], s[1], s[2]});
+        if (!(nearest > 0.0f)) continue;
+        const glm::vec2 q = views.rectified(x, y);
+        float sum[4] = {0, 0, 0, 0}, total = 0.0f;  // total >= the nearest view's weight > 0
+        for (int k = 0; k < 3; ++k) {
+          const bool sampled = s[k] * tolerance >= nearest;
+          if (!sampled && s[k] > 0.0f) continue;  // it sees a farther surface: the nearest is hidden from it
+          float c[4];
+          views.sample(k, q, sampled ? s[k] : nearest, c);
+          if (!sampled && !(c[3] < kBackgroundAlpha)) continue;  // no vote: hidden from view k
+          if (!sampled) c[0] = c[1] = c[2] = c[3] = 0.0f;
+          for (int ch = 0; ch < 4; ++ch) sum[ch] += views.weight[k] * c[ch];
+          total += views.weight[k];
+        }
+        for (int ch = 0; ch < 4; ++ch) image.rgba[j * 4 + ch] = sum[ch] / total;
+        known[j] = 1;
+        surface[t] = nearest;
+      }
+  });
+}
+
 }  // namespace
 
 Image warp_to_novel_view(const PreparedTriangle& p, const NovelWarp& warp, const std::array<double, 3>& weights,
@@ -177,14 +217,6 @@ Image warp_to_novel_view(const PreparedTriangle& p, const NovelWarp& warp, const
       warp_rows(v, rows * part / kParts, rows * (part + 1) / kParts, static_cast<float>(warp.magnification), tile);
     }
   });
-  std::vector<uint8_t> known(size_t(width) * height, 0);
-
-  // Blend (premultiplied, by weight) the samples within the tolerance of the nearest, and the
-  // views that see background there: a view with no sample at the pixel whose image is empty
-  // (alpha 0) where the nearest sample's point falls in it votes transparent. So a silhouette
-  // is the views' consensus, not the union of their errors; a view with neither (the point is
-  // hidden from it) is left out and the others renormalised.
-  const float tolerance = static_cast<float>(1.0 + o.depth_tolerance);  // Z_k <= Z_nearest (1 + tol)
   ViewSampler views;
   views.p = &p;
   views.to_rectified = to_float(glm::inverse(warp.derectification));
@@ -193,35 +225,10 @@ Image warp_to_novel_view(const PreparedTriangle& p, const NovelWarp& warp, const
     views.shift[k] = glm::vec2(warp.shifts[k]);
     views.weight[k] = std::max(static_cast<float>(weights[k]), kMinBlendWeight);
   }
-  std::vector<float> surface(size_t(box.width()) * box.height(), 0.0f);  // the nearest s per pixel
-  cv::parallel_for_(cv::Range(box.y0, box.y1 + 1), [&](const cv::Range& rows) {
-    for (int y = rows.start; y < rows.end; ++y)
-      for (int x = box.x0; x <= box.x1; ++x) {
-        const size_t j = size_t(y) * width + x, t = size_t(y - box.y0) * box.width() + size_t(x - box.x0);
-        float s[3];
-        for (int k = 0; k < 3; ++k) {
-          s[k] = 0.0f;
-          for (const DepthTile& tile : tiles[k]) s[k] = std::max(s[k], tile.s[t]);
-        }
-        const float nearest = std::max({s[0], s[1], s[2]});
-        if (!(nearest > 0.0f)) continue;
-        const glm::vec2 q = views.rectified(x, y);
-        float sum[4] = {0, 0, 0, 0}, total = 0.0f;
-        for (int k = 0; k < 3; ++k) {
-          const bool sampled = s[k] * tolerance >= nearest;
-          if (!sampled && s[k] > 0.0f) continue;  // it sees a farther surface: the nearest is hidden from it
-          float c[4];
-          views.sample(k, q, sampled ? s[k] : nearest, c);
-          if (!sampled && !(c[3] < kBackgroundAlpha)) continue;  // no vote: hidden from view k
-          if (!sampled) c[0] = c[1] = c[2] = c[3] = 0.0f;
-          for (int ch = 0; ch < 4; ++ch) sum[ch] += views.weight[k] * c[ch];
-          total += views.weight[k];
-        }
-        for (int ch = 0; ch < 4; ++ch) image.rgba[j * 4 + ch] = sum[ch] / total;
-        known[j] = 1;
-        surface[t] = nearest;
-      }
-  });
+  std::vector<uint8_t> known(size_t(width) * height, 0);
+  std::vector<float> surface(size_t(box.width()) * box.height(), 0.0f);
+  const float tolerance = static_cast<float>(1.0 + o.depth_tolerance);  // Z_k <= Z_nearest (1 + tol)
+  blend_views(views, tiles, box, tolerance, image, known, surface);
   if (o.hole_size > 0) fill_holes(views, box, surface, image, known, find_holes(known, width, box, o.hole_size));
   return image;
 }
