@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "batch/output_pattern.h"
+#include "batch/task_selection.h"
 #include "cli/commands.h"
 #include "core/error.h"
 #include "ibr/direction_path.h"
@@ -23,6 +24,7 @@ struct MorphParams {
   int frames = 1;
   std::string rotation = "blended";
   bool no_anchors = false;
+  std::string shard;  // --shard i/N: frames i, i+N, ... of the path
 };
 
 ImageFormat format_of(const std::string &output) {
