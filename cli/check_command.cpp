@@ -39,22 +39,23 @@ int run_check(const CheckParams& p) {
     throw InputError("--report", "", "\"" + p.report + "\" is not an .html file");
   preload_image_module();
   const fs::path report = p.report.empty() ? fs::path() : fs::path(p.report);
-  const fs::path images = !report.empty() ? report_images_dir(report)
-                                          : fs::temp_directory_path() / ("polyview_check_" + std::to_string(::getpid()));
+  const fs::path images = !report.empty()
+                              ? report_images_dir(report)
+                              : fs::temp_directory_path() / ("polyview_check_" + std::to_string(::getpid()));
   const RemovedAtExit temporary{report.empty() ? images : fs::path()};
   std::vector<GoldenCaseResult> results;
   int failed = 0;
   for (size_t i = 0; i < cases.size(); ++i) {
-    results.push_back(check_golden_case(cases[i], thresholds[i], images / cases[i].name, report,
-                                        backend_from_option(p.backend)));
+    results.push_back(
+        check_golden_case(cases[i], thresholds[i], images / cases[i].name, report, backend_from_option(p.backend)));
     if (results.back().compare.verdict == CompareVerdict::Fail) ++failed;
     std::printf("%s\n", case_summary_line(results.back()).c_str());
     std::fflush(stdout);
   }
   order_for_report(results);
   if (!report.empty()) write_report(report, results, ReportInfo{p.dir, p.backend});
-  std::printf("check: %zu cases, %d failed%s%s\n", results.size(), failed, report.empty() ? "" : "; report: ",
-              p.report.c_str());
+  std::printf("check: %zu cases, %d failed%s%s\n", results.size(), failed,
+              report.empty() ? "" : "; report: ", p.report.c_str());
   return failed > 0 ? kExitFailure : kExitOk;
 }
 
@@ -62,8 +63,9 @@ int run_check(const CheckParams& p) {
 
 Runner add_check_command(CLI::App& app) {
   auto p = std::make_shared<CheckParams>();
-  CLI::App* cmd = app.add_subcommand("check", "Render and compare every golden case of a folder; exit 0 all pass "
-                                              "(warnings included), 1 any fails, 2 bad input");
+  CLI::App* cmd = app.add_subcommand("check",
+                                     "Render and compare every golden case of a folder; exit 0 all pass "
+                                     "(warnings included), 1 any fails, 2 bad input");
   cmd->add_option("dir", p->dir, "Golden folder: subfolders with scene.json, reference.png|exr, tolerance")->required();
   cmd->add_option("--report", p->report, "Write an HTML report here (images in FILE_images/ beside it)");
   add_backend_option(*cmd, p->backend);

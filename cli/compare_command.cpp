@@ -18,11 +18,20 @@ struct CompareParams {
 };
 
 void print_json(const CompareResult& r) {
-  nlohmann::json j = {{"verdict", verdict_name(r.verdict)}, {"width", r.width}, {"height", r.height},
-                      {"max_error", r.max_error}, {"max_pixel", {r.max_x, r.max_y}}, {"max_channel", r.max_channel},
-                      {"mean_error", r.mean_error}, {"rms_error", r.rms_error}, {"psnr", r.psnr},
-                      {"warn_pixels", r.warn_pixels}, {"fail_pixels", r.fail_pixels}, {"pixels", r.pixels},
-                      {"warn_percent", r.warn_percent}, {"fail_percent", r.fail_percent}};
+  nlohmann::json j = {{"verdict", verdict_name(r.verdict)},
+                      {"width", r.width},
+                      {"height", r.height},
+                      {"max_error", r.max_error},
+                      {"max_pixel", {r.max_x, r.max_y}},
+                      {"max_channel", r.max_channel},
+                      {"mean_error", r.mean_error},
+                      {"rms_error", r.rms_error},
+                      {"psnr", r.psnr},
+                      {"warn_pixels", r.warn_pixels},
+                      {"fail_pixels", r.fail_pixels},
+                      {"pixels", r.pixels},
+                      {"warn_percent", r.warn_percent},
+                      {"fail_percent", r.fail_percent}};
   if (!r.message.empty()) j["message"] = r.message;
   std::printf("%s\n", j.dump(2).c_str());
 }
@@ -36,14 +45,18 @@ void print_text(const CompareParams& p, const CompareResult& r) {
     std::printf("  %lld pixels (%.4g%%) over %g\n", r.fail_pixels, r.fail_percent, p.thresholds.fail);
   }
   if (!r.message.empty()) std::printf("  %s\n", r.message.c_str());
-  const char* word = r.verdict == CompareVerdict::Pass ? "PASS" : r.verdict == CompareVerdict::Warn ? "WARNING" : "FAILURE";
+  const char* word = r.verdict == CompareVerdict::Pass   ? "PASS"
+                     : r.verdict == CompareVerdict::Warn ? "WARNING"
+                                                         : "FAILURE";
   std::printf("%s\n", word);
 }
 
 int run_compare(const CompareParams& p) {
   const CompareResult r = compare_images(p.a, p.b, p.thresholds, p.diff, p.scale);
-  if (p.json) print_json(r);
-  else print_text(p, r);
+  if (p.json)
+    print_json(r);
+  else
+    print_text(p, r);
   return static_cast<int>(r.verdict);
 }
 

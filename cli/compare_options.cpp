@@ -17,7 +17,8 @@ void add_threshold_options(CLI::App& cmd, CompareThresholds& t) {
 
 CompareThresholds read_tolerance_file(const std::filesystem::path& path) {
   std::ifstream file(path);
-  if (!file) throw InputError(path.string(), "", "cannot read the tolerance file; expected compare options such as --fail 0.1");
+  if (!file)
+    throw InputError(path.string(), "", "cannot read the tolerance file; expected compare options such as --fail 0.1");
   std::string options, line;
   while (std::getline(file, line)) {
     const size_t first = line.find_first_not_of(" \t\r");
@@ -29,8 +30,10 @@ CompareThresholds read_tolerance_file(const std::filesystem::path& path) {
   try {
     parser.parse(options, false);
   } catch (const CLI::ParseError& e) {
-    throw InputError(path.string(), "", std::string(e.what()) + "; expected compare options (--fail, --failpercent, "
-                                        "--hardfail, --warn, --warnpercent)");
+    throw InputError(path.string(), "",
+                     std::string(e.what()) +
+                         "; expected compare options (--fail, --failpercent, "
+                         "--hardfail, --warn, --warnpercent)");
   }
   return t;
 }

@@ -47,7 +47,8 @@ Runner add_contact_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("contact", "Write a labelled contact sheet of a sequence of frames");
   cmd->add_option("frames", p->frames, "Frames (any image OpenImageIO reads), in sheet order")->required();
   cmd->add_option("-o,--output", p->output, "Contact sheet (.png or .exr)")->required();
-  cmd->add_option("--columns", p->columns, "Thumbnails per row (default: ceil(sqrt(frames)))")->check(CLI::Range(1, 1000));
+  cmd->add_option("--columns", p->columns, "Thumbnails per row (default: ceil(sqrt(frames)))")
+      ->check(CLI::Range(1, 1000));
   cmd->add_option("--width", p->width, "Thumbnail width in pixels")->check(CLI::Range(16, 4096))->default_val(240);
   return [p] { return run_contact(*p); };
 }

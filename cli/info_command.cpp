@@ -20,10 +20,16 @@ int run_info(const InfoParams& p) {
   const auto context = create_gl_context(backend_from_option(p.backend));
   const ContextInfo& i = context->info();
   if (p.json) {
-    nlohmann::json j = {{"polyview", kPolyviewVersion}, {"backend", i.backend}, {"device", i.device},
-                        {"vendor", i.vendor}, {"renderer", i.renderer}, {"version", i.version},
-                        {"glsl_version", i.glsl_version}, {"max_samples", i.max_samples},
-                        {"max_texture_size", i.max_texture_size}, {"max_renderbuffer_size", i.max_renderbuffer_size},
+    nlohmann::json j = {{"polyview", kPolyviewVersion},
+                        {"backend", i.backend},
+                        {"device", i.device},
+                        {"vendor", i.vendor},
+                        {"renderer", i.renderer},
+                        {"version", i.version},
+                        {"glsl_version", i.glsl_version},
+                        {"max_samples", i.max_samples},
+                        {"max_texture_size", i.max_texture_size},
+                        {"max_renderbuffer_size", i.max_renderbuffer_size},
                         {"max_uniform_block_size", i.max_uniform_block_size}};
     std::printf("%s\n", j.dump(2).c_str());
     return kExitOk;

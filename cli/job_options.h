@@ -13,10 +13,10 @@ namespace pv::cli {
 
 struct JobParams {
   JobOptions job;
-  std::string frame;       // --frame N (one frame; the same as --frames N)
-  std::string shard;       // --shard i/N
-  int chunk_size = 0;      // --chunk-size K
-  std::string task_index;  // --task-index N | auto
+  std::string frame;                     // --frame N (one frame; the same as --frames N)
+  std::string shard;                     // --shard i/N
+  int chunk_size = 0;                    // --chunk-size K
+  std::string task_index;                // --task-index N | auto
   CLI::Option* frames_option = nullptr;  // to tell "--frames ''" from no --frames
 };
 

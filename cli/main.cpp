@@ -15,10 +15,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("polyview ") + pv::kPolyviewVersion);
   app.require_subcommand(1);
   std::map<const CLI::App*, Runner> runners;
-  for (auto add : {add_render_command, add_validate_command, add_project_command, add_compare_command,
-                   add_info_command, add_plan_command, add_verify_command, add_check_command,
-                   add_contact_command, add_om_command, add_morph_command, add_dewarp_command,
-                   add_srf_command}) {
+  for (auto add : {add_render_command, add_validate_command, add_project_command, add_compare_command, add_info_command,
+                   add_plan_command, add_verify_command, add_check_command, add_contact_command, add_om_command,
+                   add_morph_command, add_dewarp_command, add_srf_command}) {
     Runner run = add(app);
     runners[app.get_subcommands({}).back()] = std::move(run);
   }

@@ -63,7 +63,8 @@ int run_capture(const CaptureParams& p) {
                  std::vector<PanTilt> d;
                  for (const OmView& v : om.views) d.push_back({v.pan, v.tilt});
                  return d;
-               }())).c_str());
+               }()))
+                   .c_str());
   return kExitOk;
 }
 
@@ -71,7 +72,8 @@ int run_validate(const ValidateParams& p) {
   preload_image_module();
   const ObjectMovie om = load_object_movie(p.folder);
   const Intrinsics& k = om.views[0].intrinsics;
-  std::printf("%s: %zu views, %dx%d, radius %.6g\n", om.manifest.c_str(), om.views.size(), k.width, k.height, om.radius);
+  std::printf("%s: %zu views, %dx%d, radius %.6g\n", om.manifest.c_str(), om.views.size(), k.width, k.height,
+              om.radius);
   if (om.views.size() >= 3) {
     const ViewTriangulation t = triangulate_views(om);
     std::printf("range: %s; %zu triangles\n", describe_range(t.range).c_str(), t.triangles.size());
@@ -128,33 +130,44 @@ Runner add_om_command(CLI::App& app) {
   om->require_subcommand(1);
 
   auto capture = std::make_shared<CaptureParams>();
-  CLI::App* c = om->add_subcommand("capture", "Render an object movie of a mesh or a scene's meshes; prints the manifest");
-  c->add_option("source", capture->settings.source, "Scene (.json), mesh file, or built-in mesh (sphere, box, helix, knotted_mug)")->required();
-  c->add_option("--pan", capture->pan, "Pan angles A:B:STEP in degrees (about the up axis; 0 = the first camera)")->required();
+  CLI::App* c =
+      om->add_subcommand("capture", "Render an object movie of a mesh or a scene's meshes; prints the manifest");
+  c->add_option("source", capture->settings.source,
+                "Scene (.json), mesh file, or built-in mesh (sphere, box, helix, knotted_mug)")
+      ->required();
+  c->add_option("--pan", capture->pan, "Pan angles A:B:STEP in degrees (about the up axis; 0 = the first camera)")
+      ->required();
   c->add_option("--tilt", capture->tilt, "Tilt angles A:B:STEP in degrees, in [-90, 90]")->required();
   c->add_option("--size", capture->size, "Image size WxH in pixels")->required();
   c->add_option("-o,--output", capture->output, "Output folder (images and manifest.json)")->required();
-  c->add_option("--radius", capture->settings.radius, "Acquisition sphere radius (world units; default: the object fills ~87%)")
+  c->add_option("--radius", capture->settings.radius,
+                "Acquisition sphere radius (world units; default: the object fills ~87%)")
       ->check(CLI::PositiveNumber);
   c->add_option("--fov", capture->settings.fov_y, "Vertical field of view in degrees")->default_val(30.0);
-  c->add_option("--jitter", capture->settings.jitter, "Perturb each angle by up to this many degrees (the manifest records the true angles)")
+  c->add_option("--jitter", capture->settings.jitter,
+                "Perturb each angle by up to this many degrees (the manifest records the true angles)")
       ->check(CLI::NonNegativeNumber);
   c->add_option("--seed", capture->settings.seed, "Seed of the jitter")->check(CLI::Range(0u, 2147483647u));
-  c->add_option("--samples", capture->settings.samples, "MSAA samples per pixel")->check(CLI::Range(1, 64))->default_val(4);
+  c->add_option("--samples", capture->settings.samples, "MSAA samples per pixel")
+      ->check(CLI::Range(1, 64))
+      ->default_val(4);
   add_backend_option(*c, capture->backend);
 
   auto validate = std::make_shared<ValidateParams>();
-  CLI::App* v = om->add_subcommand("validate", "Check an object movie's manifest and images; print its range and triangles");
+  CLI::App* v =
+      om->add_subcommand("validate", "Check an object movie's manifest and images; print its range and triangles");
   v->add_option("folder", validate->folder, "Object movie folder (or its manifest.json)")->required();
 
   auto prepare = std::make_shared<PrepareParams>();
-  CLI::App* pr = om->add_subcommand("prepare", "Compute and cache each triangle's rectification and depth maps (t-DBVM)");
+  CLI::App* pr =
+      om->add_subcommand("prepare", "Compute and cache each triangle's rectification and depth maps (t-DBVM)");
   pr->add_option("folder", prepare->folder, "Object movie folder (or its manifest.json)")->required();
   pr->add_flag("--force", prepare->options.force, "Recompute every triangle, even those up to date");
   pr->add_flag("--no-anchors", prepare->no_anchors, "Match without the anchor-point term (for comparison)");
   pr->add_option("--max-disparities", prepare->options.depth.max_disparities,
                  "Search range per pair at matching resolution, pixels (wider pairs are matched scaled down)")
-      ->check(CLI::Range(16, 1024))->default_val(256);
+      ->check(CLI::Range(16, 1024))
+      ->default_val(256);
 
   auto rectify = std::make_shared<RectifyParams>();
   CLI::App* r = om->add_subcommand("rectify", "Write the rectified views (eq. 3) of the triangle holding a direction");

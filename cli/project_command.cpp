@@ -30,9 +30,12 @@ int run_project(const ProjectParams& p) {
   const std::filesystem::path tmp = out.string() + ".tmp";
   {
     std::ofstream file(tmp, std::ios::binary);
-    if (ext == ".csv") write_projected_vertices_csv(scene, meshes, file);
-    else if (ext == ".ply") write_projected_ply(scene, meshes, file);
-    else write_projected_svg(scene, meshes, file);
+    if (ext == ".csv")
+      write_projected_vertices_csv(scene, meshes, file);
+    else if (ext == ".ply")
+      write_projected_ply(scene, meshes, file);
+    else
+      write_projected_svg(scene, meshes, file);
     file.close();
     if (!file) {
       std::filesystem::remove(tmp);
@@ -48,9 +51,12 @@ int run_project(const ProjectParams& p) {
 
 Runner add_project_command(CLI::App& app) {
   auto params = std::make_shared<ProjectParams>();
-  CLI::App* cmd = app.add_subcommand("project", "Projected vertices: .csv (mesh,vertex,x,y,z[,w0..]), .ply (the projected mesh) or .svg (vector drawing)");
+  CLI::App* cmd = app.add_subcommand(
+      "project",
+      "Projected vertices: .csv (mesh,vertex,x,y,z[,w0..]), .ply (the projected mesh) or .svg (vector drawing)");
   cmd->add_option("scene", params->scene, "Scene file (JSON)")->required();
-  cmd->add_option("-o,--output", params->output, "Output .csv, .ply or .svg file, or - for CSV on standard output")->required();
+  cmd->add_option("-o,--output", params->output, "Output .csv, .ply or .svg file, or - for CSV on standard output")
+      ->required();
   cmd->add_option("--frame", params->frame, "Frame number")->check(CLI::NonNegativeNumber);
   return [params] { return run_project(*params); };
 }

@@ -28,9 +28,10 @@ int run_render(const RenderParams& p) {
   options.skip_existing = p.skip_existing;
   const RunResult r = run_job(plan, items, options, log);
   if (p.timings)
-    std::fprintf(stderr, "timings: GL set-up %.3f s, rest of mesh load + upload %.3f s, render + readback %.3f s, "
-                 "write %.3f s (%zu frames rendered, %zu skipped)\n", r.setup_s, r.load_s, r.render_s, r.write_s,
-                 r.rendered, r.skipped);
+    std::fprintf(stderr,
+                 "timings: GL set-up %.3f s, rest of mesh load + upload %.3f s, render + readback %.3f s, "
+                 "write %.3f s (%zu frames rendered, %zu skipped)\n",
+                 r.setup_s, r.load_s, r.render_s, r.write_s, r.rendered, r.skipped);
   return kExitOk;
 }
 
@@ -43,7 +44,8 @@ Runner add_render_command(CLI::App& app) {
   add_backend_option(*cmd, params->backend);
   cmd->add_flag("--skip-existing", params->skip_existing,
                 "Skip frames whose output and record (OUTPUT.record.json) match this scene; resumes a killed run");
-  cmd->add_option("--log", params->log, "auto: a progress bar when stderr is a terminal | json: one event per line on stderr | quiet")
+  cmd->add_option("--log", params->log,
+                  "auto: a progress bar when stderr is a terminal | json: one event per line on stderr | quiet")
       ->check(CLI::IsMember({"auto", "json", "quiet"}));
   cmd->add_flag("--timings", params->timings, "Print the time of each stage to stderr");
   return [params] { return run_render(*params); };

@@ -17,8 +17,8 @@ int run_validate(const ValidateParams& p) {
   const Scene scene = load_scene(p.scene);
   // Meshes first: "ok" is printed only when everything loaded.
   const std::vector<Mesh> meshes = p.skip_meshes ? std::vector<Mesh>{} : load_scene_meshes(scene);
-  std::printf("%s: ok (%zu meshes, %dx%d, scene hash %s)\n", p.scene.c_str(), scene.meshes.size(),
-              scene.output.width, scene.output.height, scene.hash.c_str());
+  std::printf("%s: ok (%zu meshes, %dx%d, scene hash %s)\n", p.scene.c_str(), scene.meshes.size(), scene.output.width,
+              scene.output.height, scene.hash.c_str());
   // Per mesh: counts and world-space bounds, which is what one needs to aim a camera.
   for (size_t i = 0; i < meshes.size(); ++i) {
     glm::vec3 lo(INFINITY), hi(-INFINITY);

@@ -37,7 +37,9 @@ int run_verify(const VerifyParams& p) {
   std::string list;
   for (int t : resubmit) list += (list.empty() ? "" : ",") + std::to_string(t);
   if (p.json) {
-    std::printf("%s\n", nlohmann::json{{"items", plan.items.size()}, {"incomplete", bad}, {"resubmit", resubmit}}.dump(2).c_str());
+    std::printf(
+        "%s\n",
+        nlohmann::json{{"items", plan.items.size()}, {"incomplete", bad}, {"resubmit", resubmit}}.dump(2).c_str());
   } else {
     if (by_task && !list.empty()) std::printf("resubmit: %s\n", list.c_str());
     std::fprintf(stderr, "verify: %zu of %zu frames complete\n", plan.items.size() - bad.size(), plan.items.size());
@@ -49,7 +51,8 @@ int run_verify(const VerifyParams& p) {
 
 Runner add_verify_command(CLI::App& app) {
   auto params = std::make_shared<VerifyParams>();
-  CLI::App* cmd = app.add_subcommand("verify", "List a job's missing, damaged or stale frames and the tasks to resubmit; exit 1 when any");
+  CLI::App* cmd = app.add_subcommand(
+      "verify", "List a job's missing, damaged or stale frames and the tasks to resubmit; exit 1 when any");
   add_job_options(*cmd, params->job, true);
   cmd->add_flag("--json", params->json, "Print the incomplete frames and the tasks to resubmit as JSON");
   return [params] { return run_verify(*params); };

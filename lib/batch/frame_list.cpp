@@ -24,7 +24,8 @@ constexpr long long kMaxFrames = 10'000'000;
 
 std::vector<int> parse_frame_list(const std::string& text, const std::string& option) {
   auto fail = [&](const std::string& item, const std::string& why) -> void {
-    throw InputError("", option, "\"" + item + "\" " + why + " in \"" + text + "\"; expected N, A-B or A-B:STEP, comma-separated");
+    throw InputError("", option,
+                     "\"" + item + "\" " + why + " in \"" + text + "\"; expected N, A-B or A-B:STEP, comma-separated");
   };
   if (text.empty()) throw InputError("", option, "is empty; expected frames such as 0-99, 0-99:5 or 1,3,7-9");
   std::vector<int> frames;

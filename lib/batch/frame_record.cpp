@@ -23,10 +23,14 @@ namespace fs = std::filesystem;
 
 const char* frame_state_name(FrameState state) {
   switch (state) {
-    case FrameState::Complete: return "complete";
-    case FrameState::Missing: return "missing";
-    case FrameState::Damaged: return "damaged";
-    case FrameState::Stale: return "stale";
+    case FrameState::Complete:
+      return "complete";
+    case FrameState::Missing:
+      return "missing";
+    case FrameState::Damaged:
+      return "damaged";
+    case FrameState::Stale:
+      return "stale";
   }
   return "?";
 }
@@ -35,8 +39,9 @@ std::string record_path(const std::string& output) { return output + ".record.js
 
 void write_frame_record(const FrameRecord& r, const std::string& output) {
   const nlohmann::json j = {{"polyview", r.polyview}, {"scene", r.scene}, {"scene_hash", r.scene_hash},
-                            {"frame", r.frame}, {"sweep", r.sweep}, {"output", r.output}, {"sha256", r.sha256},
-                            {"bytes", r.bytes}, {"seconds", r.seconds}, {"written", r.written}};
+                            {"frame", r.frame},       {"sweep", r.sweep}, {"output", r.output},
+                            {"sha256", r.sha256},     {"bytes", r.bytes}, {"seconds", r.seconds},
+                            {"written", r.written}};
   write_text_atomically(record_path(output), j.dump(2) + "\n", "the record");
 }
 
@@ -87,9 +92,11 @@ void remove_stale_temporaries(const std::vector<std::string>& outputs) {
     for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
       const std::string file = it->path().filename().string();
       const size_t tmp = file.rfind(".tmp");
-      if (file.size() < 2 || file[0] != '.' || tmp == std::string::npos || !files.count(file.substr(1, tmp - 1))) continue;
+      if (file.size() < 2 || file[0] != '.' || tmp == std::string::npos || !files.count(file.substr(1, tmp - 1)))
+        continue;
       const std::string pid_text = file.substr(tmp + 4);
-      if (pid_text.empty() || pid_text.size() > 9 || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
+      if (pid_text.empty() || pid_text.size() > 9 || pid_text.find_first_not_of("0123456789") != std::string::npos)
+        continue;
       const long pid = std::stol(pid_text);
       if (pid == ::getpid()) continue;
       if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // still running (or not ours to judge)

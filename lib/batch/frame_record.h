@@ -13,23 +13,22 @@
 namespace pv {
 
 struct FrameRecord {
-  std::string polyview;      // version that wrote it
-  std::string scene;         // scene file, as given
-  std::string scene_hash;    // the frame's scene (overrides, sweep values and tracks applied)
+  std::string polyview;    // version that wrote it
+  std::string scene;       // scene file, as given
+  std::string scene_hash;  // the frame's scene (overrides, sweep values and tracks applied)
   int frame = 0;
   nlohmann::json sweep = nlohmann::json::object();  // swept pointer -> value
-  std::string output;        // file name of the output (same folder)
-  std::string sha256;        // of the output's bytes, hex
+  std::string output;                               // file name of the output (same folder)
+  std::string sha256;                               // of the output's bytes, hex
   uint64_t bytes = 0;
-  double seconds = 0.0;      // render + encode
-  std::string written;       // UTC, ISO 8601
+  double seconds = 0.0;  // render + encode
+  std::string written;   // UTC, ISO 8601
 };
 
 enum class FrameState { Complete, Missing, Damaged, Stale };
 const char* frame_state_name(FrameState state);  // "complete" | "missing" | "damaged" | "stale"
 
 std::string record_path(const std::string& output);
-
 
 // Writes the record atomically (temporary file + rename). Throws RuntimeFailure on I/O errors.
 void write_frame_record(const FrameRecord& record, const std::string& output);

@@ -14,7 +14,9 @@ namespace {
 // The most items one job may have: sweeps multiply, and a typo must not plan for hours.
 constexpr size_t kMaxItems = 1'000'000;
 
-std::string value_text(const nlohmann::json& value) { return value.is_string() ? value.get<std::string>() : value.dump(); }
+std::string value_text(const nlohmann::json& value) {
+  return value.is_string() ? value.get<std::string>() : value.dump();
+}
 
 Scene with_output_option(Scene scene, const std::string& output_option) {
   if (!output_option.empty()) {
@@ -56,8 +58,9 @@ JobPlan plan_job(const JobOptions& options) {
     combinations *= static_cast<double>(sweeps.back().values.size());
   }
   if (combinations > static_cast<double>(kMaxItems))
-    throw InputError("", "--sweep", "makes " + std::to_string(static_cast<long long>(combinations)) +
-                                        " combinations; the limit is 1000000 items per job (split the sweep)");
+    throw InputError("", "--sweep",
+                     "makes " + std::to_string(static_cast<long long>(combinations)) +
+                         " combinations; the limit is 1000000 items per job (split the sweep)");
   const SceneSource base = load_scene_source(options.scene, overrides);
   const std::string scene_name = std::filesystem::path(options.scene).stem().string();
   std::map<std::string, size_t> writers;  // output -> item, to find collisions
@@ -80,20 +83,23 @@ JobPlan plan_job(const JobOptions& options) {
       JobItem item{c, frame, "", ""};
       const Scene scene = item_scene(plan, item);  // validates the frame
       if (scene_structure(scene) != structure)
-        throw InputError(options.scene, "/animation", "frame " + std::to_string(frame) +
-                                                         " changes what is loaded (meshes, output size or format, camera or widget counts); "
-                                                         "a sequence cannot, a --sweep can");
+        throw InputError(options.scene, "/animation",
+                         "frame " + std::to_string(frame) +
+                             " changes what is loaded (meshes, output size or format, camera or widget counts); "
+                             "a sequence cannot, a --sweep can");
       names.frame = frame;
       const std::string pattern = options.output.empty() ? scene.output.path : options.output;
-      item.output = expand_output_pattern(pattern, names, options.output.empty() ? options.scene + ": /output/path" : "-o");
+      item.output =
+          expand_output_pattern(pattern, names, options.output.empty() ? options.scene + ": /output/path" : "-o");
       item.scene_hash = scene.hash;
       if (const auto [at, fresh] = writers.emplace(item.output, plan.items.size()); !fresh) {
         const JobItem& other = plan.items[at->second];
-        throw InputError("", options.output.empty() ? "/output/path" : "-o",
-                         "\"" + pattern + "\" names the same file \"" + item.output + "\" for frame " + std::to_string(other.frame) +
-                             (sweeps.empty() ? "" : " of sweep " + plan.combo_sweep[other.combo].dump()) + " and frame " +
-                             std::to_string(frame) + (sweeps.empty() ? "" : " of sweep " + sweep_json.dump()) +
-                             "; add #### or {frame}" + (sweeps.empty() ? "" : " and {sweep}") + " to it");
+        throw InputError(
+            "", options.output.empty() ? "/output/path" : "-o",
+            "\"" + pattern + "\" names the same file \"" + item.output + "\" for frame " + std::to_string(other.frame) +
+                (sweeps.empty() ? "" : " of sweep " + plan.combo_sweep[other.combo].dump()) + " and frame " +
+                std::to_string(frame) + (sweeps.empty() ? "" : " of sweep " + sweep_json.dump()) +
+                "; add #### or {frame}" + (sweeps.empty() ? "" : " and {sweep}") + " to it");
       }
       plan.items.push_back(std::move(item));
     }

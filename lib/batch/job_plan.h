@@ -23,7 +23,7 @@ struct JobOptions {
 };
 
 struct JobItem {
-  size_t combo = 0;        // index into JobPlan::combos
+  size_t combo = 0;  // index into JobPlan::combos
   int frame = 0;
   std::string output;      // expanded output path
   std::string scene_hash;  // of the item's scene (overrides, sweep values, tracks applied)
@@ -31,11 +31,11 @@ struct JobItem {
 
 struct JobPlan {
   std::string scene_file;
-  std::string output_option;               // -o, or ""
-  std::vector<SceneSource> combos;         // one per sweep combination
-  std::vector<nlohmann::json> combo_sweep; // per combination: swept pointer -> value (records)
+  std::string output_option;                // -o, or ""
+  std::vector<SceneSource> combos;          // one per sweep combination
+  std::vector<nlohmann::json> combo_sweep;  // per combination: swept pointer -> value (records)
   std::vector<int> frames;
-  std::vector<JobItem> items;              // combinations outer, frames inner
+  std::vector<JobItem> items;  // combinations outer, frames inner
 };
 
 // Parses the options, loads the scene once and validates every item. Throws InputError naming

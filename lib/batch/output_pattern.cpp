@@ -23,10 +23,13 @@ std::string placeholder_value(const std::string& name, const OutputNameValues& v
   if (name.rfind("frame:", 0) == 0) {
     const std::string spec = name.substr(6);  // "04d"
     int width = 0;
-    const bool ok = spec.size() >= 2 && spec.back() == 'd' &&
-                    std::from_chars(spec.data(), spec.data() + spec.size() - 1, width).ptr == spec.data() + spec.size() - 1 &&
-                    width >= 0 && width <= 12;
-    if (!ok) throw InputError("", option, "\"{" + name + "}\" in \"" + pattern + "\" is not a frame format; expected {frame:04d}");
+    const bool ok =
+        spec.size() >= 2 && spec.back() == 'd' &&
+        std::from_chars(spec.data(), spec.data() + spec.size() - 1, width).ptr == spec.data() + spec.size() - 1 &&
+        width >= 0 && width <= 12;
+    if (!ok)
+      throw InputError("", option,
+                       "\"{" + name + "}\" in \"" + pattern + "\" is not a frame format; expected {frame:04d}");
     return padded(v.frame, width);
   }
   if (name == "name") return v.scene_name;
@@ -39,7 +42,8 @@ std::string placeholder_value(const std::string& name, const OutputNameValues& v
     if (key == name) return value;
   std::string known = "{frame}, {frame:04d}, ####, {name}, {sweep}";
   for (const auto& entry : v.sweep) known += ", {" + entry.first + "}";
-  throw InputError("", option, "\"{" + name + "}\" in \"" + pattern + "\" is not a placeholder; expected one of " + known);
+  throw InputError("", option,
+                   "\"{" + name + "}\" in \"" + pattern + "\" is not a placeholder; expected one of " + known);
 }
 
 }  // namespace
@@ -77,8 +81,9 @@ std::string expand_output_pattern(const std::string& pattern, const OutputNameVa
   const std::filesystem::path path = std::filesystem::path(out).lexically_normal();
   const std::filesystem::path relative = path.lexically_relative(folder);
   if (relative.empty() || *relative.begin() == ".." || relative.is_absolute() || relative == ".")
-    throw InputError("", option, "\"" + out + "\" (from \"" + pattern + "\") would be written outside the output folder \"" +
-                                     folder.string() + "\"");
+    throw InputError("", option,
+                     "\"" + out + "\" (from \"" + pattern + "\") would be written outside the output folder \"" +
+                         folder.string() + "\"");
   return path.string();
 }
 

@@ -79,7 +79,8 @@ SceneRenderer& renderer_for(const JobPlan& plan, size_t combo, ActiveRenderer& a
     const SceneRenderer& r = *active.renderer;
     if (!active.base.widgets.empty()) {
       std::fprintf(stderr, "widgets: %s\n", r.widget_setup().report.c_str());
-      for (const std::string& warning : r.widget_setup().layout.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+      for (const std::string& warning : r.widget_setup().layout.warnings)
+        std::fprintf(stderr, "warning: %s\n", warning.c_str());
     }
     if (active.base.has_panorama) std::fprintf(stderr, "panorama: %s\n", r.panorama_setup().report.c_str());
   }
@@ -123,8 +124,16 @@ RunResult run_job(const JobPlan& plan, const std::vector<size_t>& items, const R
       log.frame_failed(item.frame, item.output, e.what());
       throw;
     }
-    FrameRecord record{kPolyviewVersion, plan.scene_file, item.scene_hash, item.frame, plan.combo_sweep[item.combo],
-                       std::filesystem::path(item.output).filename().string(), "", 0, 0.0, ""};
+    FrameRecord record{kPolyviewVersion,
+                       plan.scene_file,
+                       item.scene_hash,
+                       item.frame,
+                       plan.combo_sweep[item.combo],
+                       std::filesystem::path(item.output).filename().string(),
+                       "",
+                       0,
+                       0.0,
+                       ""};
     // Rethrows an earlier frame's failed write (which the writer logged).
     writer.submit([=, &log, &result]() mutable {
       auto clock = std::chrono::steady_clock::now();

@@ -13,8 +13,10 @@ std::vector<std::string> split_top_level(const std::string& text) {
   for (size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (in_string) {
-      if (c == '\\' && i + 1 < text.size()) parts.back() += text[i++];
-      else if (c == '"') in_string = false;
+      if (c == '\\' && i + 1 < text.size())
+        parts.back() += text[i++];
+      else if (c == '"')
+        in_string = false;
     } else if (c == '"') {
       in_string = true;
     } else if (c == '[' || c == '{') {
@@ -34,12 +36,14 @@ std::vector<std::string> split_top_level(const std::string& text) {
 
 Sweep parse_sweep(const std::string& text) {
   const size_t eq = text.find('=');
-  if (eq == std::string::npos) throw InputError("", "--sweep", "\"" + text + "\" has no '='; expected /json/pointer=v1,v2,...");
+  if (eq == std::string::npos)
+    throw InputError("", "--sweep", "\"" + text + "\" has no '='; expected /json/pointer=v1,v2,...");
   Sweep sweep;
   sweep.pointer = text.substr(0, eq);
   const std::vector<std::string> values = split_top_level(text.substr(eq + 1));
   for (const std::string& v : values) {
-    if (v.empty()) throw InputError("", "--sweep", "\"" + text + "\" has an empty value; expected /json/pointer=v1,v2,...");
+    if (v.empty())
+      throw InputError("", "--sweep", "\"" + text + "\" has an empty value; expected /json/pointer=v1,v2,...");
     sweep.values.push_back(parse_override(sweep.pointer + "=" + v, "--sweep"));
   }
   const nlohmann::json::json_pointer pointer(sweep.pointer);  // parse_override checked it

@@ -22,7 +22,8 @@ void parse_shard(const std::string& text, TaskSelection& s) {
   const int i = slash == std::string::npos ? -1 : whole_number(std::string_view(text).substr(0, slash));
   const int n = slash == std::string::npos ? -1 : whole_number(std::string_view(text).substr(slash + 1));
   if (i < 0 || n < 1 || i >= n)
-    throw InputError("", "--shard", "is \"" + text + "\"; expected i/N with N >= 1 and 0 <= i < N (shards count from 0)");
+    throw InputError("", "--shard",
+                     "is \"" + text + "\"; expected i/N with N >= 1 and 0 <= i < N (shards count from 0)");
   s.shard_index = i;
   s.shard_count = n;
 }
@@ -30,18 +31,22 @@ void parse_shard(const std::string& text, TaskSelection& s) {
 int resolve_task_index(const std::string& text) {
   if (text != "auto") {
     const int value = whole_number(text);
-    if (value < 0) throw InputError("", "--task-index", "is \"" + text + "\"; expected a whole number >= 0 or \"auto\"");
+    if (value < 0)
+      throw InputError("", "--task-index", "is \"" + text + "\"; expected a whole number >= 0 or \"auto\"");
     return value;
   }
   for (const char* name : {"SLURM_ARRAY_TASK_ID", "JOB_COMPLETION_INDEX", "AWS_BATCH_JOB_ARRAY_INDEX"}) {
     const char* value = std::getenv(name);
     if (!value) continue;
     const int index = whole_number(value);
-    if (index < 0) throw InputError("", "--task-index", std::string("auto: ") + name + " is \"" + value + "\"; expected a whole number >= 0");
+    if (index < 0)
+      throw InputError("", "--task-index",
+                       std::string("auto: ") + name + " is \"" + value + "\"; expected a whole number >= 0");
     return index;
   }
-  throw InputError("", "--task-index", "auto: none of SLURM_ARRAY_TASK_ID, JOB_COMPLETION_INDEX, AWS_BATCH_JOB_ARRAY_INDEX "
-                                       "is set; run inside an array job or give the index");
+  throw InputError("", "--task-index",
+                   "auto: none of SLURM_ARRAY_TASK_ID, JOB_COMPLETION_INDEX, AWS_BATCH_JOB_ARRAY_INDEX "
+                   "is set; run inside an array job or give the index");
 }
 
 int task_count(size_t items, int chunk_size) {
@@ -57,20 +62,23 @@ int task_of_item(size_t item, const TaskSelection& s) {
 std::vector<size_t> select_items(size_t items, const TaskSelection& s) {
   if (s.chunk_size > 0 && s.shard_count > 0)
     throw InputError("", "--shard", "cannot be combined with --chunk-size; use one way of splitting the job");
-  if (s.task_index >= 0 && s.chunk_size <= 0) throw InputError("", "--task-index", "needs --chunk-size K (the items per task)");
+  if (s.task_index >= 0 && s.chunk_size <= 0)
+    throw InputError("", "--task-index", "needs --chunk-size K (the items per task)");
   std::vector<size_t> out;
   if (s.chunk_size > 0 && s.task_index >= 0) {
     const int tasks = task_count(items, s.chunk_size);
     if (s.task_index >= tasks)
-      throw InputError("", "--task-index", std::to_string(s.task_index) + " is beyond the " + std::to_string(tasks) +
-                                               " tasks of this job (" + std::to_string(items) + " items, chunk size " +
-                                               std::to_string(s.chunk_size) + "; indices 0-" + std::to_string(tasks - 1) + ")");
+      throw InputError("", "--task-index",
+                       std::to_string(s.task_index) + " is beyond the " + std::to_string(tasks) +
+                           " tasks of this job (" + std::to_string(items) + " items, chunk size " +
+                           std::to_string(s.chunk_size) + "; indices 0-" + std::to_string(tasks - 1) + ")");
     const size_t first = static_cast<size_t>(s.task_index) * static_cast<size_t>(s.chunk_size);
     for (size_t i = first; i < std::min(items, first + static_cast<size_t>(s.chunk_size)); ++i) out.push_back(i);
     return out;
   }
   for (size_t i = 0; i < items; ++i)
-    if (s.shard_count == 0 || static_cast<int>(i % static_cast<size_t>(s.shard_count)) == s.shard_index) out.push_back(i);
+    if (s.shard_count == 0 || static_cast<int>(i % static_cast<size_t>(s.shard_count)) == s.shard_index)
+      out.push_back(i);
   return out;
 }
 

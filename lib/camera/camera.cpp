@@ -40,8 +40,7 @@ glm::mat4 world_to_camera_matrix(const LinearCamera& camera) {
     m[col][1] = b.up[col];
     m[col][2] = -b.forward[col];
   }
-  m[3] = glm::vec4(-glm::dot(b.right, camera.eye), -glm::dot(b.up, camera.eye),
-                   glm::dot(b.forward, camera.eye), 1.0f);
+  m[3] = glm::vec4(-glm::dot(b.right, camera.eye), -glm::dot(b.up, camera.eye), glm::dot(b.forward, camera.eye), 1.0f);
   return m;
 }
 

@@ -34,8 +34,8 @@ glm::vec3 bounds_center(std::span<const glm::vec3> positions, float& diagonal) {
 
 // Section 11.2: the first hit of the ray from the eye along the view direction. The ray starts at
 // the near plane (what is nearer is clipped, so the keyframe does not see it at its center).
-std::vector<glm::vec3> roi_centers(std::span<const PvCamera> keyframes, const RayCaster& caster, const PanoramaOptions& o,
-                                   float model_diagonal) {
+std::vector<glm::vec3> roi_centers(std::span<const PvCamera> keyframes, const RayCaster& caster,
+                                   const PanoramaOptions& o, float model_diagonal) {
   std::vector<glm::vec3> centers;
   for (size_t i = 0; i < keyframes.size(); ++i) {
     const PvCamera& k = keyframes[i];
@@ -43,7 +43,8 @@ std::vector<glm::vec3> roi_centers(std::span<const PvCamera> keyframes, const Ra
     if (!hit.hit)
       throw InputError(o.file, keyframe_where(o, i),
                        "the ray from its eye " + format_point(glm::vec3(k.eye)) + " along its view direction " +
-                           format_point(glm::vec3(k.forward)) + " misses the model, so it has no ROI center; aim it at the model");
+                           format_point(glm::vec3(k.forward)) +
+                           " misses the model, so it has no ROI center; aim it at the model");
     for (size_t j = 0; j < i; ++j)
       if (glm::length(hit.point - centers[j]) <= 1e-6f * model_diagonal)
         throw InputError(o.file, keyframe_where(o, i),
@@ -85,9 +86,11 @@ PanoramaClusters cluster_keyframes(std::span<const PvCamera> keyframes, std::spa
                                    const PanoramaOptions& options) {
   const size_t n = keyframes.size();
   if (n < 2 || n > static_cast<size_t>(kMaxCameras))
-    throw InputError(options.file, options.keyframes_pointer, "has " + std::to_string(n) + " keyframes; expected 2 to " + std::to_string(kMaxCameras));
+    throw InputError(options.file, options.keyframes_pointer,
+                     "has " + std::to_string(n) + " keyframes; expected 2 to " + std::to_string(kMaxCameras));
   if (options.occlusion && normals.size() != positions.size())
-    throw std::invalid_argument("cluster_keyframes: " + std::to_string(normals.size()) + " normals for " + std::to_string(positions.size()) + " positions");
+    throw std::invalid_argument("cluster_keyframes: " + std::to_string(normals.size()) + " normals for " +
+                                std::to_string(positions.size()) + " positions");
   PanoramaClusters out;
   float diagonal = 0.0f;
   const glm::vec3 box_center = bounds_center(positions, diagonal);
@@ -161,7 +164,8 @@ std::vector<PvWeights> panorama_weights(const PanoramaClusters& clusters, std::s
     throw std::invalid_argument("panorama_weights: the pairs, positions and clusters do not belong together");
   // Unit directions towards the next center (the previous one is its negation).
   std::vector<glm::vec3> to_next(pairs.size());
-  for (size_t i = 0; i < pairs.size(); ++i) to_next[i] = (clusters.centers[i + 1] - clusters.centers[i]) / pairs[i].distance;
+  for (size_t i = 0; i < pairs.size(); ++i)
+    to_next[i] = (clusters.centers[i + 1] - clusters.centers[i]) / pairs[i].distance;
   const bool paper = blend == PanoramaBlend::Paper;
   auto share = [&](glm::vec3 p, int i, int j) {
     const PanoramaPair& pair = pairs[std::min(i, j)];
@@ -211,15 +215,17 @@ PanoramaCameras panorama_cameras(std::span<const PvCamera> keyframes, const Pano
 
   if (!options.destinations.empty() && options.destinations.size() != n)
     throw InputError(options.file, options.pointer + "/destinations",
-                     "has " + std::to_string(options.destinations.size()) + " entries; expected one [x, y] per keyframe (" + std::to_string(n) + ")");
+                     "has " + std::to_string(options.destinations.size()) +
+                         " entries; expected one [x, y] per keyframe (" + std::to_string(n) + ")");
   out.destinations = options.destinations;
   if (out.destinations.empty()) {
     for (size_t i = 0; i < n; ++i) {
       const float depth = glsl::pv_view_point(out.average_camera, clusters.centers[i]).z;
       if (!(depth > 0.0f))
         throw InputError(options.file, keyframe_where(options, i),
-                         "its ROI center " + format_point(clusters.centers[i]) + " is not in front of the average camera (depth " +
-                             std::to_string(depth) + "), so it has no initial destination; give \"destinations\"");
+                         "its ROI center " + format_point(clusters.centers[i]) +
+                             " is not in front of the average camera (depth " + std::to_string(depth) +
+                             "), so it has no initial destination; give \"destinations\"");
       out.destinations.push_back(glm::vec2(project_point(out.average_camera, clusters.centers[i])));
     }
   }

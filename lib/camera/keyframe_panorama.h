@@ -25,21 +25,22 @@ const char* panorama_blend_name(PanoramaBlend blend);  // "continuous", "paper"
 struct PanoramaOptions {
   bool occlusion = false;                           // the occlusion check (section 11.2, Fig. 15)
   PanoramaBlend blend = PanoramaBlend::Continuous;  // eq. 5 form
-  std::optional<float> r_out;                       // world units, > 0; default per pair: half the distance of the two centers
-  std::optional<float> r_in;                        // world units, >= 0, < r_out; default: half of the pair's r_out
-  std::vector<glm::vec2> destinations;              // canonical screen, one per keyframe; empty: ROI centers seen by the average camera
-  std::optional<glm::vec3> model_center;            // world; default: center of the vertices' bounding box (occlusion thresholds)
-  std::string file;                                 // the scene file
-  std::string pointer = "/panorama";                // JSON pointer of the panorama object (r_in, r_out, destinations)
+  std::optional<float> r_out;  // world units, > 0; default per pair: half the distance of the two centers
+  std::optional<float> r_in;   // world units, >= 0, < r_out; default: half of the pair's r_out
+  std::vector<glm::vec2>
+      destinations;  // canonical screen, one per keyframe; empty: ROI centers seen by the average camera
+  std::optional<glm::vec3> model_center;  // world; default: center of the vertices' bounding box (occlusion thresholds)
+  std::string file;                       // the scene file
+  std::string pointer = "/panorama";      // JSON pointer of the panorama object (r_in, r_out, destinations)
   std::string keyframes_pointer = "/panorama/keyframes";  // keyframe i is reported at keyframes_pointer + "/" + i
 };
 
 // What depends only on the mesh and the keyframes: compute it once per keyframe set and reuse it
 // across the frames of a sequence.
 struct PanoramaClusters {
-  std::vector<glm::vec3> centers;       // world: ROI center O_i of each keyframe (first hit of its view ray)
-  std::vector<int> nearest;             // per vertex: keyframe with the nearest center (i_closestcam; lowest index on ties)
-  std::vector<int> cluster;             // per vertex: its ROI after the occlusion check (= nearest when off)
+  std::vector<glm::vec3> centers;  // world: ROI center O_i of each keyframe (first hit of its view ray)
+  std::vector<int> nearest;        // per vertex: keyframe with the nearest center (i_closestcam; lowest index on ties)
+  std::vector<int> cluster;        // per vertex: its ROI after the occlusion check (= nearest when off)
   std::vector<float> depth_thresholds;  // per keyframe: view depth (world units along its forward) of the model
                                         // center, depth_i of section 11.2; empty when the check is off
   glm::vec3 model_center{0.0f};         // world: the center the thresholds were taken from

@@ -1,5 +1,6 @@
 // polyview camera: the CPU twin of the vertex program, compiled from the very same sources
-// (shaders/projection.glsl, shaders/singh.glsl, shaders/widgets.glsl) with GLM standing in for GLSL's types and functions.
+// (shaders/projection.glsl, shaders/singh.glsl, shaders/widgets.glsl) with GLM standing in for GLSL's types and
+// functions.
 #pragma once
 
 #include <glm/glm.hpp>

@@ -12,8 +12,8 @@ glm::vec4 camera_rotation(const PvCamera& camera) {
 }
 
 PvWeights camera_weights(const std::array<PvCamera, kMaxCameras>& cameras,
-                         const std::array<PvInfluence, kMaxCameras>& influences, int n, int master,
-                         glm::vec3 p, const std::array<float, kMaxCameras>& painted) {
+                         const std::array<PvInfluence, kMaxCameras>& influences, int n, int master, glm::vec3 p,
+                         const std::array<float, kMaxCameras>& painted) {
   PvWeights raw{};
   for (int i = 0; i < n; ++i) raw.w[i / 4][i % 4] = glsl::pv_raw_weight(cameras[i], influences[i], p, painted[i]);
   return glsl::pv_normalize_weights(raw, n, master);

@@ -13,22 +13,32 @@ namespace pv {
 
 const char* widget_kind_name(WidgetKind kind) {
   switch (kind) {
-    case WidgetKind::Unwrap: return "unwrap";
-    case WidgetKind::Clip: return "clip";
-    case WidgetKind::Fisheye: return "fisheye";
+    case WidgetKind::Unwrap:
+      return "unwrap";
+    case WidgetKind::Clip:
+      return "clip";
+    case WidgetKind::Fisheye:
+      return "fisheye";
   }
   return "unknown";
 }
 
 const char* placement_name(Placement placement) {
   switch (placement) {
-    case Placement::Right: return "right";
-    case Placement::Left: return "left";
-    case Placement::Chained: return "chained";
-    case Placement::Child: return "child";
-    case Placement::Fixed: return "fixed";
-    case Placement::InPlace: return "in_place";
-    case Placement::Unplaced: return "unplaced";
+    case Placement::Right:
+      return "right";
+    case Placement::Left:
+      return "left";
+    case Placement::Chained:
+      return "chained";
+    case Placement::Child:
+      return "child";
+    case Placement::Fixed:
+      return "fixed";
+    case Placement::InPlace:
+      return "in_place";
+    case Placement::Unplaced:
+      return "unplaced";
   }
   return "unknown";
 }
@@ -47,17 +57,14 @@ bool is_empty(const ScreenBox& b) { return b.min.x > b.max.x || b.min.y > b.max.
 glm::vec2 box_size(const ScreenBox& b) { return b.max - b.min; }
 glm::vec2 box_center(const ScreenBox& b) { return 0.5f * (b.min + b.max); }
 ScreenBox translated(const ScreenBox& b, glm::vec2 d) { return {b.min + d, b.max + d}; }
-ScreenBox united(const ScreenBox& a, const ScreenBox& b) {
-  return {glm::min(a.min, b.min), glm::max(a.max, b.max)};
-}
+ScreenBox united(const ScreenBox& a, const ScreenBox& b) { return {glm::min(a.min, b.min), glm::max(a.max, b.max)}; }
 void extend(ScreenBox& b, glm::vec2 p) { b = united(b, {p, p}); }
 
 // True when the boxes come closer than `gap` on both axes (touching boxes, gap 0, are disjoint).
 bool overlaps(const ScreenBox& a, const ScreenBox& b, float gap) {
   if (is_empty(a) || is_empty(b)) return false;
   const float g = gap - kTolerance;
-  return a.min.x < b.max.x + g && b.min.x < a.max.x + g && a.min.y < b.max.y + g &&
-         b.min.y < a.max.y + g;
+  return a.min.x < b.max.x + g && b.min.x < a.max.x + g && a.min.y < b.max.y + g && b.min.y < a.max.y + g;
 }
 bool inside(const ScreenBox& b, const ScreenBox& area) {
   return b.min.x >= area.min.x - kTolerance && b.min.y >= area.min.y - kTolerance &&
@@ -95,9 +102,7 @@ glm::vec2 viewport_scale(const PvCamera& c) { return {c.viewport.x, c.viewport.y
 glm::vec2 cop_of(const PvCamera& c) { return {c.cop.x, c.cop.y}; }
 void set_cop(PvCamera& c, glm::vec2 cop) { c.cop.x = cop.x, c.cop.y = cop.y; }
 // x_s = sx (x + cop_x) + tx: a cop change dc moves every projected point by sx dc (same in y).
-glm::vec2 cop_for_shift(const PvCamera& c, glm::vec2 screen_shift) {
-  return screen_shift / viewport_scale(c);
-}
+glm::vec2 cop_for_shift(const PvCamera& c, glm::vec2 screen_shift) { return screen_shift / viewport_scale(c); }
 // The cop that puts world point p at screen point target (eq. 1: cop = destination center).
 glm::vec2 cop_placing(PvCamera c, glm::vec3 p, glm::vec2 target) {
   set_cop(c, glm::vec2(0.0f));
@@ -107,9 +112,7 @@ glm::vec2 cop_placing(PvCamera c, glm::vec3 p, glm::vec2 target) {
 std::string widget_name(const std::vector<LayoutWidget>& widgets, int k) {
   return "widget " + std::to_string(k) + " (" + widget_kind_name(widgets[k].kind) + ")";
 }
-std::string widget_pointer(int k, const char* key) {
-  return "/widgets/" + std::to_string(k) + "/" + key;
-}
+std::string widget_pointer(int k, const char* key) { return "/widgets/" + std::to_string(k) + "/" + key; }
 
 // ---- Relations: indices in range, no cycles, a chain is a list within one parent.
 
@@ -117,8 +120,8 @@ void check_index(const std::vector<LayoutWidget>& widgets, int k, int index, con
   const int n = static_cast<int>(widgets.size());
   if (index < -1 || index >= n)
     throw InputError("", widget_pointer(k, key),
-                     "is " + std::to_string(index) + "; no widget has that index (0.." +
-                         std::to_string(n - 1) + ", or -1 for none)");
+                     "is " + std::to_string(index) + "; no widget has that index (0.." + std::to_string(n - 1) +
+                         ", or -1 for none)");
   if (index == k) throw InputError("", widget_pointer(k, key), "refers to the widget itself");
 }
 
@@ -159,12 +162,12 @@ void check_relations(const std::vector<LayoutWidget>& widgets) {
 // A chain's automatic members, head first; an unchained widget is a row of one.
 struct Row {
   std::vector<int> members;
-  int parent = -1;        // the members' parent; -1 = top level (the pan/zoom loop applies)
-  int anchor = -1;        // a fixed widget the row continues after; -1 = placed by the rules
-  bool clip = false;      // headed by a clipping widget: a row of the clipping stack
-  bool possible = true;   // small enough to fit on screen at all
-  int side = 0;           // placed: the Direction it was laid out in (kRight for a top-level tie)
-  ScreenBox box;          // placed: the union of its members' boxes
+  int parent = -1;       // the members' parent; -1 = top level (the pan/zoom loop applies)
+  int anchor = -1;       // a fixed widget the row continues after; -1 = placed by the rules
+  bool clip = false;     // headed by a clipping widget: a row of the clipping stack
+  bool possible = true;  // small enough to fit on screen at all
+  int side = 0;          // placed: the Direction it was laid out in (kRight for a top-level tie)
+  ScreenBox box;         // placed: the union of its members' boxes
 };
 
 // Invariant: once done[k], camera[k] is widget k's final local camera and box[k] its volume's box.
@@ -172,11 +175,11 @@ struct Layout {
   Layout(const std::vector<LayoutWidget>& w, const LayoutOptions& o) : widgets(w), options(o) {}
   const std::vector<LayoutWidget>& widgets;
   const LayoutOptions& options;
-  ScreenBox usable;                      // the screen less the margin
-  std::vector<PvCamera> camera;          // per widget: local camera, cop 0 until placed (clip: fitted zoom)
-  std::vector<ScreenBox> box0;           // the volume's box under camera[k] with cop 0
-  std::vector<ScreenBox> box;            // placed box (for a row member: box0 shifted by the cop)
-  std::vector<bool> done;                // box and camera final
+  ScreenBox usable;              // the screen less the margin
+  std::vector<PvCamera> camera;  // per widget: local camera, cop 0 until placed (clip: fitted zoom)
+  std::vector<ScreenBox> box0;   // the volume's box under camera[k] with cop 0
+  std::vector<ScreenBox> box;    // placed box (for a row member: box0 shifted by the cop)
+  std::vector<bool> done;        // box and camera final
   std::vector<Row> rows;
   LayoutResult result;
 };
@@ -206,8 +209,8 @@ ScreenBox lay_row(Layout& L, const Row& row, int dir, float edge, float across_c
     const glm::vec2 s = box_size(L.box0[k]);
     const float along = horizontal ? s.x : s.y;
     const float start = sign > 0.0f ? edge : edge - along;
-    const glm::vec2 target_min = horizontal ? glm::vec2(start, across_center - 0.5f * s.y)
-                                            : glm::vec2(across_center - 0.5f * s.x, start);
+    const glm::vec2 target_min =
+        horizontal ? glm::vec2(start, across_center - 0.5f * s.y) : glm::vec2(across_center - 0.5f * s.x, start);
     L.box[k] = translated(L.box0[k], target_min - L.box0[k].min);
     row_box = united(row_box, L.box[k]);
     edge += sign * along;
@@ -258,8 +261,8 @@ bool starts_row(Layout& L, int k, int& anchor) {
   anchor = -1;
   if (pred < 0 || L.result.widgets[pred].placement == Placement::Unplaced) return true;
   if (L.widgets[pred].kind == WidgetKind::Fisheye) {
-    L.result.warnings.push_back(widget_name(L.widgets, k) + ": chained after fish-eye widget " +
-                                std::to_string(pred) + ", which is not laid out; placed as a chain head");
+    L.result.warnings.push_back(widget_name(L.widgets, k) + ": chained after fish-eye widget " + std::to_string(pred) +
+                                ", which is not laid out; placed as a chain head");
     return true;
   }
   if (!L.widgets[pred].automatic) anchor = pred;  // continues after a fixed destination
@@ -346,8 +349,7 @@ void place_clip_stack(Layout& L, const ScreenBox& model, int side, std::vector<S
   for (const Row& row : L.rows)
     if (row.clip && is_top_level(row)) height += row_extent(L, row, true).y + m;
   if (height <= 0.0f) return;
-  float top = clamp_center(box_center(model).y, 0.5f * height, L.usable.min.y, L.usable.max.y) +
-              0.5f * height;
+  float top = clamp_center(box_center(model).y, 0.5f * height, L.usable.min.y, L.usable.max.y) + 0.5f * height;
   const float edge = side == kRight ? model.max.x + m : model.min.x - m;
   for (Row& row : L.rows) {
     if (!row.clip || !is_top_level(row)) continue;
@@ -514,9 +516,8 @@ void lay_row_beside(Layout& L, const Row& row, const ScreenBox& ref, int dir, fl
   const bool horizontal = dir == kRight || dir == kLeft;
   const std::array<float, 4> edge = {ref.max.x + gap, ref.min.x - gap, ref.max.y + gap, ref.min.y - gap};
   const float half = 0.5f * row_extent(L, row, horizontal).y;
-  const float across = horizontal
-                           ? clamp_center(box_center(ref).y, half, L.usable.min.y, L.usable.max.y)
-                           : clamp_center(box_center(ref).x, half, L.usable.min.x, L.usable.max.x);
+  const float across = horizontal ? clamp_center(box_center(ref).y, half, L.usable.min.y, L.usable.max.y)
+                                  : clamp_center(box_center(ref).x, half, L.usable.min.x, L.usable.max.x);
   lay_row(L, row, dir, edge[dir], across);
 }
 
@@ -528,8 +529,8 @@ void place_dependent_row(Layout& L, const Row& row, const std::vector<ScreenBox>
   const bool anchored = row.anchor >= 0;
   const int ref_widget = anchored ? row.anchor : row.parent;
   const ScreenBox ref = L.box[ref_widget];
-  const std::array<float, 4> room = {L.usable.max.x - ref.max.x, ref.min.x - L.usable.min.x,
-                                     L.usable.max.y - ref.max.y, ref.min.y - L.usable.min.y};
+  const std::array<float, 4> room = {L.usable.max.x - ref.max.x, ref.min.x - L.usable.min.x, L.usable.max.y - ref.max.y,
+                                     ref.min.y - L.usable.min.y};
   std::array<int, 4> order = {kRight, kLeft, kUp, kDown};
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return room[a] > room[b]; });
   if (anchored) order[0] = kRight;
@@ -556,8 +557,7 @@ void place_dependent_row(Layout& L, const Row& row, const std::vector<ScreenBox>
 std::vector<ScreenBox> placed_boxes(const Layout& L) {
   std::vector<ScreenBox> boxes = {L.result.model_box};
   for (size_t k = 0; k < L.widgets.size(); ++k)
-    if (L.done[k] && L.widgets[k].kind != WidgetKind::Fisheye &&
-        L.result.widgets[k].placement != Placement::Unplaced)
+    if (L.done[k] && L.widgets[k].kind != WidgetKind::Fisheye && L.result.widgets[k].placement != Placement::Unplaced)
       boxes.push_back(L.box[k]);
   return boxes;
 }
@@ -587,8 +587,10 @@ void place_dependents(Layout& L, const PvCamera& D0, const PvCamera& D1) {
     for (const Row& row : L.rows) {
       const int ref = row.anchor >= 0 ? row.anchor : row.parent;
       if (is_top_level(row) || L.done[row.members[0]] || !L.done[ref]) continue;
-      if (L.result.widgets[ref].placement == Placement::Unplaced) mark_unplaced_row(L, row, ref);
-      else place_dependent_row(L, row, placed_boxes(L));
+      if (L.result.widgets[ref].placement == Placement::Unplaced)
+        mark_unplaced_row(L, row, ref);
+      else
+        place_dependent_row(L, row, placed_boxes(L));
       progress = true;
     }
   }
@@ -624,9 +626,12 @@ std::string json_box(const ScreenBox& b) {
 std::string json_string(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\', out += c;
-    else if (static_cast<unsigned char>(c) < 0x20) out += ' ';
-    else out += c;
+    if (c == '"' || c == '\\')
+      out += '\\', out += c;
+    else if (static_cast<unsigned char>(c) < 0x20)
+      out += ' ';
+    else
+      out += c;
   }
   return out + "\"";
 }
@@ -660,13 +665,13 @@ LayoutResult layout_destinations(const PvCamera& default_camera, const std::vect
 
 std::string layout_report(const LayoutResult& r) {
   const PvCamera& D = r.default_camera;
-  std::string out = "{\"default_camera\": {\"cop\": " + json_vec2(cop_of(D)) +
-                    ", \"zoom\": " + json_number(D.lens.x) + "}, \"steps\": " + std::to_string(r.steps) +
-                    ", \"model_box\": " + json_box(r.model_box) + ", \"widgets\": [";
+  std::string out = "{\"default_camera\": {\"cop\": " + json_vec2(cop_of(D)) + ", \"zoom\": " + json_number(D.lens.x) +
+                    "}, \"steps\": " + std::to_string(r.steps) + ", \"model_box\": " + json_box(r.model_box) +
+                    ", \"widgets\": [";
   for (size_t k = 0; k < r.widgets.size(); ++k) {
     const WidgetDestination& w = r.widgets[k];
-    out += std::string(k ? ", " : "") + "{\"kind\": \"" + widget_kind_name(w.kind) +
-           "\", \"placement\": \"" + placement_name(w.placement) + "\", \"box\": " + json_box(w.box) +
+    out += std::string(k ? ", " : "") + "{\"kind\": \"" + widget_kind_name(w.kind) + "\", \"placement\": \"" +
+           placement_name(w.placement) + "\", \"box\": " + json_box(w.box) +
            ", \"cop\": " + json_vec2(cop_of(w.local)) + ", \"zoom\": " + json_number(w.local.lens.x) +
            ", \"fits\": " + (w.fits ? "true" : "false") + "}";
   }

@@ -35,17 +35,17 @@ struct ScreenBox {
 // One widget as the layout sees it. Indices refer to the widgets vector (scene order).
 struct LayoutWidget {
   WidgetKind kind = WidgetKind::Unwrap;
-  bool automatic = true;           // false: fixed destination (fixed_center, fixed_scale)
-  glm::vec2 fixed_center{0.0f};    // canonical screen: where the volume center is put
-  float fixed_scale = 1.0f;        // > 0: the local camera's zoom (lens.x) is multiplied by it
-  int parent = -1;                 // parent widget (its local camera is this one's default camera); -1 = none
-  int chain = -1;                  // previous widget of its chain; -1 = none (chain head or unchained)
+  bool automatic = true;                 // false: fixed destination (fixed_center, fixed_scale)
+  glm::vec2 fixed_center{0.0f};          // canonical screen: where the volume center is put
+  float fixed_scale = 1.0f;              // > 0: the local camera's zoom (lens.x) is multiplied by it
+  int parent = -1;                       // parent widget (its local camera is this one's default camera); -1 = none
+  int chain = -1;                        // previous widget of its chain; -1 = none (chain head or unchained)
   std::vector<glm::vec3> volume_points;  // world: points whose box bounds the source volume
                                          // (a box's 8 corners, the corners of a sphere's r_out cube);
                                          // their mean is the volume center
-  PvCamera local{};  // the local camera as built before layout, from the default camera as given
-                     // (the parent's local camera as given, for a child). Its cop is replaced,
-                     // except for Fixed/InPlace rules, which also set it.
+  PvCamera local{};                      // the local camera as built before layout, from the default camera as given
+                                         // (the parent's local camera as given, for a child). Its cop is replaced,
+                                         // except for Fixed/InPlace rules, which also set it.
 };
 
 struct LayoutOptions {
@@ -58,18 +58,18 @@ struct LayoutOptions {
 struct WidgetDestination {
   WidgetKind kind = WidgetKind::Unwrap;
   Placement placement = Placement::Right;
-  PvCamera local{};   // the local camera with its destination applied (cop; zoom for clip/fixed/fish-eye)
-  ScreenBox box;      // canonical screen: the volume points projected by `local`
-  bool fits = true;   // box inside the screen (margin kept) and clear of p_m and the other boxes;
-                      // always true for Fixed and InPlace (not checked)
+  PvCamera local{};  // the local camera with its destination applied (cop; zoom for clip/fixed/fish-eye)
+  ScreenBox box;     // canonical screen: the volume points projected by `local`
+  bool fits = true;  // box inside the screen (margin kept) and clear of p_m and the other boxes;
+                     // always true for Fixed and InPlace (not checked)
 };
 
 struct LayoutResult {
-  PvCamera default_camera{};              // the default camera after pan (cop) and zoom-out (lens.x)
-  ScreenBox model_box;                    // p_m under default_camera
-  std::vector<WidgetDestination> widgets; // one per input widget, same order
-  std::vector<std::string> warnings;      // e.g. "widget 2 (unwrap): no placement fits ..."
-  int steps = 0;                          // pan/zoom steps applied to the default camera
+  PvCamera default_camera{};               // the default camera after pan (cop) and zoom-out (lens.x)
+  ScreenBox model_box;                     // p_m under default_camera
+  std::vector<WidgetDestination> widgets;  // one per input widget, same order
+  std::vector<std::string> warnings;       // e.g. "widget 2 (unwrap): no placement fits ..."
+  int steps = 0;                           // pan/zoom steps applied to the default camera
 };
 
 // The destination of every widget, and the default camera panned and zoomed out until the
@@ -78,10 +78,8 @@ struct LayoutResult {
 // in a warning naming the widget. Throws InputError for bad relations (an index out of range, a
 // cycle, two widgets chained after the same one, a chain across different parents) or
 // fixed_scale <= 0. model_points: world, e.g. the bounding-box corners of every mesh.
-LayoutResult layout_destinations(const PvCamera& default_camera,
-                                 const std::vector<glm::vec3>& model_points,
-                                 const std::vector<LayoutWidget>& widgets,
-                                 const LayoutOptions& options = {});
+LayoutResult layout_destinations(const PvCamera& default_camera, const std::vector<glm::vec3>& model_points,
+                                 const std::vector<LayoutWidget>& widgets, const LayoutOptions& options = {});
 
 // The result as one line of JSON, for the log and the image metadata: the default camera's cop
 // and zoom, steps, p_m, each widget's kind, placement, box, cop, zoom and fits, and the warnings.

@@ -11,7 +11,6 @@ namespace pv {
 // Writes `text` to `path` atomically, creating the folder. `what` names the
 // file in the RuntimeFailure thrown when it cannot be written (e.g. "the
 // record"); no temporary is left.
-void write_text_atomically(const std::filesystem::path &path,
-                           const std::string &text, const std::string &what);
+void write_text_atomically(const std::filesystem::path& path, const std::string& text, const std::string& what);
 
-} // namespace pv
+}  // namespace pv

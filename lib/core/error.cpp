@@ -2,8 +2,7 @@
 
 namespace pv {
 
-std::string format_diagnostic(const std::string& file, const std::string& where,
-                              const std::string& message) {
+std::string format_diagnostic(const std::string& file, const std::string& where, const std::string& message) {
   std::string out;
   if (!file.empty()) out += file + ": ";
   if (!where.empty()) out += where + ": ";

@@ -27,7 +27,6 @@ class RuntimeFailure : public std::runtime_error {
 };
 
 // "FILE: WHERE: message", leaving out empty parts.
-std::string format_diagnostic(const std::string& file, const std::string& where,
-                              const std::string& message);
+std::string format_diagnostic(const std::string& file, const std::string& where, const std::string& message);
 
 }  // namespace pv

@@ -7,6 +7,6 @@
 namespace pv {
 
 // Hex sha256 of a file's bytes; "" when it cannot be read.
-std::string sha256_file(const std::string &path);
+std::string sha256_file(const std::string& path);
 
-} // namespace pv
+}  // namespace pv

@@ -20,7 +20,8 @@ void ProgressLog::begin(size_t frames) {
 
 void ProgressLog::frame_started(int frame, const std::string& output) {
   std::lock_guard lock(mutex_);
-  if (style_ == LogStyle::Json) emit(nlohmann::json{{"event", "frame_started"}, {"frame", frame}, {"output", output}}.dump());
+  if (style_ == LogStyle::Json)
+    emit(nlohmann::json{{"event", "frame_started"}, {"frame", frame}, {"output", output}}.dump());
 }
 
 void ProgressLog::frame_written(int frame, const std::string& output, double seconds) {
@@ -50,7 +51,8 @@ void ProgressLog::end() {
   std::lock_guard lock(mutex_);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   if (style_ == LogStyle::Json)
-    emit(nlohmann::json{{"event", "finished"}, {"frames", done_}, {"rendered", rendered_}, {"seconds", seconds}}.dump());
+    emit(
+        nlohmann::json{{"event", "finished"}, {"frames", done_}, {"rendered", rendered_}, {"seconds", seconds}}.dump());
   if (bar_) std::fputc('\n', stream_);
 }
 

@@ -6,9 +6,12 @@ namespace pv {
 
 std::string_view backend_name(Backend backend) {
   switch (backend) {
-    case Backend::Auto: return "auto";
-    case Backend::Egl: return "egl";
-    case Backend::OSMesa: return "osmesa";
+    case Backend::Auto:
+      return "auto";
+    case Backend::Egl:
+      return "egl";
+    case Backend::OSMesa:
+      return "osmesa";
   }
   return "auto";
 }
@@ -50,8 +53,8 @@ std::unique_ptr<GlContext> create_gl_context(Backend backend) {
   if (backend != Backend::OSMesa) context = try_egl_contexts(tried);
   if (!context && backend != Backend::Egl) context = try_osmesa_context(tried);
   if (context) return context;
-  std::string message = "no usable OpenGL 4.5 core context (backend " +
-                        std::string(backend_name(backend)) + "); tried:";
+  std::string message =
+      "no usable OpenGL 4.5 core context (backend " + std::string(backend_name(backend)) + "); tried:";
   for (const std::string& t : tried) message += " [" + t + "]";
   throw RuntimeFailure(message);
 }

@@ -18,8 +18,8 @@ std::string_view backend_name(Backend backend);
 bool parse_backend(std::string_view name, Backend& backend);  // "auto" | "egl" | "osmesa"
 
 struct ContextInfo {
-  std::string backend;   // "egl-device", "egl-surfaceless" or "osmesa"
-  std::string device;    // EGL device description, when there is one
+  std::string backend;  // "egl-device", "egl-surfaceless" or "osmesa"
+  std::string device;   // EGL device description, when there is one
   std::string vendor, renderer, version, glsl_version;
   int max_samples = 0;
   int max_texture_size = 0;

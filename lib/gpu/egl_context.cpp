@@ -22,9 +22,7 @@ class EglContext : public GlContext {
   std::string setup(std::string backend, std::string device) {
     info_.backend = std::move(backend);
     info_.device = std::move(device);
-    return finish_setup([](const char* name) {
-      return reinterpret_cast<void*>(eglGetProcAddress(name));
-    });
+    return finish_setup([](const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); });
   }
 
  private:
@@ -59,9 +57,9 @@ std::string make_current_context(EGLDisplay display, EGLContext& context) {
     eglTerminate(display);
     return "no OpenGL config";
   }
-  const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-                                    EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                    EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+  const EGLint context_attribs[] = {
+      EGL_CONTEXT_MAJOR_VERSION,           4,       EGL_CONTEXT_MINOR_VERSION, 5, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
   context = eglCreateContext(display, config, EGL_NO_CONTEXT, context_attribs);
   if (context == EGL_NO_CONTEXT) {
     eglTerminate(display);
@@ -75,8 +73,8 @@ std::string make_current_context(EGLDisplay display, EGLContext& context) {
   return "";
 }
 
-std::unique_ptr<GlContext> try_display(EGLDisplay display, const std::string& backend,
-                                       const std::string& device, std::vector<std::string>& tried) {
+std::unique_ptr<GlContext> try_display(EGLDisplay display, const std::string& backend, const std::string& device,
+                                       std::vector<std::string>& tried) {
   EGLContext context = EGL_NO_CONTEXT;
   std::string error = make_current_context(display, context);
   if (error.empty()) {
@@ -96,10 +94,8 @@ struct EglDevice {
 
 std::vector<EglDevice> list_devices() {
   std::vector<EglDevice> devices;
-  auto query_devices =
-      reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-  auto query_string = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(
-      eglGetProcAddress("eglQueryDeviceStringEXT"));
+  auto query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+  auto query_string = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
   if (!query_devices || !query_string) return devices;
   EGLDeviceEXT handles[16];
   EGLint count = 0;
@@ -107,9 +103,8 @@ std::vector<EglDevice> list_devices() {
   for (EGLint i = 0; i < count; ++i) {
     const char* ext = query_string(handles[i], EGL_EXTENSIONS);
     const bool software = has_extension(ext, "EGL_MESA_device_software");
-    const char* node = has_extension(ext, "EGL_EXT_device_drm")
-                           ? query_string(handles[i], EGL_DRM_DEVICE_FILE_EXT)
-                           : nullptr;
+    const char* node =
+        has_extension(ext, "EGL_EXT_device_drm") ? query_string(handles[i], EGL_DRM_DEVICE_FILE_EXT) : nullptr;
     std::string name = node ? node : (software ? "software" : "device " + std::to_string(i));
     devices.push_back({handles[i], software, name});
   }
@@ -120,8 +115,8 @@ std::vector<EglDevice> list_devices() {
 
 std::unique_ptr<GlContext> try_egl_contexts(std::vector<std::string>& tried) {
   const char* client_ext = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-  auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-      eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto get_platform_display =
+      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (!client_ext || !get_platform_display) {
     tried.push_back("egl: no client extensions / eglGetPlatformDisplayEXT");
     return nullptr;

@@ -60,7 +60,9 @@ std::string widget_constants(const PvWidgetBlock& widgets) {
 std::string program_defines(const PvSingh& singh, const SinghOptions& options, const PvWidgetBlock* widgets,
                             const FrameRequest& request) {
   const bool on = singh.setup.x > 0;
-  auto define = [](const char* name, int value) { return std::string("#define ") + name + " " + std::to_string(value) + "\n"; };
+  auto define = [](const char* name, int value) {
+    return std::string("#define ") + name + " " + std::to_string(value) + "\n";
+  };
   std::string d = define("PV_SINGH", on);
   d += define("PV_SINGH_PAINTED", on && options.painted);
   d += define("PV_SINGH_BLENDED_LIGHTING", on && options.blended_lighting);
@@ -68,7 +70,8 @@ std::string program_defines(const PvSingh& singh, const SinghOptions& options, c
   d += define("PV_OUT_DEPTH", on && request.read_depth);
   d += define("PV_OUT_DOMINANT", on && request.singh_dominant);
   d += define("PV_OUT_WEIGHTS", on && request.singh_weights);
-  if (on) d += define("PV_SINGH_COUNT", singh.setup.x) + define("PV_SINGH_BLEND", singh.setup.z) + singh_constants(singh);
+  if (on)
+    d += define("PV_SINGH_COUNT", singh.setup.x) + define("PV_SINGH_BLEND", singh.setup.z) + singh_constants(singh);
   d += define("PV_WIDGETS", on && widgets);
   d += on && widgets ? widget_constants(*widgets) : define("PV_WIDGET_HARD", 0);
   return d;
@@ -99,7 +102,8 @@ MeshRenderer::MeshRenderer(GlContext& context)
 
 MeshRenderer::~MeshRenderer() {
   for (GpuMesh& m : meshes_) {
-    const GLuint buffers[] = {m.positions, m.normals, m.indices, m.painted, m.singh_clip, m.singh_lighting, m.singh_weights, m.groups};
+    const GLuint buffers[] = {m.positions,  m.normals,        m.indices,       m.painted,
+                              m.singh_clip, m.singh_lighting, m.singh_weights, m.groups};
     gl_.DeleteBuffers(8, buffers);  // zeros are ignored
     gl_.DeleteVertexArrays(1, &m.vao);
   }
@@ -174,7 +178,8 @@ namespace {
 
 // A buffer of `bytes`, made on first use; attribute `first`.. of `vao` read it as `count` vec4s
 // per vertex, through vertex-buffer binding `first`.
-void ensure_attribute_buffer(const GlApi& gl, GLuint vao, GLuint& buffer, GLsizeiptr bytes, GLuint first, GLuint count) {
+void ensure_attribute_buffer(const GlApi& gl, GLuint vao, GLuint& buffer, GLsizeiptr bytes, GLuint first,
+                             GLuint count) {
   if (buffer) return;
   gl.CreateBuffers(1, &buffer);
   gl.NamedBufferData(buffer, bytes, nullptr, GL_DYNAMIC_COPY);
@@ -193,7 +198,8 @@ void MeshRenderer::run_singh_pass(GpuMesh& m, const glm::mat4& model, GLuint com
   const GLsizeiptr n = m.vertex_count;
   ensure_attribute_buffer(gl_, m.vao, m.singh_clip, n * 16, 2, 1);
   ensure_attribute_buffer(gl_, m.vao, m.singh_lighting, n * 32, 3, 2);  // rotation (blended lighting), facing eye
-  if (request.singh_weights || request.singh_dominant) ensure_attribute_buffer(gl_, m.vao, m.singh_weights, n * 64, 5, 4);
+  if (request.singh_weights || request.singh_dominant)
+    ensure_attribute_buffer(gl_, m.vao, m.singh_weights, n * 64, 5, 4);
   if (use_widgets_ && !m.groups) {  // one float per vertex, attribute 9
     gl_.CreateBuffers(1, &m.groups);
     gl_.NamedBufferData(m.groups, n * 4, nullptr, GL_DYNAMIC_COPY);
@@ -245,8 +251,8 @@ void MeshRenderer::set_draw_uniforms(GLuint program, const glm::mat4& model, con
   }
 }
 
-Image MeshRenderer::render(const PvCamera& camera, const FrameLighting& lighting,
-                           const std::vector<DrawItem>& items, const FrameRequest& request) {
+Image MeshRenderer::render(const PvCamera& camera, const FrameLighting& lighting, const std::vector<DrawItem>& items,
+                           const FrameRequest& request) {
   const bool singh = singh_.setup.x > 0;
   TargetFormat format = request.target;
   format.depth_bits = singh && request.read_depth;
@@ -266,8 +272,10 @@ Image MeshRenderer::render(const PvCamera& camera, const FrameLighting& lighting
     if (singh) run_singh_pass(m, item.model, p.compute, request);
     gl_.UseProgram(program);
     set_draw_uniforms(program, item.model, item.color);
-    if (item.cull_back_faces) gl_.Enable(GL_CULL_FACE);
-    else gl_.Disable(GL_CULL_FACE);
+    if (item.cull_back_faces)
+      gl_.Enable(GL_CULL_FACE);
+    else
+      gl_.Disable(GL_CULL_FACE);
     gl_.BindVertexArray(m.vao);
     gl_.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
   }
@@ -305,8 +313,7 @@ void MeshRenderer::read_singh_outputs(const TargetReadback& extras, Image& image
     image.channels.push_back({"singh.dominant", std::vector<float>(extras.dominant.begin(), extras.dominant.end())});
 }
 
-std::vector<glm::vec4> MeshRenderer::capture_clip_positions(int mesh, const glm::mat4& model,
-                                                            const PvCamera& camera) {
+std::vector<glm::vec4> MeshRenderer::capture_clip_positions(int mesh, const glm::mat4& model, const PvCamera& camera) {
   GpuMesh& m = meshes_.at(static_cast<size_t>(mesh));
   GLuint buffer = 0;
   gl_.CreateBuffers(1, &buffer);

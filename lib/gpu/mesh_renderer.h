@@ -30,18 +30,18 @@ struct FrameLighting {
 };
 
 struct DrawItem {
-  int mesh = -1;                   // id from MeshRenderer::upload
-  glm::mat4 model{1.0f};           // object -> world
-  glm::vec3 color{0.8f};           // linear RGB base color
-  bool cull_back_faces = false;    // skip triangles facing away (counter-clockwise = front)
+  int mesh = -1;                 // id from MeshRenderer::upload
+  glm::mat4 model{1.0f};         // object -> world
+  glm::vec3 color{0.8f};         // linear RGB base color
+  bool cull_back_faces = false;  // skip triangles facing away (counter-clockwise = front)
 };
 
 struct FrameRequest {
   TargetFormat target;
-  glm::vec4 background{0.0f};  // linear RGBA, premultiplied; alpha 0 = transparent
-  bool read_depth = false;     // fill Image::depth with view depth (Singh: along the master's axis)
-  bool singh_weights = false;  // Singh frames: Image::channels "singh.w0".. (interpolated weights times coverage)
-  bool singh_dominant = false; // Singh frames: Image::channels "singh.dominant" (largest weight's index, -1 = none)
+  glm::vec4 background{0.0f};   // linear RGBA, premultiplied; alpha 0 = transparent
+  bool read_depth = false;      // fill Image::depth with view depth (Singh: along the master's axis)
+  bool singh_weights = false;   // Singh frames: Image::channels "singh.w0".. (interpolated weights times coverage)
+  bool singh_dominant = false;  // Singh frames: Image::channels "singh.dominant" (largest weight's index, -1 = none)
 };
 
 // Choices of a Singh setup that change its vertex program.
@@ -68,15 +68,16 @@ class MeshRenderer {
   // default camera and the widgets' local cameras, blended as points): the weights then come
   // from the volumes (shaders/widgets.glsl). set_singh again without this ends widget frames.
   void set_widgets(const PvWidgetBlock& widgets);
-  Image render(const PvCamera& camera, const FrameLighting& lighting,
-               const std::vector<DrawItem>& items, const FrameRequest& request);
+  Image render(const PvCamera& camera, const FrameLighting& lighting, const std::vector<DrawItem>& items,
+               const FrameRequest& request);
   // gl_Position of every vertex of a mesh, as the vertex program computes it.
   std::vector<glm::vec4> capture_clip_positions(int mesh, const glm::mat4& model, const PvCamera& camera);
 
  private:
   struct GpuMesh {
     GLuint vao = 0, positions = 0, normals = 0, indices = 0, painted = 0;
-    GLuint singh_clip = 0, singh_lighting = 0, singh_weights = 0, groups = 0;  // the compute pass's output, made on first use
+    GLuint singh_clip = 0, singh_lighting = 0, singh_weights = 0,
+           groups = 0;  // the compute pass's output, made on first use
     GLsizei vertex_count = 0, index_count = 0;
   };
   void set_frame_uniforms(const PvCamera& camera, const FrameLighting& lighting);

@@ -16,12 +16,9 @@ class OSMesaGlContext : public GlContext {
   explicit OSMesaGlContext(OSMesaContext context) : context_(context) {}
   ~OSMesaGlContext() override { OSMesaDestroyContext(context_); }
   std::string setup() {
-    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1))
-      return "OSMesaMakeCurrent failed";
+    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) return "OSMesaMakeCurrent failed";
     info_.backend = "osmesa";
-    return finish_setup([](const char* name) {
-      return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
-    });
+    return finish_setup([](const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); });
   }
 
  private:
@@ -41,9 +38,17 @@ std::unique_ptr<GlContext> try_osmesa_context(std::vector<std::string>& tried) {
       return nullptr;
     }
   }
-  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
-                         OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                         OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         24,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         4,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         5,
+                         0};
   OSMesaContext raw = OSMesaCreateContextAttribs(attribs, nullptr);
   if (raw == nullptr) {
     tried.push_back("osmesa: OSMesaCreateContextAttribs(4.5 core) failed");

@@ -8,8 +8,16 @@ namespace {
 
 GLuint compile_stage(const GlApi& gl, GLenum stage, const char* body, const char* stage_name,
                      const std::string& defines) {
-  const char* parts[] = {"#version 450 core\n#define PV_FN\n", defines.c_str(), "\n", shaders::projection_glsl, "\n",
-                         shaders::singh_glsl, "\n", shaders::widgets_glsl, "\n#line 1 1\n", body};
+  const char* parts[] = {"#version 450 core\n#define PV_FN\n",
+                         defines.c_str(),
+                         "\n",
+                         shaders::projection_glsl,
+                         "\n",
+                         shaders::singh_glsl,
+                         "\n",
+                         shaders::widgets_glsl,
+                         "\n#line 1 1\n",
+                         body};
   const GLuint shader = gl.CreateShader(stage);
   gl.ShaderSource(shader, 10, parts, nullptr);
   gl.CompileShader(shader);
@@ -34,8 +42,8 @@ GLuint build_program(const GlApi& gl, const char* vertex_source, const char* fra
   gl.AttachShader(program, vs);
   if (fs) gl.AttachShader(program, fs);
   if (!feedback_varyings.empty()) {
-    gl.TransformFeedbackVaryings(program, static_cast<GLsizei>(feedback_varyings.size()),
-                                 feedback_varyings.data(), GL_INTERLEAVED_ATTRIBS);
+    gl.TransformFeedbackVaryings(program, static_cast<GLsizei>(feedback_varyings.size()), feedback_varyings.data(),
+                                 GL_INTERLEAVED_ATTRIBS);
   }
   gl.LinkProgram(program);
   gl.DeleteShader(vs);

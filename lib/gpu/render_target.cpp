@@ -128,7 +128,8 @@ namespace {
 
 // Reads color attachment k of `fbo` as `channels` values of `type` per pixel, top row first.
 template <typename T>
-std::vector<T> read_attachment(const GlApi& gl, GLuint fbo, int k, int w, int h, GLenum format, GLenum type, int channels) {
+std::vector<T> read_attachment(const GlApi& gl, GLuint fbo, int k, int w, int h, GLenum format, GLenum type,
+                               int channels) {
   std::vector<T> out(static_cast<size_t>(w) * h * channels);
   gl.NamedFramebufferReadBuffer(fbo, GL_COLOR_ATTACHMENT0 + k);
   gl.ReadPixels(0, 0, w, h, format, type, out.data());
@@ -167,10 +168,12 @@ void RenderTarget::read(Image& image, bool screen_depth, TargetReadback& extras)
     gl_.ReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, extras.screen_depth.data());
     flip_rows(extras.screen_depth.data(), w, h, 1);
   }
-  if (format_.depth_bits) extras.view_depth = read_attachment<float>(gl_, source, 1, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, 1);
+  if (format_.depth_bits)
+    extras.view_depth = read_attachment<float>(gl_, source, 1, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, 1);
   if (format_.dominant) extras.dominant = read_attachment<int>(gl_, source, 2, w, h, GL_RED_INTEGER, GL_INT, 1);
   if (format_.weights)
-    for (int k = 0; k < 4; ++k) extras.weights[k] = read_attachment<float>(gl_, source, 3 + k, w, h, GL_RGBA, GL_FLOAT, 4);
+    for (int k = 0; k < 4; ++k)
+      extras.weights[k] = read_attachment<float>(gl_, source, 3 + k, w, h, GL_RGBA, GL_FLOAT, 4);
   gl_.NamedFramebufferReadBuffer(source, GL_COLOR_ATTACHMENT0);
   const GLenum error = gl_.GetError();
   if (error != GL_NO_ERROR) throw RuntimeFailure("GL error " + std::to_string(error) + " reading the frame back");

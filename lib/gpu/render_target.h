@@ -10,8 +10,8 @@ namespace pv {
 struct TargetFormat {
   int width = 0;
   int height = 0;
-  int samples = 1;          // 1 = no multisampling
-  bool float32 = false;     // RGBA32F color instead of RGBA16F
+  int samples = 1;       // 1 = no multisampling
+  bool float32 = false;  // RGBA32F color instead of RGBA16F
   // Singh frames' extra attachments, at the fragment outputs' locations (shaders/mesh.frag).
   bool depth_bits = false;  // 1: R32UI, a float's bits (view depth); cleared to depth_clear
   bool dominant = false;    // 2: R32I, a camera index; cleared to -1

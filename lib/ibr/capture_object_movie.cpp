@@ -7,7 +7,8 @@
 
 namespace pv {
 
-ObjectMovie capture_object_movie(const CaptureSettings& s, Backend backend, const std::function<void(int, int)>& on_view) {
+ObjectMovie capture_object_movie(const CaptureSettings& s, Backend backend,
+                                 const std::function<void(int, int)>& on_view) {
   check_view_settings(s);  // the size first, then the directions, then the source
   const std::vector<PanTilt> directions = plan_directions(s.pan, s.tilt, s.jitter, s.seed);
   ViewRenderer renderer(s, backend);

@@ -48,7 +48,8 @@ AngleSteps parse_angle_steps(const std::string& text, const std::string& option)
     s.first = s.last = parse_number(parts[0], option, text);
     return s;
   }
-  if (parts.size() != 3) throw InputError(option, "", "\"" + text + "\" is not A:B:STEP; expected degrees, e.g. 0:330:30");
+  if (parts.size() != 3)
+    throw InputError(option, "", "\"" + text + "\" is not A:B:STEP; expected degrees, e.g. 0:330:30");
   s.first = parse_number(parts[0], option, text);
   s.last = parse_number(parts[1], option, text);
   s.step = parse_number(parts[2], option, text);
@@ -74,8 +75,9 @@ std::vector<PanTilt> plan_directions(const AngleSteps& pan, const AngleSteps& ti
   if (!(jitter >= 0.0) || !std::isfinite(jitter)) throw InputError("--jitter", "", "expected degrees >= 0");
   for (const auto& [steps, option] : {std::pair{pan, "--pan"}, std::pair{tilt, "--tilt"}})
     if (steps.step > 0.0 && steps.last > steps.first && jitter >= 0.5 * steps.step)
-      throw InputError("--jitter", "", "is " + std::to_string(jitter) + " degrees; expected less than half of " +
-                       option + "'s step (" + std::to_string(steps.step) + ") so views cannot swap or meet");
+      throw InputError("--jitter", "",
+                       "is " + std::to_string(jitter) + " degrees; expected less than half of " + option + "'s step (" +
+                           std::to_string(steps.step) + ") so views cannot swap or meet");
   std::vector<PanTilt> out;
   for (double t : tilts) {
     const double clamped = std::max(-90.0, std::min(90.0, t));

@@ -64,10 +64,11 @@ bool in_captured_range(const CapturedRange& range, const glm::dvec3& direction, 
 }
 
 std::string describe_range(const CapturedRange& range) {
-  const std::string pan = range.full_pan() ? "pan all round"
-                                           : "pan " + number(range.pan_start) + ".." +
-                                                 number(pan_tilt_of(view_direction(range.pan_start + range.pan_span, 0.0)).pan) +
-                                                 " (counter-clockwise)";
+  const std::string pan = range.full_pan()
+                              ? "pan all round"
+                              : "pan " + number(range.pan_start) + ".." +
+                                    number(pan_tilt_of(view_direction(range.pan_start + range.pan_span, 0.0)).pan) +
+                                    " (counter-clockwise)";
   return pan + ", tilt " + number(range.tilt_min) + ".." + number(range.tilt_max);
 }
 

@@ -14,7 +14,7 @@ namespace pv {
 // Pans from pan_start counter-clockwise over pan_span degrees (360 = the whole circle), tilts in
 // [tilt_min, tilt_max]; degrees.
 struct CapturedRange {
-  double pan_start = 0.0;  // in (-180, 180]
+  double pan_start = 0.0;   // in (-180, 180]
   double pan_span = 360.0;  // [0, 360]
   double tilt_min = -90.0, tilt_max = 90.0;
   bool full_pan() const { return pan_span >= 360.0; }

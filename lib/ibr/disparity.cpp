@@ -25,13 +25,12 @@ void check_gray(const GrayImage& image, const char* name) {
     throw InputError("", name, "empty image; expected a width and height of at least 1 pixel");
   if (image.values.size() != size_t(image.width) * size_t(image.height))
     throw InputError("", name,
-                     "has " + std::to_string(image.values.size()) +
-                         " values; expected width*height = " +
+                     "has " + std::to_string(image.values.size()) + " values; expected width*height = " +
                          std::to_string(size_t(image.width) * size_t(image.height)));
 }
 
-void check_inputs(const GrayImage& left, const GrayImage& right, const DisparityOptions& o,
-                  const Mask& left_mask, const Mask& right_mask) {
+void check_inputs(const GrayImage& left, const GrayImage& right, const DisparityOptions& o, const Mask& left_mask,
+                  const Mask& right_mask) {
   check_gray(left, "left image");
   check_gray(right, "right image");
   if (left.width != right.width || left.height != right.height)
@@ -41,16 +40,13 @@ void check_inputs(const GrayImage& left, const GrayImage& right, const Disparity
                          std::to_string(left.height) + " (a rectified pair)");
   const size_t n = left.values.size();
   if (!left_mask.empty() && left_mask.size() != n)
-    throw InputError(
-        "", "left mask",
-        "has " + std::to_string(left_mask.size()) + " values; expected " + std::to_string(n));
+    throw InputError("", "left mask",
+                     "has " + std::to_string(left_mask.size()) + " values; expected " + std::to_string(n));
   if (!right_mask.empty() && right_mask.size() != n)
-    throw InputError(
-        "", "right mask",
-        "has " + std::to_string(right_mask.size()) + " values; expected " + std::to_string(n));
+    throw InputError("", "right mask",
+                     "has " + std::to_string(right_mask.size()) + " values; expected " + std::to_string(n));
   if (o.num_disparities <= 0) throw InputError("", "num_disparities", "must be positive");
-  if (o.block_size < 1 || o.block_size % 2 == 0)
-    throw InputError("", "block_size", "must be odd and positive");
+  if (o.block_size < 1 || o.block_size % 2 == 0) throw InputError("", "block_size", "must be odd and positive");
   if (o.anchor_window < 3 || o.anchor_window % 2 == 0)
     throw InputError("", "anchor_window", "must be odd and at least 3");
 }
@@ -73,9 +69,8 @@ int rounded_range(const DisparityOptions& o) { return (o.num_disparities + 15) /
 // lr_check: SGBM's own disp12MaxDiff (-1 = none).
 cv::Mat sgbm(const cv::Mat& a, const cv::Mat& b, const DisparityOptions& o, int lr_check = -1) {
   const int area = o.block_size * o.block_size;
-  auto matcher =
-      cv::StereoSGBM::create(o.min_disparity, rounded_range(o), o.block_size, 8 * area, 32 * area,
-                             lr_check, 63, o.uniqueness, 100, 2, cv::StereoSGBM::MODE_SGBM_3WAY);
+  auto matcher = cv::StereoSGBM::create(o.min_disparity, rounded_range(o), o.block_size, 8 * area, 32 * area, lr_check,
+                                        63, o.uniqueness, 100, 2, cv::StereoSGBM::MODE_SGBM_3WAY);
   cv::Mat fixed, out(a.size(), CV_32F);
   matcher->compute(a, b, fixed);
   for (int y = 0; y < a.rows; ++y)
@@ -113,9 +108,8 @@ int match_row(const cv::Mat& a, const cv::Mat& b, int x, int y, int sign, const 
 
 }  // namespace
 
-std::vector<Anchor> match_anchors(const GrayImage& left, const GrayImage& right,
-                                  const DisparityOptions& o, const Mask& left_mask,
-                                  const Mask& right_mask, int* corners_out) {
+std::vector<Anchor> match_anchors(const GrayImage& left, const GrayImage& right, const DisparityOptions& o,
+                                  const Mask& left_mask, const Mask& right_mask, int* corners_out) {
   check_inputs(left, right, o, left_mask, right_mask);
   const cv::Mat l8 = to_u8(left), r8 = to_u8(right);
   cv::Mat mask;
@@ -174,8 +168,7 @@ namespace {
 GrayImage mirrored(const GrayImage& image) {
   GrayImage out = image;
   for (int y = 0; y < image.height; ++y)
-    std::reverse(out.values.begin() + ptrdiff_t(y) * image.width,
-                 out.values.begin() + ptrdiff_t(y + 1) * image.width);
+    std::reverse(out.values.begin() + ptrdiff_t(y) * image.width, out.values.begin() + ptrdiff_t(y + 1) * image.width);
   return out;
 }
 
@@ -198,8 +191,8 @@ void mirror_result(DisparityResult& r) {
 // (ref's) and d_other (the other view's, mirrored back), `other` lying to the
 // reference's right (x_other = x_ref - d).
 DisparityResult refine_reference(const GrayImage& ref, const GrayImage& other, const cv::Mat& d_ref,
-                                 const cv::Mat& d_other, const DisparityOptions& o,
-                                 const Mask& ref_mask, const Mask& other_mask) {
+                                 const cv::Mat& d_other, const DisparityOptions& o, const Mask& ref_mask,
+                                 const Mask& other_mask) {
   const int w = ref.width, hgt = ref.height;
   DisparityResult result;
   result.width = w;
@@ -273,15 +266,13 @@ DisparityResult refine_reference(const GrayImage& ref, const GrayImage& other, c
 
 }  // namespace
 
-DisparityResult compute_disparity(const GrayImage& left, const GrayImage& right,
-                                  const DisparityOptions& o, const Mask& left_mask,
-                                  const Mask& right_mask) {
+DisparityResult compute_disparity(const GrayImage& left, const GrayImage& right, const DisparityOptions& o,
+                                  const Mask& left_mask, const Mask& right_mask) {
   return compute_pair_disparity(left, right, o, left_mask, right_mask, false).left;
 }
 
-PairDisparity compute_pair_disparity(const GrayImage& left, const GrayImage& right,
-                                     const DisparityOptions& o, const Mask& left_mask,
-                                     const Mask& right_mask, bool both) {
+PairDisparity compute_pair_disparity(const GrayImage& left, const GrayImage& right, const DisparityOptions& o,
+                                     const Mask& left_mask, const Mask& right_mask, bool both) {
   check_inputs(left, right, o, left_mask, right_mask);
   // 1. SGBM with the left view as reference, and with the right one (both
   // images mirrored, so the right view is the mirrored pair's left).
@@ -303,8 +294,7 @@ PairDisparity compute_pair_disparity(const GrayImage& left, const GrayImage& rig
   return out;
 }
 
-std::vector<float> plain_sgbm_disparity(const GrayImage& left, const GrayImage& right,
-                                        const DisparityOptions& o) {
+std::vector<float> plain_sgbm_disparity(const GrayImage& left, const GrayImage& right, const DisparityOptions& o) {
   check_inputs(left, right, o, {}, {});
   const cv::Mat d = sgbm(to_u8(left), to_u8(right), o, 1);
   return std::vector<float>(d.begin<float>(), d.end<float>());
@@ -314,8 +304,7 @@ GrayImage gray_from_u8(const std::uint8_t* pixels, int width, int height, int ch
   if (!pixels || width <= 0 || height <= 0)
     throw InputError("", "image", "empty image; expected a width and height of at least 1 pixel");
   if (channels != 1 && channels != 3 && channels != 4)
-    throw InputError("", "image",
-                     "has " + std::to_string(channels) + " channels; expected 1, 3 or 4");
+    throw InputError("", "image", "has " + std::to_string(channels) + " channels; expected 1, 3 or 4");
   GrayImage g{width, height, std::vector<float>(size_t(width) * size_t(height))};
   for (size_t i = 0; i < g.values.size(); ++i) {
     const std::uint8_t* p = pixels + i * size_t(channels);
@@ -326,12 +315,9 @@ GrayImage gray_from_u8(const std::uint8_t* pixels, int width, int height, int ch
 }
 
 GrayImage gray_from_image(const Image& image) {
-  if (image.width <= 0 || image.height <= 0 ||
-      image.rgba.size() != size_t(image.width) * size_t(image.height) * 4)
-    throw InputError("", "image",
-                     "empty image or wrong pixel count; expected width*height RGBA pixels");
-  GrayImage g{image.width, image.height,
-              std::vector<float>(size_t(image.width) * size_t(image.height))};
+  if (image.width <= 0 || image.height <= 0 || image.rgba.size() != size_t(image.width) * size_t(image.height) * 4)
+    throw InputError("", "image", "empty image or wrong pixel count; expected width*height RGBA pixels");
+  GrayImage g{image.width, image.height, std::vector<float>(size_t(image.width) * size_t(image.height))};
   for (size_t i = 0; i < g.values.size(); ++i) {
     const float* p = &image.rgba[i * 4];
     const float luma = 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2];
@@ -342,8 +328,7 @@ GrayImage gray_from_image(const Image& image) {
 
 Mask mask_from_alpha(const Image& image) {
   Mask m(size_t(image.width) * size_t(image.height));
-  for (size_t i = 0; i < m.size() && i * 4 + 3 < image.rgba.size(); ++i)
-    m[i] = image.rgba[i * 4 + 3] > 0.5f;
+  for (size_t i = 0; i < m.size() && i * 4 + 3 < image.rgba.size(); ++i) m[i] = image.rgba[i * 4 + 3] > 0.5f;
   return m;
 }
 

@@ -78,9 +78,8 @@ struct DisparityResult {
 // Disparity of the left view of a rectified pair (same size, rows are epipolar
 // lines). Throws InputError for empty images, different sizes or masks of the
 // wrong size.
-DisparityResult compute_disparity(const GrayImage& left, const GrayImage& right,
-                                  const DisparityOptions& options = {}, const Mask& left_mask = {},
-                                  const Mask& right_mask = {});
+DisparityResult compute_disparity(const GrayImage& left, const GrayImage& right, const DisparityOptions& options = {},
+                                  const Mask& left_mask = {}, const Mask& right_mask = {});
 
 // Both views of a pair as reference from the same two SGBM runs: `left` is
 // compute_disparity's result; `right` (when `both`) the right view's, with the
@@ -88,14 +87,12 @@ DisparityResult compute_disparity(const GrayImage& left, const GrayImage& right,
 struct PairDisparity {
   DisparityResult left, right;
 };
-PairDisparity compute_pair_disparity(const GrayImage& left, const GrayImage& right,
-                                     const DisparityOptions& options, const Mask& left_mask,
-                                     const Mask& right_mask, bool both = true);
+PairDisparity compute_pair_disparity(const GrayImage& left, const GrayImage& right, const DisparityOptions& options,
+                                     const Mask& left_mask, const Mask& right_mask, bool both = true);
 
 // The anchors alone (what compute_disparity holds fixed).
-std::vector<Anchor> match_anchors(const GrayImage& left, const GrayImage& right,
-                                  const DisparityOptions& options = {}, const Mask& left_mask = {},
-                                  const Mask& right_mask = {}, int* corners = nullptr);
+std::vector<Anchor> match_anchors(const GrayImage& left, const GrayImage& right, const DisparityOptions& options = {},
+                                  const Mask& left_mask = {}, const Mask& right_mask = {}, int* corners = nullptr);
 
 // The baseline: plain cv::StereoSGBM with the options' matching parameters and its own
 // left-right check (disp12MaxDiff 1), no refinement; NaN where it gives nothing.

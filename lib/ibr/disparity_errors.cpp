@@ -8,8 +8,8 @@
 
 namespace pv {
 
-DisparityErrors measure_disparity(const std::vector<float>& estimate,
-                                  const std::vector<float>& truth, int width, int first_column) {
+DisparityErrors measure_disparity(const std::vector<float>& estimate, const std::vector<float>& truth, int width,
+                                  int first_column) {
   if (width <= 0 || estimate.size() != truth.size() || truth.size() % size_t(width) != 0)
     throw InputError("", "disparity",
                      "estimate has " + std::to_string(estimate.size()) + " values, truth " +

@@ -16,12 +16,10 @@ struct DisparityErrors {
 
 // Counts over the pixels of columns >= first_column. `estimate` and `truth` hold width*height
 // disparities, pixels, top row first; truth 0 = unknown. Throws InputError on a size mismatch.
-DisparityErrors measure_disparity(const std::vector<float>& estimate,
-                                  const std::vector<float>& truth, int width, int first_column = 0);
+DisparityErrors measure_disparity(const std::vector<float>& estimate, const std::vector<float>& truth, int width,
+                                  int first_column = 0);
 
 // Percent of part in whole (0 when whole is 0).
-inline double percent(long part, long whole) {
-  return whole > 0 ? 100.0 * double(part) / double(whole) : 0.0;
-}
+inline double percent(long part, long whole) { return whole > 0 ? 100.0 * double(part) / double(whole) : 0.0; }
 
 }  // namespace pv

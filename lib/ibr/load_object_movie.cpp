@@ -120,18 +120,20 @@ void check_images(const ObjectMovie& om) {
       throw InputError(om.manifest, at, e.what());
     }
     const std::string size = std::to_string(h.width) + "x" + std::to_string(h.height);
-    if (i == 0) first = h;
+    if (i == 0)
+      first = h;
     else if (h.width != first.width || h.height != first.height)
-      throw InputError(om.manifest, at, "\"" + v.image + "\" is " + size + " but /views/0's image is " +
-                       std::to_string(first.width) + "x" + std::to_string(first.height) +
-                       "; expected every view the same size");
+      throw InputError(om.manifest, at,
+                       "\"" + v.image + "\" is " + size + " but /views/0's image is " + std::to_string(first.width) +
+                           "x" + std::to_string(first.height) + "; expected every view the same size");
     if (h.width != v.intrinsics.width || h.height != v.intrinsics.height)
-      throw InputError(om.manifest, at, "\"" + v.image + "\" is " + size + " but /views/" + std::to_string(i) +
-                       "/intrinsics say " + std::to_string(v.intrinsics.width) + "x" +
-                       std::to_string(v.intrinsics.height));
+      throw InputError(om.manifest, at,
+                       "\"" + v.image + "\" is " + size + " but /views/" + std::to_string(i) + "/intrinsics say " +
+                           std::to_string(v.intrinsics.width) + "x" + std::to_string(v.intrinsics.height));
     if (!h.has_alpha)
-      throw InputError(om.manifest, at, "\"" + v.image + "\" has " + std::to_string(h.channels) +
-                       " channels and no alpha; expected RGBA with the object's mask as alpha");
+      throw InputError(om.manifest, at,
+                       "\"" + v.image + "\" has " + std::to_string(h.channels) +
+                           " channels and no alpha; expected RGBA with the object's mask as alpha");
   }
 }
 

@@ -31,11 +31,13 @@ void check_weights(const std::array<double, 3>& w) {
   list.append(")");
   for (int k = 0; k < 3; ++k)
     if (!std::isfinite(w[k]) || w[k] < -1e-9)
-      throw InputError("", "weights", list + ": weight " + std::to_string(k) + " is " + number(w[k]) +
-                                          "; expected barycentric weights, each at least 0");
+      throw InputError("", "weights",
+                       list + ": weight " + std::to_string(k) + " is " + number(w[k]) +
+                           "; expected barycentric weights, each at least 0");
   const double sum = w[0] + w[1] + w[2];
   if (!(std::abs(sum - 1.0) <= 1e-6))
-    throw InputError("", "weights", list + " sum to " + number(sum) + "; expected barycentric weights summing to 1 (within 1e-6)");
+    throw InputError("", "weights",
+                     list + " sum to " + number(sum) + "; expected barycentric weights summing to 1 (within 1e-6)");
 }
 
 void check_prepared(const PreparedTriangle& p, const Intrinsics& output) {
@@ -45,19 +47,23 @@ void check_prepared(const PreparedTriangle& p, const Intrinsics& output) {
     const std::string slot = std::to_string(k);
     const Image& o = p.originals[k];
     if (o.width < 1 || o.height < 1 || o.rgba.size() != size_t(o.width) * o.height * 4)
-      throw InputError("", "originals/" + slot, "is " + size_text(o.width, o.height) + " with " + std::to_string(o.rgba.size() / 4) +
-                                                    " pixels; expected the view as captured, RGBA");
+      throw InputError("", "originals/" + slot,
+                       "is " + size_text(o.width, o.height) + " with " + std::to_string(o.rgba.size() / 4) +
+                           " pixels; expected the view as captured, RGBA");
     const Image& r = p.rectified[k];
     if (r.width != w || r.height != h || r.rgba.size() != size_t(w) * h * 4)
-      throw InputError("", "rectified/" + slot, "is " + size_text(r.width, r.height) + " with " +
-                                                    std::to_string(r.rgba.size() / 4) + " pixels; expected " + expected);
+      throw InputError("", "rectified/" + slot,
+                       "is " + size_text(r.width, r.height) + " with " + std::to_string(r.rgba.size() / 4) +
+                           " pixels; expected " + expected);
     if (p.inverse_depth[k].size() != size_t(w) * h)
-      throw InputError("", "inverse_depth/" + slot, "has " + std::to_string(p.inverse_depth[k].size()) +
-                                                        " values; expected " + expected + " (" + std::to_string(size_t(w) * h) + ")");
+      throw InputError("", "inverse_depth/" + slot,
+                       "has " + std::to_string(p.inverse_depth[k].size()) + " values; expected " + expected + " (" +
+                           std::to_string(size_t(w) * h) + ")");
   }
   if (output.width < 1 || output.height < 1 || !(output.fx > 0.0) || !(output.fy > 0.0))
-    throw InputError("", "output", "is " + size_text(output.width, output.height) + " with fx " + number(output.fx) +
-                                       ", fy " + number(output.fy) + "; expected a size of at least 1x1 and positive focal lengths");
+    throw InputError("", "output",
+                     "is " + size_text(output.width, output.height) + " with fx " + number(output.fx) + ", fy " +
+                         number(output.fy) + "; expected a size of at least 1x1 and positive focal lengths");
 }
 
 // The paper's rotation interpolation: the weighted sum of the views' quaternions, each on the
@@ -105,8 +111,9 @@ std::array<double, 3> weights_in_rectification_order(const ViewTriangle& triangl
     for (int j = 0; j < 3; ++j)
       if (triangle.views[j] == r.views[k]) slot = j;
     if (slot < 0)
-      throw InputError("", "rectification", "view " + std::to_string(r.views[k]) +
-                                                " is not one of the triangle's views; expected the rectification of this triangle");
+      throw InputError("", "rectification",
+                       "view " + std::to_string(r.views[k]) +
+                           " is not one of the triangle's views; expected the rectification of this triangle");
     out[k] = hit.weights[slot];
   }
   return out;
@@ -126,7 +133,8 @@ Image morph_view(const PreparedTriangle& p, const std::array<double, 3>& weights
     shifts[k] = glm::dvec2(r.K[0][0] * baseline.x, r.K[1][1] * baseline.y);
   }
   const double magnification = camera.K[0][0] / r.K[0][0];
-  return warp_to_novel_view(p, {shifts, camera.derectification, output.width, output.height, magnification}, weights, options);
+  return warp_to_novel_view(p, {shifts, camera.derectification, output.width, output.height, magnification}, weights,
+                            options);
 }
 
 }  // namespace pv

@@ -36,10 +36,10 @@ struct MorphOptions {
 
 // The novel camera for weights w (in the rectification's order) and what de-rectifies to it.
 struct NovelCamera {
-  glm::dvec3 center{0.0};     // C_n = sum w_k C_k, ORF: on the centers' plane, inside the sphere
-  glm::dmat3 rotation{1.0};   // R_n: ORF -> novel camera (MorphOptions::rotation)
-  double scale = 1.0;         // |C_n| / rho: the object is seen from rho C_n / |C_n|, so smaller (1 unscaled)
-  glm::dmat3 K{1.0};          // the output intrinsics with fx, fy times `scale` about (cx, cy)
+  glm::dvec3 center{0.0};    // C_n = sum w_k C_k, ORF: on the centers' plane, inside the sphere
+  glm::dmat3 rotation{1.0};  // R_n: ORF -> novel camera (MorphOptions::rotation)
+  double scale = 1.0;        // |C_n| / rho: the object is seen from rho C_n / |C_n|, so smaller (1 unscaled)
+  glm::dmat3 K{1.0};         // the output intrinsics with fx, fy times `scale` about (cx, cy)
   // Pixel of the rectified novel view (the rectification's K and canvas) -> output pixel:
   // K R_n R_r^T K_r^-1.
   glm::dmat3 derectification{1.0};

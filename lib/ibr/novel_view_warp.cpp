@@ -70,10 +70,10 @@ std::vector<int> find_holes(const std::vector<uint8_t>& known, int width, const 
 // Where the three views' pixels are, for an output pixel and an inverse depth.
 struct ViewSampler {
   const PreparedTriangle* p = nullptr;
-  glm::mat3 to_rectified{1.0f};           // output pixel -> rectified novel pixel
+  glm::mat3 to_rectified{1.0f};            // output pixel -> rectified novel pixel
   std::array<glm::mat3, 3> to_original{};  // H_k^-1
   std::array<glm::vec2, 3> shift{};
-  std::array<float, 3> weight{};           // blend weights (floored)
+  std::array<float, 3> weight{};  // blend weights (floored)
 
   // View k's premultiplied RGBA where the point of output pixel (x, y) at inverse depth s is.
   void sample(int k, glm::vec2 q, float s, float c[4]) const {
@@ -108,7 +108,9 @@ void fill_holes(const ViewSampler& views, const PixelBox& box, std::vector<float
     float s;
   };
   std::vector<Fill> found;
-  auto surface_at = [&](int x, int y) -> float& { return surface[size_t(y - box.y0) * box.width() + size_t(x - box.x0)]; };
+  auto surface_at = [&](int x, int y) -> float& {
+    return surface[size_t(y - box.y0) * box.width() + size_t(x - box.x0)];
+  };
   while (!holes.empty()) {
     found.clear();
     size_t kept = 0;
@@ -131,7 +133,8 @@ void fill_holes(const ViewSampler& views, const PixelBox& box, std::vector<float
         continue;
       }
       s /= static_cast<float>(with_s);
-      if (views.shows_background(x, y, s)) sum = {0, 0, 0, 0};
+      if (views.shows_background(x, y, s))
+        sum = {0, 0, 0, 0};
       else
         for (float& v : sum) v /= static_cast<float>(n);
       found.push_back({i, sum, s});

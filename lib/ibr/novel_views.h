@@ -17,7 +17,7 @@ struct NovelViewOptions {
 };
 
 class NovelViews {
-public:
+ public:
   // Triangulates `om`'s views (InputError for fewer than three or views on one
   // circle).
   NovelViews(ObjectMovie om, NovelViewOptions options, PrepareWarning warn);
@@ -29,24 +29,22 @@ public:
 
   // The prepared triangle `index` (from the cache, or computed), held as view()
   // holds it.
-  const PreparedTriangle &prepared(int index) { return triangle(index); }
+  const PreparedTriangle& prepared(int index) { return triangle(index); }
 
-  const ObjectMovie &object_movie() const { return om_; }
-  const ViewTriangulation &triangulation() const { return triangulation_; }
-  int triangles_computed() const {
-    return computed_;
-  } // loaded triangles that were not prepared
+  const ObjectMovie& object_movie() const { return om_; }
+  const ViewTriangulation& triangulation() const { return triangulation_; }
+  int triangles_computed() const { return computed_; }  // loaded triangles that were not prepared
 
-private:
-  const PreparedTriangle &triangle(int index);
+ private:
+  const PreparedTriangle& triangle(int index);
 
   ObjectMovie om_;
   ViewTriangulation triangulation_;
   NovelViewOptions options_;
   PrepareWarning warn_;
-  std::deque<PreparedTriangle> held_; // most recent first, at most kHeld
+  std::deque<PreparedTriangle> held_;  // most recent first, at most kHeld
   int computed_ = 0;
   static constexpr size_t kHeld = 4;
 };
 
-} // namespace pv
+}  // namespace pv

@@ -54,7 +54,7 @@ struct ObjectMovie {
   double radius = 1.0;           // rho: the acquisition sphere's radius, ORF units, > 0
   ObjectFrame frame;
   CaptureRecord capture;
-  std::vector<OmView> views;     // at least 1; no two with the same direction
+  std::vector<OmView> views;  // at least 1; no two with the same direction
 };
 
 // Reads and validates `path` (the OM's folder, or its manifest file). Every view's image must

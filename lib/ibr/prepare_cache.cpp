@@ -19,11 +19,10 @@ namespace pv {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr const char *kCacheFormat = "polyview-tdbvm-cache";
-constexpr const char *kDepthChannels[3] = {"tdbvm.s0", "tdbvm.s1", "tdbvm.s2"};
+constexpr const char* kCacheFormat = "polyview-tdbvm-cache";
+constexpr const char* kDepthChannels[3] = {"tdbvm.s0", "tdbvm.s1", "tdbvm.s2"};
 
-fs::path entry_path(const ObjectMovie &om, int triangle,
-                    const char *extension) {
+fs::path entry_path(const ObjectMovie& om, int triangle, const char* extension) {
   char name[40];
   std::snprintf(name, sizeof(name), "triangle_%04d.%s", triangle, extension);
   return om.folder / kPreparedFolder / name;
@@ -31,28 +30,26 @@ fs::path entry_path(const ObjectMovie &om, int triangle,
 
 // sha256 of the views' images, each read once per run.
 class ImageHashes {
-public:
-  explicit ImageHashes(const ObjectMovie &om) : om_(om) {}
-  const std::string &operator()(int view) {
+ public:
+  explicit ImageHashes(const ObjectMovie& om) : om_(om) {}
+  const std::string& operator()(int view) {
     auto [it, inserted] = hashes_.try_emplace(view);
     if (inserted) {
       const fs::path path = om_.folder / om_.views[size_t(view)].image;
       it->second = sha256_file(path.string());
       if (it->second.empty())
-        throw InputError(
-            path.string(), "",
-            "cannot read the image; expected the view's image file");
+        throw InputError(path.string(), "", "cannot read the image; expected the view's image file");
     }
     return it->second;
   }
 
-private:
-  const ObjectMovie &om_;
+ private:
+  const ObjectMovie& om_;
   std::map<int, std::string> hashes_;
 };
 
-nlohmann::json options_json(const TriangleDepthOptions &o) {
-  const DisparityOptions &m = o.matching;
+nlohmann::json options_json(const TriangleDepthOptions& o) {
+  const DisparityOptions& m = o.matching;
   return {{"max_disparities", o.max_disparities},
           {"radius_margin", o.radius_margin},
           {"consistency_tolerance", o.consistency_tolerance},
@@ -77,45 +74,36 @@ nlohmann::json options_json(const TriangleDepthOptions &o) {
 }
 
 // What a triangle's depth maps are computed from.
-nlohmann::json inputs_json(const ObjectMovie &om, const Rectification &r,
-                           const TriangleDepthOptions &o, ImageHashes &hashes) {
+nlohmann::json inputs_json(const ObjectMovie& om, const Rectification& r, const TriangleDepthOptions& o,
+                           ImageHashes& hashes) {
   nlohmann::json views = nlohmann::json::array();
   for (int k = 0; k < 3; ++k) {
-    const OmView &v = om.views[size_t(r.views[k])];
-    const Intrinsics &in = v.intrinsics;
-    views.push_back(
-        {{"view", r.views[k]},
-         {"image", v.image},
-         {"sha256", hashes(r.views[k])},
-         {"pan", v.pan},
-         {"tilt", v.tilt},
-         {"intrinsics", {in.fx, in.fy, in.cx, in.cy, in.width, in.height}}});
+    const OmView& v = om.views[size_t(r.views[k])];
+    const Intrinsics& in = v.intrinsics;
+    views.push_back({{"view", r.views[k]},
+                     {"image", v.image},
+                     {"sha256", hashes(r.views[k])},
+                     {"pan", v.pan},
+                     {"tilt", v.tilt},
+                     {"intrinsics", {in.fx, in.fy, in.cx, in.cy, in.width, in.height}}});
   }
-  return {{"format", kCacheFormat},
-          {"version", kPreparedVersion},
-          {"radius", om.radius},
-          {"views", views},
-          {"rectified_size", {r.width, r.height}},
-          {"options", options_json(o)}};
+  return {{"format", kCacheFormat}, {"version", kPreparedVersion},           {"radius", om.radius},
+          {"views", views},         {"rectified_size", {r.width, r.height}}, {"options", options_json(o)}};
 }
 
 enum class CacheState { Fresh, Missing, Stale, Damaged };
 
 // The cached entry's state; for a fresh one with `maps`, its depth maps.
-CacheState read_entry(const ObjectMovie &om, int triangle,
-                      const nlohmann::json &inputs, const Rectification &r,
-                      std::array<std::vector<float>, 3> *maps,
-                      std::string &why) {
-  const fs::path record_path = entry_path(om, triangle, "json"),
-                 exr = entry_path(om, triangle, "exr");
+CacheState read_entry(const ObjectMovie& om, int triangle, const nlohmann::json& inputs, const Rectification& r,
+                      std::array<std::vector<float>, 3>* maps, std::string& why) {
+  const fs::path record_path = entry_path(om, triangle, "json"), exr = entry_path(om, triangle, "exr");
   std::error_code ec;
-  if (!fs::exists(record_path, ec))
-    return CacheState::Missing;
+  if (!fs::exists(record_path, ec)) return CacheState::Missing;
   nlohmann::json record;
   try {
     std::ifstream in(record_path, std::ios::binary);
     record = nlohmann::json::parse(in);
-  } catch (const std::exception &) {
+  } catch (const std::exception&) {
     why = record_path.string() + " is not JSON";
     return CacheState::Damaged;
   }
@@ -123,20 +111,17 @@ CacheState read_entry(const ObjectMovie &om, int triangle,
     why = record_path.string() + " has no /inputs";
     return CacheState::Damaged;
   }
-  if (record["inputs"] != inputs)
-    return CacheState::Stale;
+  if (record["inputs"] != inputs) return CacheState::Stale;
   const std::string sha = sha256_file(exr.string());
   if (sha.empty() || !record.contains("sha256") || record["sha256"] != sha) {
-    why = exr.string() +
-          (sha.empty() ? " is missing" : " does not match its record's sha256");
+    why = exr.string() + (sha.empty() ? " is missing" : " does not match its record's sha256");
     return CacheState::Damaged;
   }
-  if (!maps)
-    return CacheState::Fresh;
+  if (!maps) return CacheState::Fresh;
   Image image;
   try {
     image = read_image(exr);
-  } catch (const InputError &e) {
+  } catch (const InputError& e) {
     why = e.what();
     return CacheState::Damaged;
   }
@@ -145,9 +130,8 @@ CacheState read_entry(const ObjectMovie &om, int triangle,
     return CacheState::Damaged;
   }
   for (int k = 0; k < 3; ++k) {
-    auto it = std::find_if(
-        image.channels.begin(), image.channels.end(),
-        [&](const ImageChannel &c) { return c.name == kDepthChannels[k]; });
+    auto it = std::find_if(image.channels.begin(), image.channels.end(),
+                           [&](const ImageChannel& c) { return c.name == kDepthChannels[k]; });
     if (it == image.channels.end()) {
       why = exr.string() + " has no channel " + kDepthChannels[k];
       return CacheState::Damaged;
@@ -157,9 +141,9 @@ CacheState read_entry(const ObjectMovie &om, int triangle,
   return CacheState::Fresh;
 }
 
-nlohmann::json stats_json(const TriangleDepthStats &s, double seconds) {
+nlohmann::json stats_json(const TriangleDepthStats& s, double seconds) {
   nlohmann::json pairs = nlohmann::json::array();
-  for (const PairDepthStats &p : s.pairs)
+  for (const PairDepthStats& p : s.pairs)
     pairs.push_back({{"slots", p.slots},
                      {"scale", p.scale},
                      {"canvas", {p.width, p.height}},
@@ -177,106 +161,84 @@ nlohmann::json stats_json(const TriangleDepthStats &s, double seconds) {
 
 // Writes the EXR (inverse depths as named float channels, RGB a viewable
 // preview), then the record.
-void write_entry(const ObjectMovie &om, int triangle,
-                 const nlohmann::json &inputs, const Rectification &r,
-                 const std::array<std::vector<float>, 3> &maps,
-                 const TriangleDepthStats &stats, double seconds) {
+void write_entry(const ObjectMovie& om, int triangle, const nlohmann::json& inputs, const Rectification& r,
+                 const std::array<std::vector<float>, 3>& maps, const TriangleDepthStats& stats, double seconds) {
   Image image;
   image.width = r.width;
   image.height = r.height;
   const size_t n = size_t(r.width) * size_t(r.height);
   float lo = std::numeric_limits<float>::max(), hi = -lo;
-  for (const auto &m : maps)
+  for (const auto& m : maps)
     for (float v : m)
-      if (std::isfinite(v))
-        lo = std::min(lo, v), hi = std::max(hi, v);
+      if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   image.rgba.assign(n * 4, 0.0f);
   for (size_t i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k)
       if (std::isfinite(maps[k][i])) {
-        image.rgba[i * 4 + size_t(k)] =
-            hi > lo ? (maps[k][i] - lo) / (hi - lo) : 1.0f;
+        image.rgba[i * 4 + size_t(k)] = hi > lo ? (maps[k][i] - lo) / (hi - lo) : 1.0f;
         image.rgba[i * 4 + 3] = 1.0f;
       }
-  for (int k = 0; k < 3; ++k)
-    image.channels.push_back({kDepthChannels[k], maps[k]});
+  for (int k = 0; k < 3; ++k) image.channels.push_back({kDepthChannels[k], maps[k]});
   const fs::path exr = entry_path(om, triangle, "exr");
   ImageMetadata metadata;
   metadata.extra = {{"tdbvm_triangle", std::to_string(triangle)}};
   write_image(image, exr, ImageFormat::Exr, 32, metadata);
-  const nlohmann::json record = {{"inputs", inputs},
-                                 {"sha256", sha256_file(exr.string())},
-                                 {"stats", stats_json(stats, seconds)}};
-  write_text_atomically(entry_path(om, triangle, "json"), record.dump(2) + "\n",
-                        "the cache record");
+  const nlohmann::json record = {
+      {"inputs", inputs}, {"sha256", sha256_file(exr.string())}, {"stats", stats_json(stats, seconds)}};
+  write_text_atomically(entry_path(om, triangle, "json"), record.dump(2) + "\n", "the cache record");
 }
 
-void check_triangle(const ViewTriangulation &t, int triangle) {
+void check_triangle(const ViewTriangulation& t, int triangle) {
   if (triangle < 0 || triangle >= int(t.triangles.size()))
     throw InputError(t.source, "",
-                     "triangle " + std::to_string(triangle) +
-                         " does not exist; expected 0.." +
+                     "triangle " + std::to_string(triangle) + " does not exist; expected 0.." +
                          std::to_string(int(t.triangles.size()) - 1));
 }
 
 // The triangle's views read and rectified.
-void read_views(const ObjectMovie &om, PreparedTriangle &p) {
+void read_views(const ObjectMovie& om, PreparedTriangle& p) {
   for (int k = 0; k < 3; ++k) {
-    p.originals[k] = read_image(
-        om.folder / om.views[size_t(p.rectification.views[k])].image);
-    p.rectified[k] = warp_image(p.originals[k], p.rectification.homographies[k],
-                                p.rectification.width, p.rectification.height);
+    p.originals[k] = read_image(om.folder / om.views[size_t(p.rectification.views[k])].image);
+    p.rectified[k] =
+        warp_image(p.originals[k], p.rectification.homographies[k], p.rectification.width, p.rectification.height);
   }
 }
 
 // Makes sure the triangle's entry is fresh; fills `p` (views and maps) when it
 // is given or when the maps had to be computed. Returns whether they were
 // computed; `repaired` when damaged.
-bool ensure_entry(const ObjectMovie &om, const ViewTriangulation &t,
-                  int triangle, const PrepareOptions &o,
-                  const PrepareWarning &warn, ImageHashes &hashes,
-                  PreparedTriangle *p, bool &repaired, double &seconds) {
+bool ensure_entry(const ObjectMovie& om, const ViewTriangulation& t, int triangle, const PrepareOptions& o,
+                  const PrepareWarning& warn, ImageHashes& hashes, PreparedTriangle* p, bool& repaired,
+                  double& seconds) {
   check_triangle(t, triangle);
   PreparedTriangle local;
-  PreparedTriangle &out = p ? *p : local;
+  PreparedTriangle& out = p ? *p : local;
   out.triangle = triangle;
   out.rectification = rectify_triangle(om, t.triangles[size_t(triangle)]);
-  const nlohmann::json inputs =
-      inputs_json(om, out.rectification, o.depth, hashes);
+  const nlohmann::json inputs = inputs_json(om, out.rectification, o.depth, hashes);
   std::string why;
   const CacheState state =
       o.force ? CacheState::Stale
-              : read_entry(om, triangle, inputs, out.rectification,
-                           p ? &out.inverse_depth : nullptr, why);
+              : read_entry(om, triangle, inputs, out.rectification, p ? &out.inverse_depth : nullptr, why);
   repaired = state == CacheState::Damaged;
-  if (repaired && warn)
-    warn("warning: " + why + "; recomputing triangle " +
-         std::to_string(triangle));
+  if (repaired && warn) warn("warning: " + why + "; recomputing triangle " + std::to_string(triangle));
   if (state == CacheState::Fresh) {
-    if (p)
-      read_views(om, out);
+    if (p) read_views(om, out);
     return false;
   }
   const auto start = std::chrono::steady_clock::now();
   read_views(om, out);
   TriangleDepthStats stats;
-  out.inverse_depth =
-      triangle_inverse_depth(out.rectification, out.rectified, o.depth, &stats);
-  seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-          .count();
-  write_entry(om, triangle, inputs, out.rectification, out.inverse_depth, stats,
-              seconds);
+  out.inverse_depth = triangle_inverse_depth(out.rectification, out.rectified, o.depth, &stats);
+  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_entry(om, triangle, inputs, out.rectification, out.inverse_depth, stats, seconds);
   return true;
 }
 
-} // namespace
+}  // namespace
 
-PrepareSummary
-prepare_object_movie(const ObjectMovie &om, const ViewTriangulation &t,
-                     const PrepareOptions &o,
-                     const std::function<void(int, int)> &on_triangle,
-                     const PrepareWarning &warn) {
+PrepareSummary prepare_object_movie(const ObjectMovie& om, const ViewTriangulation& t, const PrepareOptions& o,
+                                    const std::function<void(int, int)>& on_triangle, const PrepareWarning& warn) {
   PrepareSummary summary;
   summary.triangles = int(t.triangles.size());
   ImageHashes hashes(om);
@@ -290,26 +252,20 @@ prepare_object_movie(const ObjectMovie &om, const ViewTriangulation &t,
       ++summary.reused;
     }
     summary.repaired += repaired;
-    if (on_triangle)
-      on_triangle(i + 1, summary.triangles);
+    if (on_triangle) on_triangle(i + 1, summary.triangles);
   }
   return summary;
 }
 
-PreparedTriangle load_prepared_triangle(const ObjectMovie &om,
-                                        const ViewTriangulation &t,
-                                        int triangle, const PrepareOptions &o,
-                                        const PrepareWarning &warn,
-                                        bool *computed) {
+PreparedTriangle load_prepared_triangle(const ObjectMovie& om, const ViewTriangulation& t, int triangle,
+                                        const PrepareOptions& o, const PrepareWarning& warn, bool* computed) {
   ImageHashes hashes(om);
   PreparedTriangle p;
   bool repaired = false;
   double seconds = 0.0;
-  const bool made =
-      ensure_entry(om, t, triangle, o, warn, hashes, &p, repaired, seconds);
-  if (computed)
-    *computed = made;
+  const bool made = ensure_entry(om, t, triangle, o, warn, hashes, &p, repaired, seconds);
+  if (computed) *computed = made;
   return p;
 }
 
-} // namespace pv
+}  // namespace pv

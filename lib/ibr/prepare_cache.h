@@ -18,44 +18,37 @@
 
 namespace pv {
 
-inline constexpr const char *kPreparedFolder = "prepared";
-inline constexpr int kPreparedVersion =
-    2; // bumped when the depth maps' method changes
+inline constexpr const char* kPreparedFolder = "prepared";
+inline constexpr int kPreparedVersion = 2;  // bumped when the depth maps' method changes
 
 struct PrepareOptions {
   TriangleDepthOptions depth;
-  bool force = false; // recompute every triangle
+  bool force = false;  // recompute every triangle
 };
 
-using PrepareWarning = std::function<void(const std::string &)>;
+using PrepareWarning = std::function<void(const std::string&)>;
 
 // What a prepare run did.
 struct PrepareSummary {
   int triangles = 0;
-  int computed = 0; // new or from changed inputs
-  int repaired = 0; // of computed: the cache was damaged (a warning was given)
+  int computed = 0;  // new or from changed inputs
+  int repaired = 0;  // of computed: the cache was damaged (a warning was given)
   int reused = 0;
-  double compute_seconds = 0.0; // of the computed ones, all together
+  double compute_seconds = 0.0;  // of the computed ones, all together
 };
 
 // Prepares every triangle. `on_triangle(done, count)` reports progress; `warn`
 // gets one line per damaged cache entry. Throws InputError for a bad OM,
 // RuntimeFailure when the cache cannot be written.
-PrepareSummary
-prepare_object_movie(const ObjectMovie &om,
-                     const ViewTriangulation &triangulation,
-                     const PrepareOptions &options,
-                     const std::function<void(int, int)> &on_triangle,
-                     const PrepareWarning &warn);
+PrepareSummary prepare_object_movie(const ObjectMovie& om, const ViewTriangulation& triangulation,
+                                    const PrepareOptions& options, const std::function<void(int, int)>& on_triangle,
+                                    const PrepareWarning& warn);
 
 // One triangle, ready to morph: its rectification, the views and their
 // rectified images, and the depth maps from the cache, computed and cached
 // first when missing, stale or damaged.
-PreparedTriangle load_prepared_triangle(const ObjectMovie &om,
-                                        const ViewTriangulation &triangulation,
-                                        int triangle,
-                                        const PrepareOptions &options,
-                                        const PrepareWarning &warn,
-                                        bool *computed = nullptr);
+PreparedTriangle load_prepared_triangle(const ObjectMovie& om, const ViewTriangulation& triangulation, int triangle,
+                                        const PrepareOptions& options, const PrepareWarning& warn,
+                                        bool* computed = nullptr);
 
-} // namespace pv
+}  // namespace pv

@@ -15,11 +15,10 @@
 namespace pv {
 
 struct TriangleAnchor {
-  int view = 0;     // the rectification slot whose corner it is
-  int x = 0, y = 0; // the corner's pixel in that view
-  float s = 0.0f;   // inverse depth (ORF units^-1), sub-step
-  float score =
-      0.0f; // the lower of the two partners' normalised cross-correlations
+  int view = 0;        // the rectification slot whose corner it is
+  int x = 0, y = 0;    // the corner's pixel in that view
+  float s = 0.0f;      // inverse depth (ORF units^-1), sub-step
+  float score = 0.0f;  // the lower of the two partners' normalised cross-correlations
 };
 
 // Corners of each view (goodFeaturesToTrack with options' max_anchors, at most
@@ -30,10 +29,8 @@ struct TriangleAnchor {
 // anchor_min_ncc, beats every score more than 2 px away by anchor_margin, and
 // both partners' windows lie in their masks. grey: 8-bit views; masks: 8-bit,
 // nonzero = object.
-std::vector<TriangleAnchor>
-match_triangle_anchors(const Rectification &r,
-                       const std::array<cv::Mat, 3> &grey,
-                       const std::array<cv::Mat, 3> &masks, double s_min,
-                       double s_max, const DisparityOptions &options);
+std::vector<TriangleAnchor> match_triangle_anchors(const Rectification& r, const std::array<cv::Mat, 3>& grey,
+                                                   const std::array<cv::Mat, 3>& masks, double s_min, double s_max,
+                                                   const DisparityOptions& options);
 
-} // namespace pv
+}  // namespace pv

@@ -26,20 +26,19 @@ namespace {
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr std::array<std::array<int, 2>, 3> kPairs{{{0, 1}, {0, 2}, {1, 2}}};
 
-glm::dvec2 baseline(const Rectification &r, int i, int j) {
+glm::dvec2 baseline(const Rectification& r, int i, int j) {
   const glm::dvec3 b = r.rotation * (r.centers[i] - r.centers[j]);
   return {r.K[0][0] * b.x, r.K[1][1] * b.y};
 }
 
-float alpha_at(const Image &image, int x, int y) {
+float alpha_at(const Image& image, int x, int y) {
   return image.rgba[(size_t(y) * size_t(image.width) + size_t(x)) * 4 + 3];
 }
 
 // The object's radius: the widest angle, over the three views, between the ray
 // to the ORF's origin and the rays to the corners of the mask's bounding box,
 // as rho * sin.
-double estimate_object_radius(const Rectification &r,
-                              const std::array<Image, 3> &images) {
+double estimate_object_radius(const Rectification& r, const std::array<Image, 3>& images) {
   const glm::dmat3 Kinv = glm::inverse(r.K);
   double radius = 0.0;
   for (int k = 0; k < 3; ++k) {
@@ -47,21 +46,16 @@ double estimate_object_radius(const Rectification &r,
     for (int y = 0; y < images[k].height; ++y)
       for (int x = 0; x < images[k].width; ++x)
         if (alpha_at(images[k], x, y) > 0.0f)
-          x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y),
-          y1 = std::max(y1, y);
-    if (x1 < 0)
-      continue;
+          x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    if (x1 < 0) continue;
     const glm::dvec3 axis = glm::normalize(r.rotation * -r.centers[k]);
     double widest = 0.0;
-    for (const glm::dvec2 c :
-         {glm::dvec2(x0 - 0.5, y0 - 0.5), glm::dvec2(x1 + 0.5, y0 - 0.5),
-          glm::dvec2(x0 - 0.5, y1 + 0.5), glm::dvec2(x1 + 0.5, y1 + 0.5)}) {
+    for (const glm::dvec2 c : {glm::dvec2(x0 - 0.5, y0 - 0.5), glm::dvec2(x1 + 0.5, y0 - 0.5),
+                               glm::dvec2(x0 - 0.5, y1 + 0.5), glm::dvec2(x1 + 0.5, y1 + 0.5)}) {
       const glm::dvec3 ray = glm::normalize(Kinv * glm::dvec3(c, 1.0));
-      widest = std::max(widest,
-                        std::acos(std::clamp(glm::dot(ray, axis), -1.0, 1.0)));
+      widest = std::max(widest, std::acos(std::clamp(glm::dot(ray, axis), -1.0, 1.0)));
     }
-    radius = std::max(radius, glm::length(r.centers[k]) *
-                                  std::sin(std::min(widest, 1.5)));
+    radius = std::max(radius, glm::length(r.centers[k]) * std::sin(std::min(widest, 1.5)));
   }
   return radius;
 }
@@ -70,11 +64,8 @@ double estimate_object_radius(const Rectification &r,
 struct Affine {
   glm::dmat2 m{1.0};
   glm::dvec2 t{0.0};
-  glm::dvec2 operator()(const glm::dvec2 &p) const { return m * p + t; }
-  cv::Mat mat() const {
-    return (cv::Mat_<double>(2, 3) << m[0][0], m[1][0], t.x, m[0][1], m[1][1],
-            t.y);
-  }
+  glm::dvec2 operator()(const glm::dvec2& p) const { return m * p + t; }
+  cv::Mat mat() const { return (cv::Mat_<double>(2, 3) << m[0][0], m[1][0], t.x, m[0][1], m[1][1], t.y); }
 };
 
 struct WarpedView {
@@ -82,54 +73,42 @@ struct WarpedView {
   Mask mask;
 };
 
-WarpedView warp_view(const Image &image, const Affine &a, int width, int height,
-                     double scale) {
+WarpedView warp_view(const Image& image, const Affine& a, int width, int height, double scale) {
   const GrayImage g = gray_from_image(image);
-  cv::Mat grey(g.height, g.width, CV_32F, const_cast<float *>(g.values.data())),
+  cv::Mat grey(g.height, g.width, CV_32F, const_cast<float*>(g.values.data())),
       alpha(image.height, image.width, CV_32F);
-  for (int i = 0; i < int(alpha.total()); ++i)
-    alpha.at<float>(i) = image.rgba[size_t(i) * 4 + 3];
+  for (int i = 0; i < int(alpha.total()); ++i) alpha.at<float>(i) = image.rgba[size_t(i) * 4 + 3];
   cv::Mat smooth = grey;
-  if (scale < 0.99)
-    cv::GaussianBlur(grey, smooth, cv::Size(0, 0),
-                     0.4 / scale); // against aliasing
+  if (scale < 0.99) cv::GaussianBlur(grey, smooth, cv::Size(0, 0),
+                                     0.4 / scale);  // against aliasing
   WarpedView out;
-  out.grey = {width, height,
-              std::vector<float>(size_t(width) * size_t(height), 0.0f)};
+  out.grey = {width, height, std::vector<float>(size_t(width) * size_t(height), 0.0f)};
   cv::Mat g_out(height, width, CV_32F, out.grey.values.data()), a_out;
-  cv::warpAffine(smooth, g_out, a.mat(), g_out.size(), cv::INTER_LINEAR,
-                 cv::BORDER_CONSTANT, 0);
-  cv::warpAffine(alpha, a_out, a.mat(), g_out.size(), cv::INTER_LINEAR,
-                 cv::BORDER_CONSTANT, 0);
+  cv::warpAffine(smooth, g_out, a.mat(), g_out.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+  cv::warpAffine(alpha, a_out, a.mat(), g_out.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
   out.mask.resize(out.grey.values.size());
-  for (size_t i = 0; i < out.mask.size(); ++i)
-    out.mask[i] = a_out.at<float>(int(i)) > 0.5f;
+  for (size_t i = 0; i < out.mask.size(); ++i) out.mask[i] = a_out.at<float>(int(i)) > 0.5f;
   return out;
 }
 
 // A view's estimate from one pair, in its rectified frame.
 struct Estimate {
-  std::vector<float> s; // inverse depth, NaN = none
+  std::vector<float> s;  // inverse depth, NaN = none
   std::vector<std::uint8_t> checked;
 };
 
 // Samples the pair's disparity map of one view back into its rectified frame.
-Estimate sample_back(const DisparityResult &d, const Affine &a,
-                     const Image &view, double to_s, double shift) {
-  Estimate e{
-      std::vector<float>(size_t(view.width) * size_t(view.height), kNaN),
-      std::vector<std::uint8_t>(size_t(view.width) * size_t(view.height), 0)};
+Estimate sample_back(const DisparityResult& d, const Affine& a, const Image& view, double to_s, double shift) {
+  Estimate e{std::vector<float>(size_t(view.width) * size_t(view.height), kNaN),
+             std::vector<std::uint8_t>(size_t(view.width) * size_t(view.height), 0)};
   for (int y = 0; y < view.height; ++y)
     for (int x = 0; x < view.width; ++x) {
-      if (!(alpha_at(view, x, y) > 0.0f))
-        continue;
+      if (!(alpha_at(view, x, y) > 0.0f)) continue;
       const glm::dvec2 q = a(glm::dvec2(x, y));
       const int qx = int(std::lround(q.x)), qy = int(std::lround(q.y));
-      if (qx < 0 || qy < 0 || qx >= d.width || qy >= d.height)
-        continue;
+      if (qx < 0 || qy < 0 || qx >= d.width || qy >= d.height) continue;
       const size_t i = size_t(qy) * size_t(d.width) + size_t(qx);
-      if (!std::isfinite(d.disparity[i]))
-        continue;
+      if (!std::isfinite(d.disparity[i])) continue;
       const size_t o = size_t(y) * size_t(view.width) + size_t(x);
       e.s[o] = float((d.disparity[i] + shift) * to_s);
       e.checked[o] = d.checked[i];
@@ -139,61 +118,47 @@ Estimate sample_back(const DisparityResult &d, const Affine &a,
 
 // Confidence-weighted edge-aware fill of the pixels of confidence 0 (as a
 // pair's refinement): confident pixels keep their value.
-void fill_unconfident(const Image &view, const cv::Mat &guide,
-                      std::vector<float> &s,
-                      const std::vector<float> &confidence,
-                      const DisparityOptions &o) {
+void fill_unconfident(const Image& view, const cv::Mat& guide, std::vector<float>& s,
+                      const std::vector<float>& confidence, const DisparityOptions& o) {
   const int w = view.width, h = view.height;
-  cv::Mat c(h, w, CV_32F, const_cast<float *>(confidence.data())),
-      cs(h, w, CV_32F, 0.0f), num, den;
+  cv::Mat c(h, w, CV_32F, const_cast<float*>(confidence.data())), cs(h, w, CV_32F, 0.0f), num, den;
   for (int i = 0; i < w * h; ++i)
-    if (confidence[size_t(i)] > 0.0f)
-      cs.at<float>(i) = confidence[size_t(i)] * s[size_t(i)];
-  cv::ximgproc::fastGlobalSmootherFilter(guide, cs, num, o.smooth_lambda,
-                                         o.smooth_sigma_color);
-  cv::ximgproc::fastGlobalSmootherFilter(guide, c, den, o.smooth_lambda,
-                                         o.smooth_sigma_color);
+    if (confidence[size_t(i)] > 0.0f) cs.at<float>(i) = confidence[size_t(i)] * s[size_t(i)];
+  cv::ximgproc::fastGlobalSmootherFilter(guide, cs, num, o.smooth_lambda, o.smooth_sigma_color);
+  cv::ximgproc::fastGlobalSmootherFilter(guide, c, den, o.smooth_lambda, o.smooth_sigma_color);
   for (int i = 0; i < w * h; ++i) {
-    if (confidence[size_t(i)] > 0.0f || !(view.rgba[size_t(i) * 4 + 3] > 0.0f))
-      continue;
+    if (confidence[size_t(i)] > 0.0f || !(view.rgba[size_t(i) * 4 + 3] > 0.0f)) continue;
     const float d = den.at<float>(i);
-    if (d > 1e-12f)
-      s[size_t(i)] = num.at<float>(i) / d;
+    if (d > 1e-12f) s[size_t(i)] = num.at<float>(i) / d;
     // else: a pixel no confident estimate reaches keeps its (unchecked) value
     // or NaN
   }
 }
 
-cv::Mat guide_of(const Image &view) {
+cv::Mat guide_of(const Image& view) {
   const GrayImage g = gray_from_image(view);
   cv::Mat guide;
-  cv::Mat(view.height, view.width, CV_32F, const_cast<float *>(g.values.data()))
-      .convertTo(guide, CV_8U, 255.0);
+  cv::Mat(view.height, view.width, CV_32F, const_cast<float*>(g.values.data())).convertTo(guide, CV_8U, 255.0);
   return guide;
 }
 
-} // namespace
+}  // namespace
 
-std::array<std::vector<float>, 3> triangle_inverse_depth(
-    const Rectification &r, const std::array<Image, 3> &rectified,
-    const TriangleDepthOptions &o, TriangleDepthStats *stats_out) {
+std::array<std::vector<float>, 3> triangle_inverse_depth(const Rectification& r, const std::array<Image, 3>& rectified,
+                                                         const TriangleDepthOptions& o, TriangleDepthStats* stats_out) {
   for (int k = 0; k < 3; ++k)
     if (rectified[k].width != r.width || rectified[k].height != r.height ||
         rectified[k].rgba.size() != size_t(r.width) * size_t(r.height) * 4)
       throw InputError("", "rectified view " + std::to_string(k),
-                       "is " + std::to_string(rectified[k].width) + "x" +
-                           std::to_string(rectified[k].height) +
-                           "; expected the rectification's " +
-                           std::to_string(r.width) + "x" +
+                       "is " + std::to_string(rectified[k].width) + "x" + std::to_string(rectified[k].height) +
+                           "; expected the rectification's " + std::to_string(r.width) + "x" +
                            std::to_string(r.height));
-  if (o.max_disparities < 16)
-    throw InputError("", "max_disparities", "must be at least 16");
+  if (o.max_disparities < 16) throw InputError("", "max_disparities", "must be at least 16");
   TriangleDepthStats stats;
   stats.object_radius = o.radius_margin * estimate_object_radius(r, rectified);
   const double z_center = r.depth(glm::dvec3(0.0));
   const double z_max = z_center + stats.object_radius;
-  const double z_min =
-      std::max(z_center - stats.object_radius, 0.05 * z_center);
+  const double z_min = std::max(z_center - stats.object_radius, 0.05 * z_center);
 
   // Per view, its estimates from its two pairs, with the pair's baseline
   // length.
@@ -206,27 +171,24 @@ std::array<std::vector<float>, 3> triangle_inverse_depth(
     longest = std::max(longest, length);
     const glm::dvec2 u = b / length;
     const double full_range = length * (1.0 / z_min - 1.0 / z_max);
-    const double scale =
-        std::min(1.0, o.max_disparities / std::max(full_range, 1.0));
+    const double scale = std::min(1.0, o.max_disparities / std::max(full_range, 1.0));
     const double shift = scale * length / z_max;
     DisparityOptions m = o.matching;
     m.min_disparity = 0;
     m.num_disparities = int(std::ceil(scale * full_range)) + 2;
-    const int pad = m.block_size + 4,
-              side_pad = (m.num_disparities + 15) / 16 * 16 + pad;
+    const int pad = m.block_size + 4, side_pad = (m.num_disparities + 15) / 16 * 16 + pad;
 
     Affine left, right;
-    left.m = right.m =
-        scale * glm::transpose(glm::dmat2(-u.x, -u.y, u.y,
-                                          -u.x)); // rows (-ux, -uy), (uy, -ux)
+    left.m = right.m = scale * glm::transpose(glm::dmat2(-u.x, -u.y, u.y,
+                                                         -u.x));  // rows (-ux, -uy), (uy, -ux)
     right.t = {shift, 0.0};
     // The canvas: the two views' object boxes, mapped, with room for the search
     // on both sides (SGBM gives nothing in the reference's first
     // num_disparities columns, and the right view is the reference of the
     // mirrored pair).
     glm::dvec2 lo(1e300), hi(-1e300);
-    for (const auto &[view, a] : {std::pair{i, left}, std::pair{j, right}}) {
-      const Image &img = rectified[view];
+    for (const auto& [view, a] : {std::pair{i, left}, std::pair{j, right}}) {
+      const Image& img = rectified[view];
       for (int y = 0; y < img.height; ++y)
         for (int x = 0; x < img.width; ++x)
           if (alpha_at(img, x, y) > 0.0f) {
@@ -234,50 +196,37 @@ std::array<std::vector<float>, 3> triangle_inverse_depth(
             lo = glm::min(lo, q), hi = glm::max(hi, q);
           }
     }
-    if (!(hi.x >= lo.x))
-      lo = hi = glm::dvec2(0.0); // no object at all: a tiny empty canvas
+    if (!(hi.x >= lo.x)) lo = hi = glm::dvec2(0.0);  // no object at all: a tiny empty canvas
     const glm::dvec2 t(side_pad - lo.x, pad - lo.y);
     left.t += t, right.t += t;
-    const int width = int(std::ceil(hi.x - lo.x)) + 2 * side_pad,
-              height = int(std::ceil(hi.y - lo.y)) + 2 * pad;
+    const int width = int(std::ceil(hi.x - lo.x)) + 2 * side_pad, height = int(std::ceil(hi.y - lo.y)) + 2 * pad;
 
     const WarpedView a = warp_view(rectified[i], left, width, height, scale);
     const WarpedView c = warp_view(rectified[j], right, width, height, scale);
-    const PairDisparity d =
-        compute_pair_disparity(a.grey, c.grey, m, a.mask, c.mask, true);
+    const PairDisparity d = compute_pair_disparity(a.grey, c.grey, m, a.mask, c.mask, true);
     const double to_s = 1.0 / (scale * length);
-    estimates[i].push_back(
-        {sample_back(d.left, left, rectified[i], to_s, shift), length});
-    estimates[j].push_back(
-        {sample_back(d.right, right, rectified[j], to_s, shift), length});
-    stats.pairs[p] = {{i, j},
-                      scale,
-                      width,
-                      height,
-                      0,
-                      m.num_disparities,
-                      int(d.left.anchors.size() + d.right.anchors.size())};
+    estimates[i].push_back({sample_back(d.left, left, rectified[i], to_s, shift), length});
+    estimates[j].push_back({sample_back(d.right, right, rectified[j], to_s, shift), length});
+    stats.pairs[p] = {
+        {i, j}, scale, width, height, 0, m.num_disparities, int(d.left.anchors.size() + d.right.anchors.size())};
   }
 
   // Fuse each view's two estimates.
-  const double tolerance = o.consistency_tolerance / longest; // in s
+  const double tolerance = o.consistency_tolerance / longest;  // in s
   const size_t n = size_t(r.width) * size_t(r.height);
   std::array<std::vector<float>, 3> s;
   std::array<std::vector<std::uint8_t>, 3> checked;
   for (int k = 0; k < 3; ++k) {
     s[k].assign(n, kNaN);
     checked[k].assign(n, 0);
-    const auto &[e1, l1] = estimates[k][0];
-    const auto &[e2, l2] = estimates[k][1];
+    const auto& [e1, l1] = estimates[k][0];
+    const auto& [e2, l2] = estimates[k][1];
     for (size_t i = 0; i < n; ++i) {
-      if (!(rectified[k].rgba[i * 4 + 3] > 0.0f))
-        continue;
+      if (!(rectified[k].rgba[i * 4 + 3] > 0.0f)) continue;
       ++stats.pixels[k];
-      const bool c1 = e1.checked[i] && std::isfinite(e1.s[i]),
-                 c2 = e2.checked[i] && std::isfinite(e2.s[i]);
+      const bool c1 = e1.checked[i] && std::isfinite(e1.s[i]), c2 = e2.checked[i] && std::isfinite(e2.s[i]);
       if (c1 && c2 && std::abs(e1.s[i] - e2.s[i]) <= tolerance)
-        s[k][i] = float((l1 * e1.s[i] + l2 * e2.s[i]) / (l1 + l2)),
-        checked[k][i] = 1;
+        s[k][i] = float((l1 * e1.s[i] + l2 * e2.s[i]) / (l1 + l2)), checked[k][i] = 1;
       else if (c1 != c2)
         s[k][i] = c1 ? e1.s[i] : e2.s[i], checked[k][i] = 1;
       else if (std::isfinite(e1.s[i]) && std::isfinite(e2.s[i]))
@@ -294,31 +243,26 @@ std::array<std::vector<float>, 3> triangle_inverse_depth(
   std::array<std::vector<std::uint8_t>, 3> confirmed = checked;
   for (int k = 0; k < 3; ++k)
     for (int j = 0; j < 3; ++j) {
-      if (j == k)
-        continue;
+      if (j == k) continue;
       const glm::dvec2 b = baseline(r, k, j);
       for (int y = 0; y < r.height; ++y)
         for (int x = 0; x < r.width; ++x) {
           const size_t i = size_t(y) * size_t(r.width) + size_t(x);
-          if (!checked[k][i])
-            continue;
+          if (!checked[k][i]) continue;
           const glm::dvec2 q = glm::dvec2(x, y) + b * double(s[k][i]);
           const int qx = int(std::lround(q.x)), qy = int(std::lround(q.y));
           bool ok = qx >= 0 && qy >= 0 && qx < r.width && qy < r.height;
           if (ok) {
             const size_t o2 = size_t(qy) * size_t(r.width) + size_t(qx);
-            bool in_mask = false; // within a pixel of the partner's mask
+            bool in_mask = false;  // within a pixel of the partner's mask
             for (int dy = -1; dy <= 1 && !in_mask; ++dy)
               for (int dx = -1; dx <= 1 && !in_mask; ++dx) {
                 const int sx = qx + dx, sy = qy + dy;
-                in_mask = sx >= 0 && sy >= 0 && sx < r.width && sy < r.height &&
-                          alpha_at(rectified[j], sx, sy) > 0.5f;
+                in_mask = sx >= 0 && sy >= 0 && sx < r.width && sy < r.height && alpha_at(rectified[j], sx, sy) > 0.5f;
               }
-            ok = in_mask && !(std::isfinite(s[j][o2]) && checked[j][o2] &&
-                              s[j][o2] < s[k][i] - tolerance);
+            ok = in_mask && !(std::isfinite(s[j][o2]) && checked[j][o2] && s[j][o2] < s[k][i] - tolerance);
           }
-          if (!ok && confirmed[k][i])
-            confirmed[k][i] = 0, ++stats.rejected[k];
+          if (!ok && confirmed[k][i]) confirmed[k][i] = 0, ++stats.rejected[k];
         }
     }
   // Anchors, matched across the three views: they reject confirmed pixels of
@@ -329,32 +273,26 @@ std::array<std::vector<float>, 3> triangle_inverse_depth(
   for (int k = 0; k < 3; ++k) {
     guides[k] = guide_of(rectified[k]);
     masks[k] = cv::Mat(r.height, r.width, CV_8U, cv::Scalar(0));
-    for (size_t i = 0; i < n; ++i)
-      masks[k].at<std::uint8_t>(int(i)) = rectified[k].rgba[i * 4 + 3] > 0.5f;
+    for (size_t i = 0; i < n; ++i) masks[k].at<std::uint8_t>(int(i)) = rectified[k].rgba[i * 4 + 3] > 0.5f;
     confidence[k].assign(n, 0.0f);
-    for (size_t i = 0; i < n; ++i)
-      confidence[k][i] = confirmed[k][i] ? 1.0f : 0.0f;
+    for (size_t i = 0; i < n; ++i) confidence[k][i] = confirmed[k][i] ? 1.0f : 0.0f;
   }
-  const DisparityOptions &m = o.matching;
+  const DisparityOptions& m = o.matching;
   if (m.anchors) {
-    const std::vector<TriangleAnchor> anchors =
-        match_triangle_anchors(r, guides, masks, 1.0 / z_max, 1.0 / z_min, m);
-    const double reject = m.anchor_reject / longest; // in s
-    for (const TriangleAnchor &a : anchors) {
+    const std::vector<TriangleAnchor> anchors = match_triangle_anchors(r, guides, masks, 1.0 / z_max, 1.0 / z_min, m);
+    const double reject = m.anchor_reject / longest;  // in s
+    for (const TriangleAnchor& a : anchors) {
       const int grey = guides[a.view].at<std::uint8_t>(a.y, a.x);
-      for (int y = std::max(0, a.y - m.anchor_radius);
-           y <= std::min(r.height - 1, a.y + m.anchor_radius); ++y)
-        for (int x = std::max(0, a.x - m.anchor_radius);
-             x <= std::min(r.width - 1, a.x + m.anchor_radius); ++x) {
+      for (int y = std::max(0, a.y - m.anchor_radius); y <= std::min(r.height - 1, a.y + m.anchor_radius); ++y)
+        for (int x = std::max(0, a.x - m.anchor_radius); x <= std::min(r.width - 1, a.x + m.anchor_radius); ++x) {
           const size_t i = size_t(y) * size_t(r.width) + size_t(x);
           if (confidence[a.view][i] == 1.0f &&
-              std::abs(guides[a.view].at<std::uint8_t>(y, x) - grey) <
-                  255.0f * m.anchor_color &&
+              std::abs(guides[a.view].at<std::uint8_t>(y, x) - grey) < 255.0f * m.anchor_color &&
               std::abs(s[a.view][i] - a.s) > reject)
             confidence[a.view][i] = 0.0f, ++stats.rejected_by_anchors[a.view];
         }
     }
-    for (const TriangleAnchor &a : anchors) {
+    for (const TriangleAnchor& a : anchors) {
       const size_t i = size_t(a.y) * size_t(r.width) + size_t(a.x);
       s[a.view][i] = a.s;
       confidence[a.view][i] = m.anchor_weight;
@@ -362,13 +300,11 @@ std::array<std::vector<float>, 3> triangle_inverse_depth(
     }
   }
   for (int k = 0; k < 3; ++k) {
-    for (size_t i = 0; i < n; ++i)
-      stats.checked[k] += confidence[k][i] > 0.0f;
+    for (size_t i = 0; i < n; ++i) stats.checked[k] += confidence[k][i] > 0.0f;
     fill_unconfident(rectified[k], guides[k], s[k], confidence[k], m);
   }
-  if (stats_out)
-    *stats_out = stats;
+  if (stats_out) *stats_out = stats;
   return s;
 }
 
-} // namespace pv
+}  // namespace pv

@@ -37,26 +37,22 @@ struct TriangleDepthOptions {
 };
 
 struct PairDepthStats {
-  std::array<int, 2> slots{
-      0, 0}; // the pair's rectification slots: the left view, the right view
-  double scale = 1.0;        // matching resolution / rectified resolution
-  int width = 0, height = 0; // of the matching canvas
-  int min_disparity = 0, num_disparities = 0; // at matching resolution
-  int anchors = 0;                            // both views' anchors
+  std::array<int, 2> slots{0, 0};              // the pair's rectification slots: the left view, the right view
+  double scale = 1.0;                          // matching resolution / rectified resolution
+  int width = 0, height = 0;                   // of the matching canvas
+  int min_disparity = 0, num_disparities = 0;  // at matching resolution
+  int anchors = 0;                             // both views' anchors
 };
 
 struct TriangleDepthStats {
   std::array<PairDepthStats, 3> pairs;
-  std::array<int, 3> pixels{}; // object pixels (alpha > 0) per view
-  std::array<int, 3>
-      checked{}; // of them, with a checked estimate that the partners confirm
-  std::array<int, 3>
-      rejected{}; // checked estimates the partner views contradicted
-  std::array<int, 3>
-      anchors{}; // three-view anchors (triangle_anchors.h) per view
-  std::array<int, 3> rejected_by_anchors{}; // confirmed estimates an anchor
-                                            // nearby contradicted
-  double object_radius = 0.0;               // estimated, ORF units
+  std::array<int, 3> pixels{};               // object pixels (alpha > 0) per view
+  std::array<int, 3> checked{};              // of them, with a checked estimate that the partners confirm
+  std::array<int, 3> rejected{};             // checked estimates the partner views contradicted
+  std::array<int, 3> anchors{};              // three-view anchors (triangle_anchors.h) per view
+  std::array<int, 3> rejected_by_anchors{};  // confirmed estimates an anchor
+                                             // nearby contradicted
+  double object_radius = 0.0;                // estimated, ORF units
 };
 
 // The inverse depth s = 1/Z (ORF units^-1, NaN outside the object) of each
@@ -70,10 +66,8 @@ struct TriangleDepthStats {
 // left is filled by the same confidence-weighted edge-aware smoothing as a
 // pair's refinement. Throws InputError for images that are not the
 // rectification's size.
-std::array<std::vector<float>, 3>
-triangle_inverse_depth(const Rectification &r,
-                       const std::array<Image, 3> &rectified,
-                       const TriangleDepthOptions &options = {},
-                       TriangleDepthStats *stats = nullptr);
+std::array<std::vector<float>, 3> triangle_inverse_depth(const Rectification& r, const std::array<Image, 3>& rectified,
+                                                         const TriangleDepthOptions& options = {},
+                                                         TriangleDepthStats* stats = nullptr);
 
-} // namespace pv
+}  // namespace pv

@@ -17,9 +17,11 @@ std::vector<float> true_inverse_depth(const ObjectMovie& om, const Rectification
   const OmView& v = om.views.at(static_cast<size_t>(r.views[k]));
   const Intrinsics& in = v.intrinsics;
   const size_t pixels = size_t(in.width) * in.height;
-  if (view.width != in.width || view.height != in.height || view.rgba.size() != pixels * 4 || view.depth.size() != pixels)
-    throw InputError(v.image, "depth", "is missing or not " + std::to_string(in.width) + "x" + std::to_string(in.height) +
-                                           "; expected the view rendered with its depth");
+  if (view.width != in.width || view.height != in.height || view.rgba.size() != pixels * 4 ||
+      view.depth.size() != pixels)
+    throw InputError(v.image, "depth",
+                     "is missing or not " + std::to_string(in.width) + "x" + std::to_string(in.height) +
+                         "; expected the view rendered with its depth");
   constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
   // A camera point is d K_i^-1 (x, y, 1); its rectified Z is d times the third row of
   // R_r R_i^T K_i^-1 at the pixel (the centers all lie in the plane Z = 0 of every rectified view).
@@ -35,7 +37,8 @@ std::vector<float> true_inverse_depth(const ObjectMovie& om, const Rectification
     }
   cv::Mat H(3, 3, CV_64F);
   for (int row_index = 0; row_index < 3; ++row_index)
-    for (int col = 0; col < 3; ++col) H.at<double>(row_index, col) = r.homographies[k][col][row_index];  // glm: [column][row]
+    for (int col = 0; col < 3; ++col)
+      H.at<double>(row_index, col) = r.homographies[k][col][row_index];  // glm: [column][row]
   std::vector<float> s(size_t(r.width) * r.height, kNaN);
   cv::Mat warped(r.height, r.width, CV_32F, s.data());
   cv::warpPerspective(Z, warped, H, warped.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(kNaN));

@@ -13,8 +13,9 @@ namespace pv {
 
 ViewError compare_views(const Image& a, const Image& b) {
   if (a.width != b.width || a.height != b.height || a.rgba.size() != b.rgba.size())
-    throw InputError("", "views", "are " + std::to_string(a.width) + "x" + std::to_string(a.height) + " and " +
-                                      std::to_string(b.width) + "x" + std::to_string(b.height) + "; expected one size");
+    throw InputError("", "views",
+                     "are " + std::to_string(a.width) + "x" + std::to_string(a.height) + " and " +
+                         std::to_string(b.width) + "x" + std::to_string(b.height) + "; expected one size");
   auto encoded = [](float v) { return linear_to_srgb(std::clamp(v, 0.0f, 1.0f)); };
   ViewError e;
   double sum = 0.0;

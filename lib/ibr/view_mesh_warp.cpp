@@ -53,8 +53,10 @@ void dilate_border(int w, int h, std::vector<int> pending, std::vector<float>& s
           const float v = s[size_t(ny) * w + nx];
           if (v > 0.0f) best = std::min(best, v);
         }
-      if (best < std::numeric_limits<float>::infinity()) found.push_back({i, best});
-      else pending[kept++] = i;
+      if (best < std::numeric_limits<float>::infinity())
+        found.push_back({i, best});
+      else
+        pending[kept++] = i;
     }
     pending.resize(kept);
     for (const auto& [i, v] : found) s[i] = v;
@@ -127,7 +129,8 @@ ViewObject view_object(const PreparedTriangle& p, int k, const NovelWarp& warp) 
   }
   if (o.source.empty()) return o;
   o.source = {std::max(o.source.x0 - kDilationPasses, 0), std::max(o.source.y0 - kDilationPasses, 0),
-              std::min(o.source.x1 + kDilationPasses, canvas_width - 1), std::min(o.source.y1 + kDilationPasses, view.height - 1)};
+              std::min(o.source.x1 + kDilationPasses, canvas_width - 1),
+              std::min(o.source.y1 + kDilationPasses, view.height - 1)};
   const int w = o.source.width(), h = o.source.height();
   o.s.assign(size_t(w) * h, kNaN);
   std::vector<int> pending;
@@ -136,8 +139,10 @@ ViewObject view_object(const PreparedTriangle& p, int k, const NovelWarp& warp) 
       const size_t i = size_t(o.source.y0 + y) * canvas_width + size_t(o.source.x0 + x);
       if (!(view.rgba[i * 4 + 3] > 0.0f)) continue;
       const float s = s_in[i];
-      if (s > 0.0f && s < std::numeric_limits<float>::infinity()) o.s[size_t(y) * w + x] = s;
-      else pending.push_back(y * w + x);
+      if (s > 0.0f && s < std::numeric_limits<float>::infinity())
+        o.s[size_t(y) * w + x] = s;
+      else
+        pending.push_back(y * w + x);
     }
   dilate_border(w, h, std::move(pending), o.s);
   const glm::mat3 D = to_float(warp.derectification);

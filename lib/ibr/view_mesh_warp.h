@@ -18,9 +18,7 @@ namespace pv {
 // A pixel rectangle, bounds inclusive; empty until a pixel is added.
 struct PixelBox {
   int x0 = INT_MAX, y0 = INT_MAX, x1 = INT_MIN, y1 = INT_MIN;  // inclusive
-  void add(int x, int y) {
-    x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
-  }
+  void add(int x, int y) { x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y); }
   void add(const PixelBox& b) {
     if (!b.empty()) add(b.x0, b.y0), add(b.x1, b.y1);
   }

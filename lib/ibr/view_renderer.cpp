@@ -31,8 +31,10 @@ Scene capture_scene(const CaptureSettings& s) {
   if (is_scene_file(s.source)) {
     scene = load_scene(s.source);
     if (!scene.cameras.empty() || !scene.widgets.empty() || scene.has_panorama)
-      std::fprintf(stderr, "warning: %s: an object movie uses linear cameras; the scene's cameras, widgets "
-                   "and panorama are not used\n", s.source.c_str());
+      std::fprintf(stderr,
+                   "warning: %s: an object movie uses linear cameras; the scene's cameras, widgets "
+                   "and panorama are not used\n",
+                   s.source.c_str());
     scene.cameras.clear();
     scene.widgets.clear();
     scene.has_panorama = false;
@@ -43,7 +45,8 @@ Scene capture_scene(const CaptureSettings& s) {
     } else {
       const auto& names = procedural_mesh_names();
       if (std::find(names.begin(), names.end(), s.source) == names.end())
-        throw InputError(s.source, "", "not found; expected a scene (.json), a mesh file or a built-in mesh "
+        throw InputError(s.source, "",
+                         "not found; expected a scene (.json), a mesh file or a built-in mesh "
                          "(sphere, box, helix, knotted_mug)");
       item.procedural = s.source;
     }
@@ -90,8 +93,11 @@ double choose_radius(const CaptureSettings& s, double object_radius) {
   const double half_x = std::atan(std::tan(half_y) * s.width / s.height);
   if (s.radius == 0.0) return 1.15 * object_radius / std::sin(std::min(half_x, half_y));
   if (!(s.radius > object_radius))
-    throw InputError("--radius", "", "is " + std::to_string(s.radius) + "; expected more than the object's "
-                     "bounding sphere radius (" + std::to_string(object_radius) + ")");
+    throw InputError("--radius", "",
+                     "is " + std::to_string(s.radius) +
+                         "; expected more than the object's "
+                         "bounding sphere radius (" +
+                         std::to_string(object_radius) + ")");
   return s.radius;
 }
 
@@ -152,8 +158,11 @@ ObjectMovie ViewRenderer::object_movie(const CaptureSettings& s) const {
 Image ViewRenderer::render(const PanTilt& direction, double distance) {
   if (distance == 0.0) distance = rho_;
   if (!(distance > object_radius_))
-    throw InputError("", "distance", "is " + std::to_string(distance) + "; expected more than the object's bounding "
-                     "sphere radius (" + std::to_string(object_radius_) + ")");
+    throw InputError("", "distance",
+                     "is " + std::to_string(distance) +
+                         "; expected more than the object's bounding "
+                         "sphere radius (" +
+                         std::to_string(object_radius_) + ")");
   // The view's hash is that of the source scene's hash with the view's angles.
   nlohmann::json key = {{"scene", base_hash_}, {"pan", direction.pan}, {"tilt", direction.tilt}};
   if (distance != rho_) key["distance"] = distance;
@@ -163,8 +172,11 @@ Image ViewRenderer::render(const PanTilt& direction, double distance) {
 Image ViewRenderer::render(const glm::dvec3& center, const glm::dmat3& rotation) {
   const double distance = glm::length(center);
   if (!(distance > object_radius_))
-    throw InputError("", "center", "is " + std::to_string(distance) + " from the object's center; expected more than "
-                     "its bounding sphere radius (" + std::to_string(object_radius_) + ")");
+    throw InputError("", "center",
+                     "is " + std::to_string(distance) +
+                         " from the object's center; expected more than "
+                         "its bounding sphere radius (" +
+                         std::to_string(object_radius_) + ")");
   const glm::dmat3 to_orf = glm::transpose(rotation);  // columns: right, down, forward
   LinearCamera camera;
   camera.eye = glm::vec3(object_center_ + kOrfToWorld * center);
@@ -173,7 +185,8 @@ Image ViewRenderer::render(const glm::dvec3& center, const glm::dmat3& rotation)
   camera.fov_y = static_cast<float>(fov_y_);
   camera.near = static_cast<float>(std::max(distance - 1.02 * object_radius_, 1e-3 * distance));
   camera.far = static_cast<float>(distance + 1.02 * object_radius_);
-  nlohmann::json key = {{"scene", base_hash_}, {"center", {center.x, center.y, center.z}}, {"rotation", nlohmann::json::array()}};
+  nlohmann::json key = {
+      {"scene", base_hash_}, {"center", {center.x, center.y, center.z}}, {"rotation", nlohmann::json::array()}};
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) key["rotation"].push_back(rotation[c][r]);
   return render_camera(camera, scene_hash(key));

@@ -11,6 +11,6 @@ namespace pv {
 // for values 0..1) over the union of the two masks (alpha > 0); 1 for identical
 // views, and 1 when neither has an object. Throws InputError when the sizes
 // differ.
-double view_ssim(const Image &a, const Image &b);
+double view_ssim(const Image& a, const Image& b);
 
-} // namespace pv
+}  // namespace pv

@@ -43,7 +43,7 @@ extern "C" {
 namespace pv {
 namespace {
 
-constexpr double kFrontEpsilon = 1e-9;   // a plane this close to the origin is not a front face
+constexpr double kFrontEpsilon = 1e-9;    // a plane this close to the origin is not a front face
 constexpr double kRangeTolerance = 1e-6;  // degrees
 constexpr double kEdgeTolerance = 1e-12;  // barycentric weights down to this count as inside
 
@@ -88,8 +88,10 @@ std::vector<HullFace> convex_hull(const std::vector<glm::dvec3>& points, const s
   std::free(error_text);
   if (code != 0) {
     const std::string first_line = message.substr(0, message.find('\n'));
-    throw InputError(source, "/views", "the view directions span no solid angle (all on one circle, e.g. a "
-                     "single-tilt object movie); t-DBVM needs views at two or more tilts [qhull: " + first_line + "]");
+    throw InputError(source, "/views",
+                     "the view directions span no solid angle (all on one circle, e.g. a "
+                     "single-tilt object movie); t-DBVM needs views at two or more tilts [qhull: " +
+                         first_line + "]");
   }
   return faces;
 }
@@ -106,8 +108,9 @@ ViewTriangulation triangulate_directions(const std::vector<PanTilt>& directions,
   ViewTriangulation t;
   t.source = source;
   if (directions.size() < 3)
-    throw InputError(source, "/views", "has " + std::to_string(directions.size()) +
-                     " views; t-DBVM needs at least 3 directions, not all on one circle");
+    throw InputError(source, "/views",
+                     "has " + std::to_string(directions.size()) +
+                         " views; t-DBVM needs at least 3 directions, not all on one circle");
   for (const PanTilt& d : directions) t.directions.push_back(view_direction(d.pan, d.tilt));
   t.range = captured_range(directions);
   for (HullFace& face : convex_hull(t.directions, source)) {
@@ -154,8 +157,9 @@ TriangleHit locate_direction(const ViewTriangulation& t, double pan_degrees, dou
   if (auto hit = find_triangle(t, view_direction(pan_degrees, tilt_degrees))) return *hit;
   char where[96];
   std::snprintf(where, sizeof(where), "pan %.6g, tilt %.6g", pan_degrees, tilt_degrees);
-  throw InputError(t.source, "", std::string(where) + " is outside the captured range (" + describe_range(t.range) +
-                   ", bounded by great-circle arcs between the outermost views); expected a direction inside it");
+  throw InputError(t.source, "",
+                   std::string(where) + " is outside the captured range (" + describe_range(t.range) +
+                       ", bounded by great-circle arcs between the outermost views); expected a direction inside it");
 }
 
 }  // namespace pv

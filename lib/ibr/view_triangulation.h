@@ -22,8 +22,8 @@ struct ViewTriangle {
 };
 
 struct ViewTriangulation {
-  std::string source;                   // the manifest, for messages
-  std::vector<glm::dvec3> directions;   // unit, one per view (index = view index)
+  std::string source;                  // the manifest, for messages
+  std::vector<glm::dvec3> directions;  // unit, one per view (index = view index)
   std::vector<ViewTriangle> triangles;
   CapturedRange range;
 };

@@ -13,18 +13,19 @@ nlohmann::json object_movie_json(const ObjectMovie& om) {
   nlohmann::json views = nlohmann::json::array();
   for (const OmView& v : om.views) {
     const Intrinsics& k = v.intrinsics;
-    views.push_back({{"image", v.image},
-                     {"pan", v.pan},
-                     {"tilt", v.tilt},
-                     {"intrinsics", {{"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy},
-                                     {"width", k.width}, {"height", k.height}}}});
+    views.push_back(
+        {{"image", v.image},
+         {"pan", v.pan},
+         {"tilt", v.tilt},
+         {"intrinsics",
+          {{"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}, {"width", k.width}, {"height", k.height}}}});
   }
-  nlohmann::json out = {{"format", kManifestFormat},
-                        {"version", kManifestVersion},
-                        {"radius", om.radius},
-                        {"object_frame", {{"origin", vector_json(om.frame.origin)},
-                                          {"x", vector_json(om.frame.x)},
-                                          {"z", vector_json(om.frame.z)}}}};
+  nlohmann::json out = {
+      {"format", kManifestFormat},
+      {"version", kManifestVersion},
+      {"radius", om.radius},
+      {"object_frame",
+       {{"origin", vector_json(om.frame.origin)}, {"x", vector_json(om.frame.x)}, {"z", vector_json(om.frame.z)}}}};
   if (!om.capture.source.empty())
     out["capture"] = {{"source", om.capture.source}, {"jitter", om.capture.jitter}, {"seed", om.capture.seed}};
   out["views"] = std::move(views);

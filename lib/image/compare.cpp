@@ -28,7 +28,7 @@ CompareVerdict decide(const CompareResult& r, const CompareThresholds& t) {
 }  // namespace
 
 CompareResult oiio_compare_images(const std::string& a, const std::string& b, const CompareThresholds& t,
-                             const std::string& diff_path, float diff_scale) {
+                                  const std::string& diff_path, float diff_scale) {
   OIIO::ImageBuf A(a), B(b);
   if (!A.read(0, 0, true, OIIO::TypeDesc::FLOAT)) return failure(a + ": cannot read image: " + A.geterror());
   if (!B.read(0, 0, true, OIIO::TypeDesc::FLOAT)) return failure(b + ": cannot read image: " + B.geterror());
@@ -37,7 +37,8 @@ CompareResult oiio_compare_images(const std::string& a, const std::string& b, co
     return failure("images differ in size: " + a + " is " + std::to_string(sa.width) + "x" + std::to_string(sa.height) +
                    ", " + b + " is " + std::to_string(sb.width) + "x" + std::to_string(sb.height));
   if (sa.nchannels != sb.nchannels)
-    return failure("images differ in channel count: " + std::to_string(sa.nchannels) + " vs " + std::to_string(sb.nchannels));
+    return failure("images differ in channel count: " + std::to_string(sa.nchannels) + " vs " +
+                   std::to_string(sb.nchannels));
   const auto cr = OIIO::ImageBufAlgo::compare(A, B, static_cast<float>(t.fail), static_cast<float>(t.warn));
   // cr.error is not an error report: OIIO 2.4 sets it whenever some pixel exceeds `fail`.
   CompareResult r;
@@ -60,7 +61,9 @@ CompareResult oiio_compare_images(const std::string& a, const std::string& b, co
   if (!diff_path.empty()) {
     OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(A, B);
     diff = OIIO::ImageBufAlgo::mul(diff, diff_scale);
-    if (sa.alpha_channel >= 0) OIIO::ImageBufAlgo::fill(diff, {1.0f}, OIIO::ROI(0, sa.width, 0, sa.height, 0, 1, sa.alpha_channel, sa.alpha_channel + 1));
+    if (sa.alpha_channel >= 0)
+      OIIO::ImageBufAlgo::fill(diff, {1.0f},
+                               OIIO::ROI(0, sa.width, 0, sa.height, 0, 1, sa.alpha_channel, sa.alpha_channel + 1));
     if (!diff.write(diff_path)) r.message = diff_path + ": cannot write the diff image: " + diff.geterror();
   }
   return r;

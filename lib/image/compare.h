@@ -30,9 +30,12 @@ struct CompareResult {
 
 inline std::string_view verdict_name(CompareVerdict verdict) {
   switch (verdict) {
-    case CompareVerdict::Pass: return "pass";
-    case CompareVerdict::Warn: return "warn";
-    case CompareVerdict::Fail: return "fail";
+    case CompareVerdict::Pass:
+      return "pass";
+    case CompareVerdict::Warn:
+      return "warn";
+    case CompareVerdict::Fail:
+      return "fail";
   }
   return "fail";
 }

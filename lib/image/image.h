@@ -18,8 +18,8 @@ struct ImageChannel {
 struct Image {
   int width = 0;
   int height = 0;
-  std::vector<float> rgba;   // width*height*4, linear RGB premultiplied by alpha (coverage)
-  std::vector<float> depth;  // width*height view depth (world units along the view axis), or empty
+  std::vector<float> rgba;             // width*height*4, linear RGB premultiplied by alpha (coverage)
+  std::vector<float> depth;            // width*height view depth (world units along the view axis), or empty
   std::vector<ImageChannel> channels;  // extra channels (EXR only), e.g. Singh's camera weights
 };
 

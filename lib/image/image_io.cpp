@@ -119,8 +119,8 @@ OIIO::ImageSpec make_spec(const Image& image, ImageFormat format, int bit_depth,
 
 }  // namespace
 
-void oiio_write_image(const Image& image, const std::filesystem::path& path, ImageFormat format,
-                 int bit_depth, const ImageMetadata& metadata) {
+void oiio_write_image(const Image& image, const std::filesystem::path& path, ImageFormat format, int bit_depth,
+                      const ImageMetadata& metadata) {
   const OIIO::ImageSpec spec = make_spec(image, format, bit_depth, metadata);
   // Pixels in the file's own type where we encode them (PNG), else floats for OIIO to convert.
   std::vector<float> floats;

@@ -25,8 +25,8 @@ struct ImageMetadata {
 // premultiplied RGBA (+ Z when the image has depth), 16 = half, 32 = float. Creates the folder.
 // Throws RuntimeFailure (naming the file and OIIO's reason) and leaves no file behind on failure.
 // OpenImageIO lives in a module loaded on first use (image/oiio_module.h).
-void write_image(const Image& image, const std::filesystem::path& path, ImageFormat format,
-                 int bit_depth, const ImageMetadata& metadata);
+void write_image(const Image& image, const std::filesystem::path& path, ImageFormat format, int bit_depth,
+                 const ImageMetadata& metadata);
 
 // Reads `path` into linear, premultiplied RGBA (+ depth from a Z channel): 8/16-bit files are
 // taken as sRGB-encoded with straight alpha (as polyview writes PNG), float files (EXR) as linear

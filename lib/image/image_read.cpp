@@ -26,11 +26,16 @@ ChannelMap map_channels(const OIIO::ImageSpec& spec) {
   ChannelMap m;
   for (int c = 0; c < spec.nchannels; ++c) {
     const std::string& name = spec.channelnames[static_cast<size_t>(c)];
-    if (name == "R") m.rgb[0] = c;
-    else if (name == "G") m.rgb[1] = c;
-    else if (name == "B") m.rgb[2] = c;
-    else if (name == "A") m.alpha = c;
-    else if (name == "Z") m.depth = c;
+    if (name == "R")
+      m.rgb[0] = c;
+    else if (name == "G")
+      m.rgb[1] = c;
+    else if (name == "B")
+      m.rgb[2] = c;
+    else if (name == "A")
+      m.alpha = c;
+    else if (name == "Z")
+      m.depth = c;
   }
   if (m.rgb[0] >= 0 && m.rgb[1] >= 0 && m.rgb[2] >= 0) return m;
   // No RGB names: grey, grey + alpha, RGB, RGBA by position.
@@ -62,7 +67,8 @@ Image oiio_read_image(const std::filesystem::path& path) {
   if (!in) throw InputError(path.string(), "", "cannot read the image: " + OIIO::geterror());
   const OIIO::ImageSpec spec = in->spec();
   std::vector<float> pixels(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
-  if (spec.width <= 0 || spec.height <= 0 || !in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data()))
+  if (spec.width <= 0 || spec.height <= 0 ||
+      !in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data()))
     throw InputError(path.string(), "", "cannot read the image: " + in->geterror());
   const bool encoded = !spec.format.is_floating_point();  // 8/16-bit: sRGB codes, straight alpha
   const ChannelMap m = map_channels(spec);

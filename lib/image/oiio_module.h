@@ -19,8 +19,8 @@ inline constexpr int kOiioModuleAbi = 3;
 struct OiioModuleApi {
   int abi = kOiioModuleAbi;
   void (*write_image)(const Image&, const std::filesystem::path&, ImageFormat, int, const ImageMetadata&) = nullptr;
-  CompareResult (*compare_images)(const std::string&, const std::string&, const CompareThresholds&,
-                                  const std::string&, float) = nullptr;
+  CompareResult (*compare_images)(const std::string&, const std::string&, const CompareThresholds&, const std::string&,
+                                  float) = nullptr;
   Image (*read_image)(const std::filesystem::path&) = nullptr;
   ImageHeader (*read_image_header)(const std::filesystem::path&) = nullptr;
 };
@@ -33,8 +33,8 @@ void preload_image_module();
 const OiioModuleApi& image_module();
 
 namespace oiio_module {  // the implementations inside the module
-void oiio_write_image(const Image& image, const std::filesystem::path& path, ImageFormat format,
-                      int bit_depth, const ImageMetadata& metadata);
+void oiio_write_image(const Image& image, const std::filesystem::path& path, ImageFormat format, int bit_depth,
+                      const ImageMetadata& metadata);
 CompareResult oiio_compare_images(const std::string& a, const std::string& b, const CompareThresholds& t,
                                   const std::string& diff_path, float diff_scale);
 Image oiio_read_image(const std::filesystem::path& path);

@@ -71,7 +71,8 @@ void preload_image_module() {
 const OiioModuleApi& image_module() {
   preload_image_module();
   const LoadedModule& module = loading.get();
-  if (!module.api) throw RuntimeFailure(std::string("cannot load the image module ") + kModuleName + "; tried:" + module.error);
+  if (!module.api)
+    throw RuntimeFailure(std::string("cannot load the image module ") + kModuleName + "; tried:" + module.error);
   return *module.api;
 }
 

@@ -11,8 +11,6 @@ inline float linear_to_srgb(float v) {
 }
 
 // sRGB-encoded -> linear, for values in [0, 1].
-inline float srgb_to_linear(float v) {
-  return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
-}
+inline float srgb_to_linear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
 
 }  // namespace pv

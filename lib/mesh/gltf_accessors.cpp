@@ -22,13 +22,17 @@ std::string accessor_where(int accessor) { return "/accessors/" + std::to_string
 std::size_t component_size(int component_type) {
   switch (component_type) {
     case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return 1;
     case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return 2;
     case TINYGLTF_COMPONENT_TYPE_INT:
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return 4;
+    default:
+      return 0;
   }
 }
 
@@ -66,9 +70,18 @@ ElementSpan accessor_span(const tinygltf::Model& model, const tinygltf::Accessor
 
 uint32_t read_unsigned(const unsigned char* p, int component_type) {
   switch (component_type) {
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return *p;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t v; std::memcpy(&v, p, 2); return v; }
-    default: { uint32_t v; std::memcpy(&v, p, 4); return v; }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return *p;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      uint16_t v;
+      std::memcpy(&v, p, 2);
+      return v;
+    }
+    default: {
+      uint32_t v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
   }
 }
 
@@ -92,8 +105,9 @@ void apply_sparse(const tinygltf::Model& model, const tinygltf::Accessor& acc, s
   if (sp.count < 0 || !is_index_type(sp.indices.componentType) || sp.indices.byteOffset < 0 || sp.values.byteOffset < 0)
     throw InputError(file, where + "/sparse", "cannot read mesh: invalid sparse accessor");
   const auto n = static_cast<std::size_t>(sp.count);
-  const ElementSpan idx = checked_span(model, sp.indices.bufferView, sp.indices.byteOffset, n,
-                                       component_size(sp.indices.componentType), false, where + "/sparse/indices", file);
+  const ElementSpan idx =
+      checked_span(model, sp.indices.bufferView, sp.indices.byteOffset, n, component_size(sp.indices.componentType),
+                   false, where + "/sparse/indices", file);
   const ElementSpan val = checked_span(model, sp.values.bufferView, sp.values.byteOffset, n, value_size, false,
                                        where + "/sparse/values", file);
   for (std::size_t i = 0; i < n; ++i) {
@@ -113,9 +127,18 @@ void check_count_without_view(const tinygltf::Accessor& acc, const std::string& 
 // One scalar of a custom attribute: normalized integers map to [0, 1] (glTF 2.0 §3.11).
 float read_attribute_scalar(const unsigned char* p, int component_type) {
   switch (component_type) {
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return static_cast<float>(*p) / 255.0f;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t v; std::memcpy(&v, p, 2); return static_cast<float>(v) / 65535.0f; }
-    default: { float v; std::memcpy(&v, p, 4); return v; }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return static_cast<float>(*p) / 255.0f;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      uint16_t v;
+      std::memcpy(&v, p, 2);
+      return static_cast<float>(v) / 65535.0f;
+    }
+    default: {
+      float v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
   }
 }
 
@@ -132,33 +155,37 @@ std::vector<glm::vec3> read_vec3_accessor(const tinygltf::Model& model, int acce
   std::vector<glm::vec3> out(acc.count, glm::vec3(0.0f));
   for (std::size_t i = 0; i < span.count; ++i) std::memcpy(&out[i], span.data + i * span.stride, sizeof(glm::vec3));
   if (acc.sparse.isSparse)
-    apply_sparse(model, acc, out.size(), sizeof(glm::vec3),
-                 [&](uint32_t t, const unsigned char* b) { std::memcpy(&out[t], b, sizeof(glm::vec3)); }, where, file);
+    apply_sparse(
+        model, acc, out.size(), sizeof(glm::vec3),
+        [&](uint32_t t, const unsigned char* b) { std::memcpy(&out[t], b, sizeof(glm::vec3)); }, where, file);
   return out;
 }
 
 bool is_scalar_attribute_accessor(const tinygltf::Model& model, int accessor) {
-  if (accessor < 0 || static_cast<std::size_t>(accessor) >= model.accessors.size()) return true;  // diagnosed on reading
+  if (accessor < 0 || static_cast<std::size_t>(accessor) >= model.accessors.size())
+    return true;  // diagnosed on reading
   const tinygltf::Accessor& acc = model.accessors[accessor];
   const int t = acc.componentType;
   return acc.type == TINYGLTF_TYPE_SCALAR &&
-         (t == TINYGLTF_COMPONENT_TYPE_FLOAT ||
-          (acc.normalized && (t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)));
+         (t == TINYGLTF_COMPONENT_TYPE_FLOAT || (acc.normalized && (t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                                                    t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)));
 }
 
 std::vector<float> read_scalar_accessor(const tinygltf::Model& model, int accessor, const std::string& file) {
   const tinygltf::Accessor& acc = get_accessor(model, accessor, file);
   const std::string where = accessor_where(accessor);
   if (!is_scalar_attribute_accessor(model, accessor))
-    throw InputError(file, where, "cannot read mesh: expected a float or normalized unsigned byte/short SCALAR accessor");
+    throw InputError(file, where,
+                     "cannot read mesh: expected a float or normalized unsigned byte/short SCALAR accessor");
   check_count_without_view(acc, where, file);
   const ElementSpan span = acc.bufferView >= 0 ? accessor_span(model, acc, 1, true, where, file) : ElementSpan{};
   std::vector<float> out(acc.count, 0.0f);
-  for (std::size_t i = 0; i < span.count; ++i) out[i] = read_attribute_scalar(span.data + i * span.stride, acc.componentType);
+  for (std::size_t i = 0; i < span.count; ++i)
+    out[i] = read_attribute_scalar(span.data + i * span.stride, acc.componentType);
   if (acc.sparse.isSparse)
-    apply_sparse(model, acc, out.size(), component_size(acc.componentType),
-                 [&](uint32_t t, const unsigned char* b) { out[t] = read_attribute_scalar(b, acc.componentType); }, where,
-                 file);
+    apply_sparse(
+        model, acc, out.size(), component_size(acc.componentType),
+        [&](uint32_t t, const unsigned char* b) { out[t] = read_attribute_scalar(b, acc.componentType); }, where, file);
   return out;
 }
 

@@ -92,8 +92,7 @@ Mesh convert_mesh(const aiMesh& in) {
 glm::dmat4 to_glm(const aiMatrix4x4& m) { return glm::transpose(glm::dmat4(glm::make_mat4(&m.a1))); }
 
 // Walks the node tree (Assimp builds a tree) appending each referenced mesh, transformed.
-void collect(const aiScene& scene, const aiNode& node, const glm::dmat4& parent, Mesh& out,
-             const std::string& file) {
+void collect(const aiScene& scene, const aiNode& node, const glm::dmat4& parent, Mesh& out, const std::string& file) {
   const glm::dmat4 world = parent * to_glm(node.mTransformation);
   if (node.mNumMeshes > 0 && !node.mMeshes) fail(file, "node without mesh list");
   for (unsigned i = 0; i < node.mNumMeshes; ++i) {
@@ -110,8 +109,7 @@ void collect(const aiScene& scene, const aiNode& node, const glm::dmat4& parent,
 
 }  // namespace
 
-Mesh load_assimp_bytes(const std::vector<unsigned char>& bytes, const std::string& extension,
-                       const std::string& file) {
+Mesh load_assimp_bytes(const std::vector<unsigned char>& bytes, const std::string& extension, const std::string& file) {
   if (extension == "off") check_off_counts(bytes, file);
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, extension.c_str());
@@ -122,7 +120,8 @@ Mesh load_assimp_bytes(const std::vector<unsigned char>& bytes, const std::strin
   // libmujoco-samples mug has 12,676 vertices, not 73,632. (PLY, where joining cost 1.9 s on the
   // dragon, has its own reader.)
   const bool per_corner = extension == "obj" || extension == "stl";  // OFF keeps its own indexing
-  const unsigned steps = aiProcess_Triangulate | (per_corner ? static_cast<unsigned>(aiProcess_JoinIdenticalVertices) : 0u);
+  const unsigned steps =
+      aiProcess_Triangulate | (per_corner ? static_cast<unsigned>(aiProcess_JoinIdenticalVertices) : 0u);
   scene = importer.ApplyPostProcessing(steps);
   if (!scene) fail(file, importer.GetErrorString());
   if (!scene->mRootNode) fail(file, "no triangles");

@@ -56,13 +56,15 @@ std::vector<uint32_t> triangle_corners(int mode, const std::vector<uint32_t>& v,
   std::vector<uint32_t> out;
   if (mode == TINYGLTF_MODE_TRIANGLES) {
     if (v.size() % 3 != 0)
-      throw InputError(file, where, "cannot read mesh: " + std::to_string(v.size()) + " triangle corners, not a multiple of 3");
+      throw InputError(file, where,
+                       "cannot read mesh: " + std::to_string(v.size()) + " triangle corners, not a multiple of 3");
     return v;
   }
   // glTF 2.0 §3.7.2.1: strip triangle i is (v[i], v[i+1+i%2], v[i+2-i%2]); fan triangle i is (v[i+1], v[i+2], v[0]).
   for (std::size_t i = 0; i + 2 < v.size(); ++i) {
     const bool strip = mode == TINYGLTF_MODE_TRIANGLE_STRIP;
-    const uint32_t a = strip ? v[i] : v[i + 1], b = strip ? v[i + 1 + i % 2] : v[i + 2], c = strip ? v[i + 2 - i % 2] : v[0];
+    const uint32_t a = strip ? v[i] : v[i + 1], b = strip ? v[i + 1 + i % 2] : v[i + 2],
+                   c = strip ? v[i + 2 - i % 2] : v[0];
     if (a != b && b != c && a != c) out.insert(out.end(), {a, b, c});  // strips use repeats as restarts
   }
   return out;
@@ -107,8 +109,9 @@ Mesh read_primitive(const tinygltf::Model& model, const tinygltf::Primitive& pri
   }
   for (uint32_t c : corners)
     if (c >= part.positions.size())
-      throw InputError(file, where, "cannot read mesh: vertex index " + std::to_string(c) + " out of range (" +
-                                        std::to_string(part.positions.size()) + " vertices)");
+      throw InputError(file, where,
+                       "cannot read mesh: vertex index " + std::to_string(c) + " out of range (" +
+                           std::to_string(part.positions.size()) + " vertices)");
   part.indices = triangle_corners(prim.mode, corners, where, file);
   return part;
 }
@@ -121,7 +124,8 @@ void append_gltf_mesh(const tinygltf::Model& model, int mesh, const glm::dmat4& 
   for (std::size_t p = 0; p < prims.size(); ++p) {
     const int mode = prims[p].mode;
     const std::string where = "/meshes/" + std::to_string(mesh) + "/primitives/" + std::to_string(p);
-    if (mode >= TINYGLTF_MODE_POINTS && mode <= TINYGLTF_MODE_LINE_STRIP) continue;  // points and lines: nothing to shade
+    if (mode >= TINYGLTF_MODE_POINTS && mode <= TINYGLTF_MODE_LINE_STRIP)
+      continue;  // points and lines: nothing to shade
     if (mode > TINYGLTF_MODE_TRIANGLE_FAN || mode < 0)
       throw InputError(file, where + "/mode", "cannot read mesh: invalid primitive mode " + std::to_string(mode));
     const Mesh part = read_primitive(model, prims[p], where, file);
@@ -194,7 +198,9 @@ Mesh collect_scene(const tinygltf::Model& model, const std::string& file) {
     if (top.node < 0 || static_cast<std::size_t>(top.node) >= model.nodes.size())
       throw InputError(file, where, "cannot read mesh: node out of range");
     if (visited[top.node])
-      throw InputError(file, where, "cannot read mesh: node reached twice: the node hierarchy is not a tree (a cycle or a shared child)");
+      throw InputError(
+          file, where,
+          "cannot read mesh: node reached twice: the node hierarchy is not a tree (a cycle or a shared child)");
     visited[top.node] = true;
     const tinygltf::Node& node = model.nodes[top.node];
     const glm::dmat4 world = top.parent * local_transform(node, where, file);

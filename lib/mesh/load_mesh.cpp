@@ -38,8 +38,9 @@ Mesh load_mesh_file(const std::filesystem::path& path) {
   const bool ply = ext == ".ply";
   const bool assimp = ext == ".obj" || ext == ".off" || ext == ".stl";
   if (!gltf && !ply && !assimp)
-    throw InputError(file, "", "cannot read mesh: unknown extension '" + ext +
-                                   "' (expected .gltf .glb .ply .obj .off .stl, optionally + .gz)");
+    throw InputError(file, "",
+                     "cannot read mesh: unknown extension '" + ext +
+                         "' (expected .gltf .glb .ply .obj .off .stl, optionally + .gz)");
 
   std::vector<unsigned char> bytes = mesh_detail::read_file_bytes(path, file);
   if (gzipped) bytes = mesh_detail::gunzip_bytes(bytes, file);

@@ -98,14 +98,22 @@ class BinaryValues {
   }
   static double to_double(PlyType type, const unsigned char* b) {
     switch (type) {
-      case PlyType::int8: return as<int8_t>(b);
-      case PlyType::uint8: return as<uint8_t>(b);
-      case PlyType::int16: return as<int16_t>(b);
-      case PlyType::uint16: return as<uint16_t>(b);
-      case PlyType::int32: return as<int32_t>(b);
-      case PlyType::uint32: return as<uint32_t>(b);
-      case PlyType::float32: return as<float>(b);
-      default: return as<double>(b);
+      case PlyType::int8:
+        return as<int8_t>(b);
+      case PlyType::uint8:
+        return as<uint8_t>(b);
+      case PlyType::int16:
+        return as<int16_t>(b);
+      case PlyType::uint16:
+        return as<uint16_t>(b);
+      case PlyType::int32:
+        return as<int32_t>(b);
+      case PlyType::uint32:
+        return as<uint32_t>(b);
+      case PlyType::float32:
+        return as<float>(b);
+      default:
+        return as<double>(b);
     }
   }
   const unsigned char* p_;
@@ -117,8 +125,9 @@ class BinaryValues {
 // for positions; a scalar's user decides).
 float to_float(double v) {
   constexpr double kMax = std::numeric_limits<float>::max();
-  return v > kMax ? std::numeric_limits<float>::infinity() : v < -kMax ? -std::numeric_limits<float>::infinity()
-                                                                          : static_cast<float>(v);
+  return v > kMax    ? std::numeric_limits<float>::infinity()
+         : v < -kMax ? -std::numeric_limits<float>::infinity()
+                     : static_cast<float>(v);
 }
 
 int find_property(const PlyElement& e, std::initializer_list<const char*> names, bool list) {
@@ -171,7 +180,8 @@ std::vector<int> add_vertex_scalars(const PlyElement& e, Mesh& mesh, const std::
     if (p.is_list || std::find(std::begin(geometry), std::end(geometry), p.name) != std::end(geometry)) continue;
     for (const VertexScalar& s : mesh.scalars)
       if (s.name == p.name)  // two values under one name: which would a painted weight mean?
-        throw InputError(file, "element vertex", "cannot read mesh: PLY vertex property '" + p.name + "' declared twice");
+        throw InputError(file, "element vertex",
+                         "cannot read mesh: PLY vertex property '" + p.name + "' declared twice");
     slot[k] = static_cast<int>(mesh.scalars.size());
     mesh.scalars.push_back({p.name, std::vector<float>(e.count, 0.0f)});
   }
@@ -248,8 +258,9 @@ Mesh read_body(const PlyHeader& header, Values in, const std::string& file) {
     } else if (e.name == "face") {
       read_faces(e, in, vertex_count, mesh, file);
     } else {  // edges, materials, ...: read past them
-      read_rows(e, in, file, [](std::size_t, std::size_t, double) {},
-                [](std::size_t, std::size_t, const std::vector<double>&) {});
+      read_rows(
+          e, in, file, [](std::size_t, std::size_t, double) {},
+          [](std::size_t, std::size_t, const std::vector<double>&) {});
     }
   }
   return mesh;

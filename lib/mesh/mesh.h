@@ -1,5 +1,6 @@
 // polyview mesh: the triangle mesh every renderer path consumes, and the functions that make one.
-// Loaders read files (glTF via tinygltf; PLY with our own reader; OBJ/OFF/STL via Assimp; .gz for any); generators build the papers' shapes.
+// Loaders read files (glTF via tinygltf; PLY with our own reader; OBJ/OFF/STL via Assimp; .gz for any); generators
+// build the papers' shapes.
 #pragma once
 
 #include <cstdint>
@@ -21,10 +22,10 @@ struct VertexScalar {
 
 // An indexed triangle mesh in its own (object) space.
 struct Mesh {
-  std::vector<glm::vec3> positions;  // object space
-  std::vector<glm::vec3> normals;    // object space, unit length, one per position
-  std::vector<uint32_t> indices;     // three per triangle, each < positions.size()
-  std::vector<VertexScalar> scalars; // per-vertex scalars; subdivision interpolates them
+  std::vector<glm::vec3> positions;   // object space
+  std::vector<glm::vec3> normals;     // object space, unit length, one per position
+  std::vector<uint32_t> indices;      // three per triangle, each < positions.size()
+  std::vector<VertexScalar> scalars;  // per-vertex scalars; subdivision interpolates them
 };
 
 // Reads a mesh file; the format comes from the extension (.gltf .glb .ply .obj .off .stl, each

@@ -43,17 +43,17 @@ void check_same_scalars(const Mesh& out, const Mesh& part, const std::string& fi
   if (out.positions.empty() || part.positions.empty()) return;
   for (const VertexScalar& s : out.scalars)
     if (!find_scalar(part, s.name))
-      throw InputError(file, where, "cannot read mesh: no vertex attribute " + s.name +
-                                        " here, which earlier primitives have (merged primitives must carry the same attributes)");
+      throw InputError(file, where,
+                       "cannot read mesh: no vertex attribute " + s.name +
+                           " here, which earlier primitives have (merged primitives must carry the same attributes)");
   for (const VertexScalar& s : part.scalars)
     if (!find_scalar(out, s.name))
-      throw InputError(file, where, "cannot read mesh: vertex attribute " + s.name +
-                                        " here, which earlier primitives lack (merged primitives must carry the same attributes)");
+      throw InputError(file, where,
+                       "cannot read mesh: vertex attribute " + s.name +
+                           " here, which earlier primitives lack (merged primitives must carry the same attributes)");
 }
 
-void append_mesh(Mesh& out, const Mesh& part) {
-  append_transformed(out, part, glm::dmat4(1.0));
-}
+void append_mesh(Mesh& out, const Mesh& part) { append_transformed(out, part, glm::dmat4(1.0)); }
 
 void append_transformed(Mesh& out, const Mesh& part, const glm::dmat4& transform) {
   const auto base = static_cast<uint32_t>(out.positions.size());

@@ -39,8 +39,7 @@ void make_room(std::vector<unsigned char>& out, z_stream& zs, const std::string&
   if (zs.avail_out != 0) return;
   const std::size_t used = filled(out, zs);
   if (used == out.size()) {
-    if (used >= kMaxMeshBytes)
-      throw InputError(file, "", "cannot read mesh: decompressed data exceeds 4 GiB");
+    if (used >= kMaxMeshBytes) throw InputError(file, "", "cannot read mesh: decompressed data exceeds 4 GiB");
     out.resize(std::min(kMaxMeshBytes, std::max<std::size_t>(used * 2, 1 << 20)));
   }
   zs.next_out = out.data() + used;
@@ -50,9 +49,7 @@ void make_room(std::vector<unsigned char>& out, z_stream& zs, const std::string&
 
 // True when the unread input starts another gzip member (magic 1f 8b); anything else is trailing
 // garbage that gzip(1) also ignores.
-bool another_member(const z_stream& zs) {
-  return zs.avail_in >= 2 && zs.next_in[0] == 0x1f && zs.next_in[1] == 0x8b;
-}
+bool another_member(const z_stream& zs) { return zs.avail_in >= 2 && zs.next_in[0] == 0x1f && zs.next_in[1] == 0x8b; }
 
 }  // namespace
 
@@ -65,8 +62,8 @@ std::vector<unsigned char> gunzip_bytes(const std::vector<unsigned char>& gz, co
   // The gzip trailer's ISIZE (RFC 1952: the input size mod 2^32) sizes the output up front, a
   // hint only: it is the last member's and may be forged, and make_room still checks the bound.
   if (gz.size() >= 18) {
-    const std::size_t isize = gz[gz.size() - 4] | gz[gz.size() - 3] << 8 | gz[gz.size() - 2] << 16 |
-                              std::size_t{gz[gz.size() - 1]} << 24;
+    const std::size_t isize =
+        gz[gz.size() - 4] | gz[gz.size() - 3] << 8 | gz[gz.size() - 2] << 16 | std::size_t{gz[gz.size() - 1]} << 24;
     out.resize(std::min<std::size_t>(isize, 64 * gz.size() + (1 << 20)));
   }
   std::size_t fed = 0;  // input handed to zlib so far, in uInt-sized slices
@@ -84,8 +81,9 @@ std::vector<unsigned char> gunzip_bytes(const std::vector<unsigned char>& gz, co
       if (zs.avail_in > 0 && !another_member(zs)) break;
       inflateReset(&zs);  // concatenated .gz files: the next member follows
     } else if (rc != Z_OK && rc != Z_BUF_ERROR) {
-      throw InputError(file, "", std::string("cannot read mesh: corrupt gzip data (") +
-                                     (zs.msg ? zs.msg : "zlib error " + std::to_string(rc)) + ")");
+      throw InputError(file, "",
+                       std::string("cannot read mesh: corrupt gzip data (") +
+                           (zs.msg ? zs.msg : "zlib error " + std::to_string(rc)) + ")");
     }
   }
   out.resize(filled(out, zs));

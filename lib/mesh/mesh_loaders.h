@@ -22,14 +22,13 @@ std::vector<unsigned char> read_file_bytes(const std::filesystem::path& path, co
 std::vector<unsigned char> gunzip_bytes(const std::vector<unsigned char>& gz, const std::string& file);
 
 // glTF 2.0, JSON (.gltf, external buffers resolved against base_dir) or binary (.glb).
-Mesh load_gltf_bytes(const std::vector<unsigned char>& bytes, bool binary,
-                     const std::filesystem::path& base_dir, const std::string& file);
+Mesh load_gltf_bytes(const std::vector<unsigned char>& bytes, bool binary, const std::filesystem::path& base_dir,
+                     const std::string& file);
 
 // PLY, ASCII or binary, with our own reader (see load_ply.cpp).
 Mesh load_ply_bytes(const std::vector<unsigned char>& bytes, const std::string& file);
 
 // OBJ, OFF, STL through Assimp; `extension` is the format hint without the dot ("obj").
-Mesh load_assimp_bytes(const std::vector<unsigned char>& bytes, const std::string& extension,
-                       const std::string& file);
+Mesh load_assimp_bytes(const std::vector<unsigned char>& bytes, const std::string& extension, const std::string& file);
 
 }  // namespace pv::mesh_detail

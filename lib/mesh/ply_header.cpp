@@ -12,11 +12,15 @@ namespace pv::mesh_detail {
 std::size_t ply_type_size(PlyType type) {
   switch (type) {
     case PlyType::int8:
-    case PlyType::uint8: return 1;
+    case PlyType::uint8:
+      return 1;
     case PlyType::int16:
-    case PlyType::uint16: return 2;
-    case PlyType::float64: return 8;
-    default: return 4;
+    case PlyType::uint16:
+      return 2;
+    case PlyType::float64:
+      return 8;
+    default:
+      return 4;
   }
 }
 

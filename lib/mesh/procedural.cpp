@@ -20,7 +20,8 @@ Mesh make_sphere(int segments, int rings) {
     const double theta = std::numbers::pi * i / rings;
     for (int j = 0; j < segments; ++j) {
       const double phi = 2.0 * std::numbers::pi * j / segments;
-      m.positions.push_back(glm::vec3(std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi)));
+      m.positions.push_back(
+          glm::vec3(std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi)));
     }
   }
   m.positions.push_back({0.0f, -1.0f, 0.0f});
@@ -32,7 +33,8 @@ Mesh make_sphere(int segments, int rings) {
   for (int j = 0; j < segments; ++j) {
     m.indices.insert(m.indices.end(), {0u, at(1, j), at(1, j + 1)});
     for (int i = 1; i + 1 < rings; ++i)
-      m.indices.insert(m.indices.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+      m.indices.insert(m.indices.end(),
+                       {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)});
     m.indices.insert(m.indices.end(), {at(rings - 1, j), south, at(rings - 1, j + 1)});
   }
   return m;
@@ -44,9 +46,9 @@ Mesh make_box() {
   struct Face {
     glm::vec3 n, u, v;
   };
-  static const Face faces[6] = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}},  {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
-                                {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}},  {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
-                                {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {0, 1, 0}, {1, 0, 0}}};
+  static const Face faces[6] = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+                                {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}}, {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
+                                {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, -1}, {0, 1, 0}, {1, 0, 0}}};
   Mesh m;
   for (const Face& f : faces) {
     const auto base = static_cast<uint32_t>(m.positions.size());

@@ -28,7 +28,8 @@ std::vector<glm::dvec3> tangents(const std::vector<glm::dvec3>& c, bool loop) {
 // Any unit vector perpendicular to t: t crossed with the axis it is least aligned with.
 glm::dvec3 perpendicular(const glm::dvec3& t) {
   const glm::dvec3 a = glm::abs(t);
-  const glm::dvec3 axis = a.x <= a.y && a.x <= a.z ? glm::dvec3(1, 0, 0) : (a.y <= a.z ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1));
+  const glm::dvec3 axis =
+      a.x <= a.y && a.x <= a.z ? glm::dvec3(1, 0, 0) : (a.y <= a.z ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1));
   return glm::normalize(glm::cross(t, axis));
 }
 
@@ -64,7 +65,8 @@ Frames transport_frames(const TubeSpec& spec) {
     f.normal[i] = transport(c[i - 1], f.tangent[i - 1], f.normal[i - 1], c[i], f.tangent[i]);
   if (!spec.closed_loop) return f;
   const glm::dvec3 back = transport(c.back(), f.tangent.back(), f.normal.back(), c[0], f.tangent[0]);
-  const double mismatch = std::atan2(glm::dot(glm::cross(back, f.normal[0]), f.tangent[0]), glm::dot(back, f.normal[0]));
+  const double mismatch =
+      std::atan2(glm::dot(glm::cross(back, f.normal[0]), f.tangent[0]), glm::dot(back, f.normal[0]));
   std::vector<double> arc(c.size() + 1, 0.0);
   for (std::size_t i = 0; i < c.size(); ++i) arc[i + 1] = arc[i] + glm::length(c[(i + 1) % c.size()] - c[i]);
   for (std::size_t i = 0; i < c.size(); ++i)
@@ -86,8 +88,10 @@ void ring_quads(Mesh& m, uint32_t ring_a, uint32_t ring_b, int sides) {
 void ring_cap(Mesh& m, uint32_t ring, int sides, bool facing_forward) {
   for (int k = 1; k + 1 < sides; ++k) {
     const uint32_t b = ring + k, c = ring + k + 1;
-    if (facing_forward) m.indices.insert(m.indices.end(), {ring, b, c});
-    else m.indices.insert(m.indices.end(), {ring, c, b});
+    if (facing_forward)
+      m.indices.insert(m.indices.end(), {ring, b, c});
+    else
+      m.indices.insert(m.indices.end(), {ring, c, b});
   }
 }
 

@@ -16,9 +16,12 @@ namespace {
 
 RTCBuildQuality embree_quality(BvhQuality quality) {
   switch (quality) {
-    case BvhQuality::Low: return RTC_BUILD_QUALITY_LOW;
-    case BvhQuality::Medium: return RTC_BUILD_QUALITY_MEDIUM;
-    case BvhQuality::High: return RTC_BUILD_QUALITY_HIGH;
+    case BvhQuality::Low:
+      return RTC_BUILD_QUALITY_LOW;
+    case BvhQuality::Medium:
+      return RTC_BUILD_QUALITY_MEDIUM;
+    case BvhQuality::High:
+      return RTC_BUILD_QUALITY_HIGH;
   }
   return RTC_BUILD_QUALITY_MEDIUM;
 }
@@ -26,7 +29,8 @@ RTCBuildQuality embree_quality(BvhQuality quality) {
 void check_device(RTCDevice device, const char* step) {
   const RTCError e = rtcGetDeviceError(device);
   if (e != RTC_ERROR_NONE)
-    throw RuntimeFailure(std::string("ray caster: Embree failed to ") + step + " (RTCError " + std::to_string(static_cast<int>(e)) + ")");
+    throw RuntimeFailure(std::string("ray caster: Embree failed to ") + step + " (RTCError " +
+                         std::to_string(static_cast<int>(e)) + ")");
 }
 
 bool finite3(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
@@ -37,10 +41,10 @@ void attach_triangles(RTCDevice device, RTCScene scene, std::span<const glm::vec
                       std::span<const uint32_t> indices, RTCBuildQuality quality) {
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   rtcSetGeometryBuildQuality(geometry, quality);
-  auto* vertices = static_cast<float*>(
-      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), positions.size()));
-  auto* triangles = static_cast<uint32_t*>(
-      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), indices.size() / 3));
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                               3 * sizeof(float), positions.size()));
+  auto* triangles = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                   3 * sizeof(uint32_t), indices.size() / 3));
   if (!vertices || !triangles) {
     rtcReleaseGeometry(geometry);
     check_device(device, "allocate the mesh buffers");
@@ -67,10 +71,12 @@ struct RayCaster::Impl {
 
 RayCaster::RayCaster(std::span<const glm::vec3> positions, std::span<const uint32_t> indices, BvhQuality quality)
     : impl_(std::make_unique<Impl>()) {
-  if (indices.size() % 3 != 0) throw std::invalid_argument("RayCaster: index count " + std::to_string(indices.size()) + " is not a multiple of 3");
+  if (indices.size() % 3 != 0)
+    throw std::invalid_argument("RayCaster: index count " + std::to_string(indices.size()) + " is not a multiple of 3");
   for (size_t i = 0; i < indices.size(); ++i)
     if (indices[i] >= positions.size())
-      throw std::invalid_argument("RayCaster: index " + std::to_string(i) + " (" + std::to_string(indices[i]) + ") is not below the vertex count " + std::to_string(positions.size()));
+      throw std::invalid_argument("RayCaster: index " + std::to_string(i) + " (" + std::to_string(indices[i]) +
+                                  ") is not below the vertex count " + std::to_string(positions.size()));
   impl_->triangles = indices.size() / 3;
   impl_->device = rtcNewDevice(nullptr);
   if (!impl_->device) {
@@ -96,7 +102,8 @@ size_t RayCaster::triangle_count() const { return impl_->triangles; }
 RayHit RayCaster::first_hit(glm::vec3 origin, glm::vec3 direction, float t_min, float t_max) const {
   const float length = glm::length(direction);
   if (!finite3(origin) || !finite3(direction) || !(length > 0.0f) || !std::isfinite(length))
-    throw std::invalid_argument("RayCaster::first_hit: the origin must be finite and the direction finite and non-zero");
+    throw std::invalid_argument(
+        "RayCaster::first_hit: the origin must be finite and the direction finite and non-zero");
   const glm::vec3 d = direction / length;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);

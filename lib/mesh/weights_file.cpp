@@ -33,13 +33,16 @@ std::string read_bounded(const std::filesystem::path& path, std::size_t expected
     throw InputError(file, "", "cannot read weights: not a regular file");
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec) throw InputError(file, "", "cannot read weights: " + ec.message());
-  const std::size_t per_value_cap = (std::numeric_limits<std::size_t>::max() - kWeightsFileSlackBytes) / kWeightsFileBytesPerValue;
-  const std::size_t limit = expected_count > per_value_cap ? std::numeric_limits<std::size_t>::max()
-                                                           : expected_count * kWeightsFileBytesPerValue + kWeightsFileSlackBytes;
+  const std::size_t per_value_cap =
+      (std::numeric_limits<std::size_t>::max() - kWeightsFileSlackBytes) / kWeightsFileBytesPerValue;
+  const std::size_t limit = expected_count > per_value_cap
+                                ? std::numeric_limits<std::size_t>::max()
+                                : expected_count * kWeightsFileBytesPerValue + kWeightsFileSlackBytes;
   if (size > limit)
-    throw InputError(file, "", "weights file too large: " + std::to_string(size) + " bytes for " +
-                                   plural(expected_count, "value", "values") + " (at most " + std::to_string(limit) +
-                                   " bytes: " + std::to_string(kWeightsFileBytesPerValue) + " per value + 1 MiB)");
+    throw InputError(file, "",
+                     "weights file too large: " + std::to_string(size) + " bytes for " +
+                         plural(expected_count, "value", "values") + " (at most " + std::to_string(limit) +
+                         " bytes: " + std::to_string(kWeightsFileBytesPerValue) + " per value + 1 MiB)");
   // fopen rather than ifstream: errno gives the reason (permission denied, ...).
   std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) throw InputError(file, "", std::string("cannot read weights: ") + std::strerror(errno));
@@ -66,7 +69,8 @@ float parse_value(std::string_view token, int line, const std::string& file) {
   if (ec != std::errc() || end != digits.data() + digits.size() || digits.empty())
     throw InputError(file, where, "not a number: " + shown);
   if (!std::isfinite(v)) throw InputError(file, where, "weight is NaN or infinite: " + shown);
-  if (std::fabs(v) > std::numeric_limits<float>::max()) throw InputError(file, where, "weight out of float range: " + shown);
+  if (std::fabs(v) > std::numeric_limits<float>::max())
+    throw InputError(file, where, "weight out of float range: " + shown);
   return static_cast<float>(v);
 }
 
@@ -95,8 +99,9 @@ std::vector<float> load_weights_file(const std::filesystem::path& path, std::siz
     }
   }
   if (values.size() != expected_count)
-    throw InputError(file, "", "has " + plural(values.size(), "value", "values") + "; the meshes have " +
-                                   plural(expected_count, "vertex", "vertices") + " (one value per vertex)");
+    throw InputError(file, "",
+                     "has " + plural(values.size(), "value", "values") + "; the meshes have " +
+                         plural(expected_count, "vertex", "vertices") + " (one value per vertex)");
   return values;
 }
 

@@ -20,8 +20,8 @@
 namespace pv {
 namespace {
 
-constexpr int kBlock = 64;                // points per block (the inner loops' trip count)
-constexpr std::size_t kChunk = 8192;      // points a thread takes at a time
+constexpr int kBlock = 64;                   // points per block (the inner loops' trip count)
+constexpr std::size_t kChunk = 8192;         // points a thread takes at a time
 constexpr std::size_t kMinThreaded = 16384;  // fewer points: the calling thread alone
 
 // A block of points and the per-point quantities computed for it.
@@ -79,11 +79,16 @@ void add_dropoff(float* w, const float* d, glm::vec4 falloff) {
 
 void add_dropoff(float* w, const float* d, glm::vec4 falloff) {
   switch (power_of(falloff.z)) {
-    case Power::One: return add_dropoff<Power::One>(w, d, falloff);
-    case Power::Two: return add_dropoff<Power::Two>(w, d, falloff);
-    case Power::Three: return add_dropoff<Power::Three>(w, d, falloff);
-    case Power::Four: return add_dropoff<Power::Four>(w, d, falloff);
-    case Power::Any: return add_dropoff<Power::Any>(w, d, falloff);
+    case Power::One:
+      return add_dropoff<Power::One>(w, d, falloff);
+    case Power::Two:
+      return add_dropoff<Power::Two>(w, d, falloff);
+    case Power::Three:
+      return add_dropoff<Power::Three>(w, d, falloff);
+    case Power::Four:
+      return add_dropoff<Power::Four>(w, d, falloff);
+    case Power::Any:
+      return add_dropoff<Power::Any>(w, d, falloff);
   }
 }
 
@@ -184,8 +189,8 @@ void blend_points(Block& b, const PvSingh& singh, glm::vec3* out, int m) {
 
 // pv_blend_cameras' sums over the block, then each point through its blended camera.
 void blend_cameras(Block& b, const PvSingh& singh, glm::vec3* out, int m) {
-  float* sums[] = {b.ex, b.ey, b.ez, b.zoom, b.near, b.far, b.copx, b.copy, b.vsx,
-                   b.vsy, b.vtx, b.vty, b.z0, b.z1, b.qx, b.qy, b.qz, b.qw};
+  float* sums[] = {b.ex,  b.ey,  b.ez,  b.zoom, b.near, b.far, b.copx, b.copy, b.vsx,
+                   b.vsy, b.vtx, b.vty, b.z0,   b.z1,   b.qx,  b.qy,   b.qz,   b.qw};
   for (float* s : sums) std::fill(s, s + kBlock, 0.0f);
   const int master = singh.setup.y;
   // pv_dominant_rotation: per point the camera of the largest weight (first of equals), and the
@@ -198,7 +203,8 @@ void blend_cameras(Block& b, const PvSingh& singh, glm::vec3* out, int m) {
   }
   float sign[kMaxCameras][kMaxCameras];
   for (int i = 0; i < singh.setup.x; ++i)
-    for (int k = 0; k < singh.setup.x; ++k) sign[i][k] = glm::dot(singh.rotations[i], singh.rotations[k]) < 0.0f ? -1.0f : 1.0f;
+    for (int k = 0; k < singh.setup.x; ++k)
+      sign[i][k] = glm::dot(singh.rotations[i], singh.rotations[k]) < 0.0f ? -1.0f : 1.0f;
   for (int i = 0; i < singh.setup.x; ++i) {
     const PvCamera& c = singh.cameras[i];
     const glm::vec4 r = singh.rotations[i];
@@ -283,8 +289,8 @@ void project_range(const Job& job, std::size_t begin, std::size_t end) {
 
 void check_size(std::size_t size, std::size_t points, const char* what) {
   if (size != points)
-    throw RuntimeFailure("project_points: " + std::string(what) + " has " + std::to_string(size) +
-                         " entries for " + std::to_string(points) + " points");
+    throw RuntimeFailure("project_points: " + std::string(what) + " has " + std::to_string(size) + " entries for " +
+                         std::to_string(points) + " points");
 }
 
 }  // namespace

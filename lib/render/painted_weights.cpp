@@ -41,12 +41,14 @@ void attach_painted_files(const Scene& scene, std::vector<Mesh>& meshes) {
     try {
       values = load_weights_file(p.file, total);
     } catch (const InputError& e) {
-      throw InputError(e.file(), e.where(), e.message() + " (" + painted_pointer(i, "file") + " of " + scene.file + ")");
+      throw InputError(e.file(), e.where(),
+                       e.message() + " (" + painted_pointer(i, "file") + " of " + scene.file + ")");
     }
     size_t offset = 0;
     for (Mesh& m : meshes) {
       const auto begin = values.begin() + static_cast<std::ptrdiff_t>(offset);
-      m.scalars.push_back({painted_scalar_name(scene, i), std::vector<float>(begin, begin + static_cast<std::ptrdiff_t>(m.positions.size()))});
+      m.scalars.push_back({painted_scalar_name(scene, i),
+                           std::vector<float>(begin, begin + static_cast<std::ptrdiff_t>(m.positions.size()))});
       offset += m.positions.size();
     }
   }
@@ -69,8 +71,9 @@ void check_painted_values(const Scene& scene, const std::vector<Mesh>& meshes) {
                            "vertex " + std::to_string(v) + " has a non-finite painted value in \"" + name + "\"");
     }
     if (!found)
-      throw InputError(scene.file, painted_pointer(i, "attribute"),
-                       "no mesh has a vertex scalar \"" + name + "\"; the meshes have: " + (available.empty() ? "none" : available));
+      throw InputError(
+          scene.file, painted_pointer(i, "attribute"),
+          "no mesh has a vertex scalar \"" + name + "\"; the meshes have: " + (available.empty() ? "none" : available));
   }
 }
 

@@ -35,7 +35,8 @@ std::string report_json(const PanoramaSetup& s, const KeyframePanorama& k) {
   }
   out += "], \"destinations\": [";
   for (size_t i = 0; i < k.view.destinations.size(); ++i) {
-    std::snprintf(text, sizeof(text), "%s[%.6g, %.6g]", i ? ", " : "", k.view.destinations[i].x, k.view.destinations[i].y);
+    std::snprintf(text, sizeof(text), "%s[%.6g, %.6g]", i ? ", " : "", k.view.destinations[i].x,
+                  k.view.destinations[i].y);
     out += text;
   }
   return out + "], \"occlusion_switched\": " + std::to_string(s.clusters.switched) + "}";

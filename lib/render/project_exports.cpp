@@ -10,9 +10,9 @@ namespace pv {
 namespace {
 
 struct ScreenTriangle {
-  float depth = 0.0f;    // the farthest corner's z_s: the painter's sort key
-  glm::vec2 corners[3];  // pixels, origin top-left
-  glm::vec3 color{0.0f}; // linear RGB after flat shading
+  float depth = 0.0f;     // the farthest corner's z_s: the painter's sort key
+  glm::vec2 corners[3];   // pixels, origin top-left
+  glm::vec3 color{0.0f};  // linear RGB after flat shading
 };
 
 // Flat shading of a world-space triangle, as the fragment program does (two-sided towards the
@@ -30,7 +30,9 @@ glm::vec3 flat_color(const Scene& scene, const FrameLighting& lighting, const gl
 
 std::string hex_color(glm::vec3 linear) {
   char text[8];
-  const auto code = [](float v) { return static_cast<int>(std::lround(255.0f * linear_to_srgb(std::clamp(v, 0.0f, 1.0f)))); };
+  const auto code = [](float v) {
+    return static_cast<int>(std::lround(255.0f * linear_to_srgb(std::clamp(v, 0.0f, 1.0f))));
+  };
   std::snprintf(text, sizeof(text), "#%02x%02x%02x", code(linear.r), code(linear.g), code(linear.b));
   return text;
 }
@@ -56,7 +58,8 @@ void write_projected_ply(const Scene& scene, const std::vector<Mesh>& meshes, st
   size_t offset = 0;
   for (const Mesh& m : meshes) {
     for (size_t t = 0; t + 2 < m.indices.size(); t += 3)
-      out << "3 " << offset + m.indices[t] << ' ' << offset + m.indices[t + 1] << ' ' << offset + m.indices[t + 2] << '\n';
+      out << "3 " << offset + m.indices[t] << ' ' << offset + m.indices[t + 1] << ' ' << offset + m.indices[t + 2]
+          << '\n';
     offset += m.positions.size();
   }
 }
@@ -93,7 +96,8 @@ void write_projected_svg(const Scene& scene, const std::vector<Mesh>& meshes, st
       << "\" height=\"" << height << "\" viewBox=\"0 0 " << width << ' ' << height << "\">\n";
   const glm::vec4 bg = scene.output.background;
   if (bg.a > 0.0f)
-    out << "<rect width=\"100%\" height=\"100%\" fill=\"" << hex_color(glm::vec3(bg)) << "\" fill-opacity=\"" << bg.a << "\"/>\n";
+    out << "<rect width=\"100%\" height=\"100%\" fill=\"" << hex_color(glm::vec3(bg)) << "\" fill-opacity=\"" << bg.a
+        << "\"/>\n";
   char corner[64];
   for (const ScreenTriangle& tri : triangles) {
     const std::string fill = hex_color(tri.color);

@@ -33,8 +33,8 @@ SceneProjection scene_projection(const Scene& scene, const std::vector<Mesh>& me
 }
 
 // The widgets' CPU twin, per point (widgets.glsl's weights, then eq. 4's blend of points).
-void project_widget_points(const SceneProjection& p, const std::vector<glm::vec3>& world, std::vector<glm::vec3>& screen,
-                           std::span<PvWeights> weights) {
+void project_widget_points(const SceneProjection& p, const std::vector<glm::vec3>& world,
+                           std::vector<glm::vec3>& screen, std::span<PvWeights> weights) {
   for (size_t v = 0; v < world.size(); ++v) {
     const PvWeights w = glsl::pv_widget_weights(p.singh, p.volumes, world[v]);
     screen[v] = glsl::pv_screen_from_clip(glsl::pv_singh_clip_weighted(p.singh, w, world[v]));
@@ -44,8 +44,8 @@ void project_widget_points(const SceneProjection& p, const std::vector<glm::vec3
 
 // Mesh m's vertices in world space and through the CPU twin (the vertex program's math, batched:
 // the linear camera, or Singh's blend; the widgets'), and each vertex's weights when asked for.
-ProjectedMesh project_mesh(const Scene& scene, const std::vector<Mesh>& meshes, size_t m, const SceneProjection& projection,
-                           std::vector<PvWeights>* weights) {
+ProjectedMesh project_mesh(const Scene& scene, const std::vector<Mesh>& meshes, size_t m,
+                           const SceneProjection& projection, std::vector<PvWeights>* weights) {
   const glm::mat4& model = scene.meshes[m].transform;
   ProjectedMesh out;
   out.world.reserve(meshes[m].positions.size());
@@ -58,8 +58,10 @@ ProjectedMesh project_mesh(const Scene& scene, const std::vector<Mesh>& meshes, 
     weights->resize(out.world.size());
     weights_out = *weights;
   }
-  if (projection.widgets) project_widget_points(projection, out.world, out.screen, weights_out);
-  else project_points(projection.camera, projection.singh, out.world, painted, out.screen, weights_out);
+  if (projection.widgets)
+    project_widget_points(projection, out.world, out.screen, weights_out);
+  else
+    project_points(projection.camera, projection.singh, out.world, painted, out.screen, weights_out);
   return out;
 }
 

@@ -57,7 +57,8 @@ std::vector<Mesh> load_scene_meshes(const Scene& scene) {
         meshes.push_back(load_mesh_file(item.file));
       } catch (const InputError& e) {
         // Say which scene entry pulled the file in, as well as what is wrong with the file.
-        throw InputError(e.file(), e.where(), e.message() + " (mesh /meshes/" + std::to_string(i) + " of " + scene.file + ")");
+        throw InputError(e.file(), e.where(),
+                         e.message() + " (mesh /meshes/" + std::to_string(i) + " of " + scene.file + ")");
       }
     }
   }
@@ -108,7 +109,8 @@ SceneRenderer::SceneRenderer(const Scene& scene, std::unique_ptr<GlContext> cont
   if (!scene_.cameras.empty())
     renderer_->set_singh(singh_uniforms(scene_), {scene_paints(scene_), scene_.lighting == SinghLighting::Blended});
   if (scene_.has_panorama)
-    renderer_->set_singh(panorama_program_setup(scene_), {true, scene_.lighting == SinghLighting::Blended});  // programs; cameras at upload
+    renderer_->set_singh(panorama_program_setup(scene_),
+                         {true, scene_.lighting == SinghLighting::Blended});  // programs; cameras at upload
   if (!scene_.widgets.empty()) {  // the programs only: the cameras come with the meshes (upload)
     widgets_ = widget_program_setup(scene_);
     renderer_->set_singh(widgets_.singh, {false, scene_.lighting == SinghLighting::Blended});
@@ -117,13 +119,13 @@ SceneRenderer::SceneRenderer(const Scene& scene, std::unique_ptr<GlContext> cont
   Mesh box_mesh = make_box();
   const int box = renderer_->upload(box_mesh, painted_values(scene_, box_mesh));
   const glm::mat4 tiny = glm::scale(glm::mat4(1.0f), glm::vec3(1e-3f));
-  renderer_->render(scene_gpu_camera(scene_), scene_lighting(scene_), {{box, tiny, glm::vec3(0.5f)}},
-                    frame_request());
+  renderer_->render(scene_gpu_camera(scene_), scene_lighting(scene_), {{box, tiny, glm::vec3(0.5f)}}, frame_request());
 }
 
 void SceneRenderer::upload(const std::vector<Mesh>& meshes) {
   for (size_t m = 0; m < meshes.size(); ++m)
-    mesh_ids_.push_back(renderer_->upload(meshes[m], scene_.has_panorama ? std::vector<PvWeights>{} : painted_values(scene_, meshes[m])));
+    mesh_ids_.push_back(renderer_->upload(
+        meshes[m], scene_.has_panorama ? std::vector<PvWeights>{} : painted_values(scene_, meshes[m])));
   if (scene_.has_panorama || !scene_.widgets.empty()) meshes_ = meshes;
   apply_projection_setup();
 }
@@ -169,7 +171,8 @@ FrameRequest SceneRenderer::frame_request() const {
 Image SceneRenderer::render(int /*frame*/) {  // the frame's values come with set_scene
   std::vector<DrawItem> items;
   for (size_t i = 0; i < scene_.meshes.size(); ++i)
-    items.push_back({mesh_ids_[i], scene_.meshes[i].transform, scene_.meshes[i].color, scene_.meshes[i].cull_back_faces});
+    items.push_back(
+        {mesh_ids_[i], scene_.meshes[i].transform, scene_.meshes[i].color, scene_.meshes[i].cull_back_faces});
   return renderer_->render(frame_camera(), scene_lighting(scene_), items, frame_request());
 }
 
@@ -182,8 +185,8 @@ ImageMetadata SceneRenderer::metadata(int frame) const {
   metadata.scene_hash = scene_.hash;
   metadata.world_to_camera = world_to_camera_matrix(scene_.camera);
   metadata.world_to_ndc = world_to_ndc_matrix(frame_camera());
-  metadata.extra = {{"frame", std::to_string(frame)}, {"backend", context_->info().backend},
-                    {"renderer", context_->info().renderer}};
+  metadata.extra = {
+      {"frame", std::to_string(frame)}, {"backend", context_->info().backend}, {"renderer", context_->info().renderer}};
   if (!scene_.widgets.empty()) metadata.extra.push_back({"widgets", widgets_.report});
   if (scene_.has_panorama) metadata.extra.push_back({"panorama", panorama_.report});
   return metadata;

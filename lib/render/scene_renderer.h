@@ -38,8 +38,7 @@ class SceneRenderer {
   // llvmpipe compiles its shaders and allocates the framebuffer while meshes are still loading.
   SceneRenderer(const Scene& scene, std::unique_ptr<GlContext> context);
   SceneRenderer(const Scene& scene, Backend backend) : SceneRenderer(scene, create_gl_context(backend)) {}
-  SceneRenderer(const Scene& scene, const std::vector<Mesh>& meshes, Backend backend)
-      : SceneRenderer(scene, backend) {
+  SceneRenderer(const Scene& scene, const std::vector<Mesh>& meshes, Backend backend) : SceneRenderer(scene, backend) {
     upload(meshes);
   }
   // The scene's meshes, in scene order (once).

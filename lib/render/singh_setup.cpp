@@ -3,9 +3,7 @@
 namespace pv {
 namespace {
 
-glm::vec4 dropoff_vector(const Dropoff& d) {
-  return {d.intensity, d.radius, d.decay, d.enabled ? 1.0f : 0.0f};
-}
+glm::vec4 dropoff_vector(const Dropoff& d) { return {d.intensity, d.radius, d.decay, d.enabled ? 1.0f : 0.0f}; }
 
 }  // namespace
 

@@ -123,8 +123,11 @@ WidgetSetup widget_setup(const Scene& scene, const std::vector<Mesh>& meshes) {
     l.chain = w.chain;
     l.volume_points = volume_corners(w.volume);
     if (w.type == WidgetType::Unwrap) {
-      const float near_radius = w.volume.box ? glm::length(w.volume.half_size) : std::max(w.volume.r_in, 0.25f * w.volume.r_out);
-      const glm::vec3 normal = w.has_normal ? w.normal : mesh_normal_near(scene, meshes, w.volume.center, near_radius, static_cast<size_t>(i));
+      const float near_radius =
+          w.volume.box ? glm::length(w.volume.half_size) : std::max(w.volume.r_in, 0.25f * w.volume.r_out);
+      const glm::vec3 normal =
+          w.has_normal ? w.normal
+                       : mesh_normal_near(scene, meshes, w.volume.center, near_radius, static_cast<size_t>(i));
       l.local = unwrap_camera(base, w.volume.center, normal);
     } else if (w.type == WidgetType::Clip) {
       l.local = base;
@@ -141,7 +144,8 @@ WidgetSetup widget_setup(const Scene& scene, const std::vector<Mesh>& meshes) {
     const Widget& w = scene.widgets[static_cast<size_t>(i)];
     const PvCamera& base = w.parent < 0 ? s.layout.default_camera : local[static_cast<size_t>(w.parent)];
     WidgetDestination& d = s.layout.widgets[static_cast<size_t>(i)];
-    if (w.type == WidgetType::Fisheye) d.local = fisheye_camera(base, w.volume.center, w.magnification);  // the report says what is drawn
+    if (w.type == WidgetType::Fisheye)
+      d.local = fisheye_camera(base, w.volume.center, w.magnification);  // the report says what is drawn
     local[static_cast<size_t>(i)] = d.local;
   }
   s.singh.cameras[0] = s.layout.default_camera;

@@ -14,11 +14,11 @@
 namespace pv {
 
 struct WidgetSetup {
-  PvSingh singh{};            // cameras[0] = the default camera after layout; cameras[1 + k] = widget order[k]'s
-  PvWidgetBlock widgets{};    // volumes[1 + k] = widget order[k]'s; relation.x = its default camera's index
-  std::vector<int> order;     // scene widget indices, parents before children
-  LayoutResult layout;        // the destinations (in scene order) and warnings
-  std::string report;         // layout_report(layout): for the log and the image metadata
+  PvSingh singh{};          // cameras[0] = the default camera after layout; cameras[1 + k] = widget order[k]'s
+  PvWidgetBlock widgets{};  // volumes[1 + k] = widget order[k]'s; relation.x = its default camera's index
+  std::vector<int> order;   // scene widget indices, parents before children
+  LayoutResult layout;      // the destinations (in scene order) and warnings
+  std::string report;       // layout_report(layout): for the log and the image metadata
 };
 
 // The setup of the scene's widgets over its meshes (in scene order, as loaded): unwrap normals

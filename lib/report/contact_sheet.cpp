@@ -9,7 +9,7 @@ namespace pv {
 namespace {
 
 constexpr float kBackground[3] = {0.015f, 0.015f, 0.018f};  // linear: sRGB ~0.12 grey
-constexpr float kLabelColor = 0.75f;                         // linear: sRGB ~0.88
+constexpr float kLabelColor = 0.75f;                        // linear: sRGB ~0.88
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 constexpr double kFontScale = 0.4;
 
@@ -43,8 +43,8 @@ ContactSheetLayout contact_sheet_layout(int frames, int columns, int thumb_width
   l.columns = std::clamp(l.columns, 1, std::max(frames, 1));
   l.rows = (frames + l.columns - 1) / l.columns;
   l.thumb_width = thumb_width;
-  l.thumb_height = std::max(1, static_cast<int>(std::lround(static_cast<double>(thumb_width) * frame_height /
-                                                            std::max(frame_width, 1))));
+  l.thumb_height = std::max(
+      1, static_cast<int>(std::lround(static_cast<double>(thumb_width) * frame_height / std::max(frame_width, 1))));
   l.width = l.columns * (l.thumb_width + l.gap) + l.gap;
   l.height = l.rows * (l.thumb_height + l.label_height + l.gap) + l.gap;
   return l;

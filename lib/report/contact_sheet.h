@@ -15,7 +15,7 @@ struct ContactSheetLayout {
   int thumb_width = 0, thumb_height = 0;  // the box each frame is scaled into, aspect kept
   int label_height = 20;                  // the band below each thumbnail
   int gap = 8;
-  int width = 0, height = 0;              // the whole sheet
+  int width = 0, height = 0;  // the whole sheet
 };
 
 // The layout for `frames` frames of the first frame's size scaled to `thumb_width`; columns <= 0

@@ -10,7 +10,8 @@ namespace pv {
 std::vector<GoldenCase> find_golden_cases(const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw InputError(dir.string(), "", "no such folder; expected a golden folder like tests/golden");
+  if (!fs::is_directory(dir, ec))
+    throw InputError(dir.string(), "", "no such folder; expected a golden folder like tests/golden");
   std::vector<GoldenCase> cases;
   for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
     const fs::path folder = entry.path();
@@ -20,13 +21,17 @@ std::vector<GoldenCase> find_golden_cases(const std::filesystem::path& dir) {
     c.scene = folder / "scene.json";
     for (const char* name : {"reference.png", "reference.exr"})
       if (c.reference.empty() && fs::is_regular_file(folder / name)) c.reference = folder / name;
-    if (c.reference.empty()) throw InputError(folder.string(), "", "no reference.png or reference.exr beside scene.json");
+    if (c.reference.empty())
+      throw InputError(folder.string(), "", "no reference.png or reference.exr beside scene.json");
     c.tolerance = folder / "tolerance";
     if (!fs::is_regular_file(c.tolerance))
-      throw InputError(c.tolerance.string(), "", "missing; expected the case's compare options, e.g. --fail 0.1 --failpercent 0.5");
+      throw InputError(c.tolerance.string(), "",
+                       "missing; expected the case's compare options, e.g. --fail 0.1 --failpercent 0.5");
     cases.push_back(std::move(c));
   }
-  if (cases.empty()) throw InputError(dir.string(), "", "holds no case; expected subfolders with scene.json, a reference image and a tolerance file");
+  if (cases.empty())
+    throw InputError(dir.string(), "",
+                     "holds no case; expected subfolders with scene.json, a reference image and a tolerance file");
   std::sort(cases.begin(), cases.end(), [](const GoldenCase& a, const GoldenCase& b) { return a.name < b.name; });
   return cases;
 }

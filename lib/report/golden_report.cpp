@@ -13,9 +13,12 @@ namespace {
 
 int rank(const GoldenCaseResult& c) {
   switch (c.compare.verdict) {
-    case CompareVerdict::Fail: return 0;
-    case CompareVerdict::Warn: return 1;
-    case CompareVerdict::Pass: return 2;
+    case CompareVerdict::Fail:
+      return 0;
+    case CompareVerdict::Warn:
+      return 1;
+    case CompareVerdict::Pass:
+      return 2;
   }
   return 0;
 }
@@ -50,7 +53,8 @@ std::filesystem::path report_images_dir(const std::filesystem::path& report) {
 
 std::string report_relative_path(const std::filesystem::path& report, const std::filesystem::path& file) {
   const std::filesystem::path dir =
-      (report.empty() ? std::filesystem::current_path() : std::filesystem::absolute(report).parent_path()).lexically_normal();
+      (report.empty() ? std::filesystem::current_path() : std::filesystem::absolute(report).parent_path())
+          .lexically_normal();
   return std::filesystem::absolute(file).lexically_normal().lexically_relative(dir).generic_string();
 }
 

@@ -12,11 +12,11 @@ namespace pv {
 
 // One golden case after it was rendered and compared.
 struct GoldenCaseResult {
-  std::string name;               // the case's folder name
-  CompareResult compare;          // verdict and metrics; message says why it could not be compared
-  CompareThresholds thresholds;   // from the case's tolerance file
-  std::string error;              // the render failed (scene, mesh, GL): its diagnostic; verdict is Fail
-  double seconds = 0.0;           // render + compare, wall clock
+  std::string name;              // the case's folder name
+  CompareResult compare;         // verdict and metrics; message says why it could not be compared
+  CompareThresholds thresholds;  // from the case's tolerance file
+  std::string error;             // the render failed (scene, mesh, GL): its diagnostic; verdict is Fail
+  double seconds = 0.0;          // render + compare, wall clock
   // Display images (PNG) as paths relative to the report's folder; empty when there is none.
   std::string reference_image, new_image, diff_image;
 };

@@ -60,8 +60,9 @@ std::string img(const std::string& src, const char* alt, const char* css_class) 
 // A figure showing `main`; when `other` exists, hovering shows it instead.
 std::string figure(const std::string& main, const std::string& other, const char* main_name, const char* other_name,
                    const std::string& caption) {
-  if (main.empty()) return std::string("<figure><div class=\"missing\">no ") + main_name + " image</div><figcaption>" +
-                           caption + "</figcaption></figure>\n";
+  if (main.empty())
+    return std::string("<figure><div class=\"missing\">no ") + main_name + " image</div><figcaption>" + caption +
+           "</figcaption></figure>\n";
   std::string out = other.empty() ? "<figure>\n" : "<figure class=\"swap\">\n";
   out += img(main, main_name, "shown");
   if (!other.empty()) out += img(other, other_name, "other");
@@ -86,8 +87,8 @@ std::string metrics_table(const GoldenCaseResult& c) {
                              number("%g", t.fail) + " (allowed " + number("%g", t.fail_percent) + "%)");
     out += row("warn %", number("%.4g", r.warn_percent) + "% over " + number("%g", t.warn) + " (allowed " +
                              number("%g", t.warn_percent) + "%)");
-    out += row("size", std::to_string(r.width) + " x " + std::to_string(r.height) + ", " +
-                           std::to_string(r.channels) + " channels");
+    out += row("size", std::to_string(r.width) + " x " + std::to_string(r.height) + ", " + std::to_string(r.channels) +
+                           " channels");
   }
   out += row("time", number("%.2f", c.seconds) + " s");
   return out + "</table>\n";
@@ -119,8 +120,8 @@ std::string report_html(const std::vector<GoldenCaseResult>& cases, const Report
   const std::string title = "polyview check: " + html_escape(info.golden_dir);
   std::string out = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + title +
                     "</title>\n<style>\n" + kStyle + "</style>\n</head>\n<body>\n<h1>" + title + "</h1>\n";
-  out += "<p class=\"summary\">" + std::to_string(cases.size()) + " cases: " + std::to_string(count[2]) +
-         " failed, " + std::to_string(count[1]) + " warned, " + std::to_string(count[0]) + " passed. Backend " +
+  out += "<p class=\"summary\">" + std::to_string(cases.size()) + " cases: " + std::to_string(count[2]) + " failed, " +
+         std::to_string(count[1]) + " warned, " + std::to_string(count[0]) + " passed. Backend " +
          html_escape(info.backend) + ", polyview " + kPolyviewVersion +
          ". Hover over the reference or the new image to see the other in its place.</p>\n";
   for (size_t i = 0; i < cases.size(); ++i) out += case_section(cases[i], i);

@@ -54,10 +54,12 @@ glm::quat camera_orientation(const glm::vec3& eye, const glm::vec3& center, cons
 // slerp, so the camera turns at an even rate instead of cutting through the scene.
 void slerp_camera(const Json& a, const Json& b, double t, Json& out) {
   const glm::vec3 up0 = to_vec3(a.value("up", Json()), {0.0f, 1.0f, 0.0f}), up1 = to_vec3(b.value("up", Json()), up0);
-  const glm::vec3 e0 = to_vec3(a["eye"], {}), c0 = to_vec3(a["center"], {}), e1 = to_vec3(b["eye"], {}), c1 = to_vec3(b["center"], {});
+  const glm::vec3 e0 = to_vec3(a["eye"], {}), c0 = to_vec3(a["center"], {}), e1 = to_vec3(b["eye"], {}),
+                  c1 = to_vec3(b["center"], {});
   if (glm::length(c0 - e0) < 1e-12f || glm::length(c1 - e1) < 1e-12f) return;  // the loader reports it
   const float s = static_cast<float>(t);
-  const glm::mat3 frame = glm::mat3_cast(glm::slerp(camera_orientation(e0, c0, up0), camera_orientation(e1, c1, up1), s));
+  const glm::mat3 frame =
+      glm::mat3_cast(glm::slerp(camera_orientation(e0, c0, up0), camera_orientation(e1, c1, up1), s));
   const glm::vec3 center = glm::mix(c0, c1, s);
   const float distance = glm::mix(glm::length(c0 - e0), glm::length(c1 - e1), s);
   out["center"] = from_vec3(center);
@@ -98,7 +100,8 @@ Json track_value(const Track& track, int frame) {
   const auto& keys = track.keys;
   if (frame <= keys.front().frame) return keys.front().value;
   if (frame >= keys.back().frame) return keys.back().value;
-  const auto next = std::upper_bound(keys.begin(), keys.end(), frame, [](int f, const TrackKey& k) { return f < k.frame; });
+  const auto next =
+      std::upper_bound(keys.begin(), keys.end(), frame, [](int f, const TrackKey& k) { return f < k.frame; });
   const TrackKey& k1 = *next;
   const TrackKey& k0 = *(next - 1);
   double t = static_cast<double>(frame - k0.frame) / static_cast<double>(k1.frame - k0.frame);
@@ -109,7 +112,8 @@ Json track_value(const Track& track, int frame) {
 void apply_orbit(const Orbit& orbit, int frame, Json& document, const std::string& file) {
   const Json::json_pointer at(orbit.camera);
   if (!document.contains(at) || !document.at(at).is_object())
-    throw InputError(file, orbit.where + "/camera", "\"" + orbit.camera + "\" is not a camera object at frame " + std::to_string(frame));
+    throw InputError(file, orbit.where + "/camera",
+                     "\"" + orbit.camera + "\" is not a camera object at frame " + std::to_string(frame));
   Json& camera = document.at(at);
   const double t = std::clamp(static_cast<double>(frame - orbit.start) / (orbit.end - orbit.start), 0.0, 1.0);
   const glm::quat q = glm::angleAxis(glm::radians(static_cast<float>(orbit.degrees * t)), orbit.axis);
@@ -126,14 +130,16 @@ void apply_orbit(const Orbit& orbit, int frame, Json& document, const std::strin
 Json animate_document(const Json& document, const Animation& animation, int frame, const std::string& file) {
   if (!animation.present) return document;
   if (frame < animation.start || frame > animation.end)
-    throw InputError(file, "/animation", "frame " + std::to_string(frame) + " is outside the animation's range " +
-                                             std::to_string(animation.start) + "-" + std::to_string(animation.end));
+    throw InputError(file, "/animation",
+                     "frame " + std::to_string(frame) + " is outside the animation's range " +
+                         std::to_string(animation.start) + "-" + std::to_string(animation.end));
   Json out = document;
   out.erase("animation");
   for (const Track& track : animation.tracks) {
     const Json::json_pointer at(track.target);
     if (!out.contains(at.parent_pointer()))
-      throw InputError(file, track.where + "/target", "\"" + track.target + "\" points to nothing at frame " + std::to_string(frame));
+      throw InputError(file, track.where + "/target",
+                       "\"" + track.target + "\" points to nothing at frame " + std::to_string(frame));
     out[at] = track_value(track, frame);
   }
   for (const Orbit& orbit : animation.orbits) apply_orbit(orbit, frame, out, file);

@@ -19,8 +19,8 @@ struct TrackKey {
 };
 
 // One animated value. Numbers and arrays of numbers interpolate component-wise (as real numbers:
-// whole-number values such as an index need "step"), rotations {axis, degrees} and cameras {eye, center, up, ...} by quaternion slerp
-// on the short path, anything else steps.
+// whole-number values such as an index need "step"), rotations {axis, degrees} and cameras {eye, center, up, ...} by
+// quaternion slerp on the short path, anything else steps.
 struct Track {
   std::string target;  // JSON pointer into the scene
   Interpolation interpolation = Interpolation::Linear;
@@ -31,17 +31,17 @@ struct Track {
 // A camera circling a center: at frame f its eye, look-at point and up turn by
 // degrees * (f - start) / (end - start) about `axis` through `center` (clamped to [start, end]).
 struct Orbit {
-  std::string camera;             // JSON pointer to a camera object (eye, center, up)
-  glm::vec3 center{0.0f};         // world
+  std::string camera;                // JSON pointer to a camera object (eye, center, up)
+  glm::vec3 center{0.0f};            // world
   glm::vec3 axis{0.0f, 1.0f, 0.0f};  // world, unit
-  float degrees = 360.0f;         // the turn from start to end (right-handed about axis)
-  int start = 0, end = 0;         // frames
-  std::string where;              // "/animation/orbits/N"
+  float degrees = 360.0f;            // the turn from start to end (right-handed about axis)
+  int start = 0, end = 0;            // frames
+  std::string where;                 // "/animation/orbits/N"
 };
 
 struct Animation {
-  bool present = false;     // the scene has an "animation" section
-  int start = 0, end = 0;   // the frame range, inclusive: given, else the keys' extent
+  bool present = false;    // the scene has an "animation" section
+  int start = 0, end = 0;  // the frame range, inclusive: given, else the keys' extent
   std::vector<Track> tracks;
   std::vector<Orbit> orbits;
 };

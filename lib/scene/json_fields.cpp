@@ -41,9 +41,12 @@ std::string type_name(const Json& v) {
 std::string json_pointer_append(const std::string& pointer, std::string_view key) {
   std::string out = pointer + "/";
   for (char c : key) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
   }
   return out;
 }
@@ -115,7 +118,8 @@ int JsonFields::integer(std::string_view key, int fallback, int min, int max) {
   if (!v->is_number() || d != std::floor(d))
     fail(key, "is " + (v->is_number() ? v->dump() : type_name(*v)) + "; expected an integer");
   if (d < min || d > max)
-    fail(key, "is " + v->dump() + "; expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+    fail(key,
+         "is " + v->dump() + "; expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
   return static_cast<int>(d);
 }
 

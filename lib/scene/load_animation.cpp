@@ -26,8 +26,10 @@ bool changes_what_is_loaded(const nlohmann::json::json_pointer& target) {
   if (t[0] == "animation" || t[0] == "$schema") return true;
   if (t[0] == "output") return t.size() == 1 || t[1] != "background";
   if (t[0] == "meshes")
-    return t.size() <= 2 || t[2] == "file" || t[2] == "procedural" || t[2] == "subdivide" || t[2] == "subdivide_adaptive";
-  if (t[0] == "cameras") return t.size() == 1 || (t.size() >= 3 && t[2] == "painted" && (t.size() == 3 || t[3] != "intensity"));
+    return t.size() <= 2 || t[2] == "file" || t[2] == "procedural" || t[2] == "subdivide" ||
+           t[2] == "subdivide_adaptive";
+  if (t[0] == "cameras")
+    return t.size() == 1 || (t.size() >= 3 && t[2] == "painted" && (t.size() == 3 || t[3] != "intensity"));
   if (t[0] == "widgets" || t[0] == "panorama") return t.size() == 1;  // their count and relations
   return false;
 }
@@ -43,12 +45,14 @@ nlohmann::json::json_pointer read_target(JsonFields& f, std::string_view key, co
   if (pointer.empty()) f.fail(key, "is the whole scene; expected a pointer to one value");
   const auto parent = pointer.parent_pointer();
   if (!document.contains(parent) || !(document.at(parent).is_object() || document.at(parent).is_array()))
-    f.fail(key, quoted(text) + " points to nothing: " + (parent.empty() ? "/" : parent.to_string()) + " is not in the scene");
+    f.fail(key, quoted(text) + " points to nothing: " + (parent.empty() ? "/" : parent.to_string()) +
+                    " is not in the scene");
   if (document.at(parent).is_array() && !document.contains(pointer))
     f.fail(key, quoted(text) + " points past the end of the array " + parent.to_string());
   if (changes_what_is_loaded(pointer))
-    f.fail(key, quoted(text) + " cannot be animated: it changes what is loaded or the output's size and format "
-                "(use --sweep, which reloads, for that)");
+    f.fail(key, quoted(text) +
+                    " cannot be animated: it changes what is loaded or the output's size and format "
+                    "(use --sweep, which reloads, for that)");
   return pointer;
 }
 
@@ -58,9 +62,12 @@ Track read_track(JsonFields& f, const Json& document) {
   if (!f.has("target")) f.fail("target", "is missing; expected the JSON pointer of the animated value");
   track.target = read_target(f, "target", document).to_string();
   const std::string mode = f.choice("interpolation", "linear", {"step", "linear", "smooth"});
-  track.interpolation = mode == "step" ? Interpolation::Step : mode == "smooth" ? Interpolation::Smooth : Interpolation::Linear;
+  track.interpolation = mode == "step"     ? Interpolation::Step
+                        : mode == "smooth" ? Interpolation::Smooth
+                                           : Interpolation::Linear;
   const Json* keys = f.get("keys");
-  if (!keys || !keys->is_array() || keys->empty()) f.fail("keys", "expected an array of at least one {\"frame\": N, \"value\": V}");
+  if (!keys || !keys->is_array() || keys->empty())
+    f.fail("keys", "expected an array of at least one {\"frame\": N, \"value\": V}");
   for (size_t i = 0; i < keys->size(); ++i) {
     JsonFields kf((*keys)[i], json_pointer_append(f.pointer("keys"), std::to_string(i)), f.file());
     TrackKey key;
@@ -93,11 +100,13 @@ Orbit read_orbit(JsonFields& f, const Json& document, const Animation& animation
   orbit.axis = glm::normalize(orbit.axis);
   orbit.degrees = static_cast<float>(f.number("degrees", orbit.degrees));
   if (!range_known && !(f.has("start") && f.has("end")))
-    f.fail(f.has("start") ? "end" : "start", "is missing; expected the orbit's frames (neither the animation nor a track gives a range)");
+    f.fail(f.has("start") ? "end" : "start",
+           "is missing; expected the orbit's frames (neither the animation nor a track gives a range)");
   orbit.start = f.integer("start", animation.start, 0, INT_MAX / 2);
   orbit.end = f.integer("end", animation.end, 0, INT_MAX / 2);
   if (orbit.end <= orbit.start)
-    f.fail("end", "is " + std::to_string(orbit.end) + "; expected a frame after start (" + std::to_string(orbit.start) + ")");
+    f.fail("end",
+           "is " + std::to_string(orbit.end) + "; expected a frame after start (" + std::to_string(orbit.start) + ")");
   f.finish();
   return orbit;
 }
@@ -112,11 +121,13 @@ Animation read_animation(const Json& document, const std::string& file) {
   animation.present = true;
   JsonFields f(*section, "/animation", file);
   const bool range_given = f.has("start") || f.has("end");
-  if (range_given && !(f.has("start") && f.has("end"))) f.fail(f.has("start") ? "end" : "start", "is missing; give both start and end, or neither");
+  if (range_given && !(f.has("start") && f.has("end")))
+    f.fail(f.has("start") ? "end" : "start", "is missing; give both start and end, or neither");
   animation.start = f.integer("start", 0, 0, INT_MAX / 2);
   animation.end = f.integer("end", 0, 0, INT_MAX / 2);
   if (range_given && animation.end < animation.start)
-    f.fail("end", "is " + std::to_string(animation.end) + "; expected a frame >= start (" + std::to_string(animation.start) + ")");
+    f.fail("end", "is " + std::to_string(animation.end) + "; expected a frame >= start (" +
+                      std::to_string(animation.start) + ")");
   for (const char* list : {"tracks", "orbits"})
     if (const Json* items = f.get(list); items && !items->is_array()) f.fail(list, "expected an array");
   if (const Json* tracks = f.get("tracks"))
@@ -127,7 +138,8 @@ Animation read_animation(const Json& document, const std::string& file) {
   if (!range_given && !animation.tracks.empty()) {  // the keys' extent
     animation.start = INT_MAX, animation.end = INT_MIN;
     for (const Track& t : animation.tracks)
-      animation.start = std::min(animation.start, t.keys.front().frame), animation.end = std::max(animation.end, t.keys.back().frame);
+      animation.start = std::min(animation.start, t.keys.front().frame),
+      animation.end = std::max(animation.end, t.keys.back().frame);
   }
   const bool range_known = range_given || !animation.tracks.empty();
   if (const Json* orbits = f.get("orbits"))
@@ -141,7 +153,8 @@ Animation read_animation(const Json& document, const std::string& file) {
       }
       animation.orbits.push_back(orbit);
     }
-  if (animation.tracks.empty() && animation.orbits.empty()) f.fail("tracks", "is empty; expected at least one track or orbit");
+  if (animation.tracks.empty() && animation.orbits.empty())
+    f.fail("tracks", "is empty; expected at least one track or orbit");
   f.finish();
   return animation;
 }

@@ -51,11 +51,13 @@ void read_panorama(JsonFields& root, Scene& scene) {
   const Json* value = root.get("panorama");
   if (!value) return;
   for (const char* other : {"camera", "cameras", "widgets"})
-    if (root.has(other)) root.fail("panorama", std::string("cannot be combined with \"") + other + "\"; the keyframes are its cameras");
+    if (root.has(other))
+      root.fail("panorama", std::string("cannot be combined with \"") + other + "\"; the keyframes are its cameras");
   JsonFields f(*value, root.pointer("panorama"), root.file());
   PanoramaSettings& p = scene.panorama;
   const bool has_keyframes = f.has("keyframes"), has_path = f.has("path");
-  if (has_keyframes == has_path) f.fail(has_path ? "keyframes" : "path", "expected exactly one of \"keyframes\" (cameras in order) or \"path\"");
+  if (has_keyframes == has_path)
+    f.fail(has_path ? "keyframes" : "path", "expected exactly one of \"keyframes\" (cameras in order) or \"path\"");
   if (has_keyframes) {
     p.keyframes = read_cameras(f, "keyframes");
   } else {
@@ -65,12 +67,14 @@ void read_panorama(JsonFields& root, Scene& scene) {
     p.keyframes = sample_path(path, pf.integer("samples", 0, 2, static_cast<int>(kMaxKeyframes)));
     pf.finish();
   }
-  if (p.keyframes.size() < 2 || p.keyframes.size() > kMaxKeyframes) f.fail("keyframes", "expected 2 to 16 keyframe cameras");
+  if (p.keyframes.size() < 2 || p.keyframes.size() > kMaxKeyframes)
+    f.fail("keyframes", "expected 2 to 16 keyframe cameras");
   p.occlusion = f.boolean("occlusion", false);
   p.paper_blend = f.choice("blend", "continuous", {"continuous", "paper"}) == "paper";
   p.r_out = static_cast<float>(f.number("r_out", 0.0));
   p.r_in = static_cast<float>(f.number("r_in", 0.0));
-  if (f.has("r_out") && !(p.r_out > 0.0f)) f.fail("r_out", "is not positive; expected world units > 0 (leave it out for the default)");
+  if (f.has("r_out") && !(p.r_out > 0.0f))
+    f.fail("r_out", "is not positive; expected world units > 0 (leave it out for the default)");
   if (f.has("r_in") && !(p.r_in >= 0.0f)) f.fail("r_in", "is negative; expected world units >= 0");
   if (f.has("r_in") && f.has("r_out") && !(p.r_in < p.r_out)) f.fail("r_in", "is not less than r_out");
   if (const Json* d = f.get("destinations")) {

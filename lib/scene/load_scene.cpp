@@ -35,20 +35,24 @@ OutputSettings read_output(JsonFields& f) {
     for (size_t i = 0; i < aovs->size(); ++i) {
       const std::string at = json_pointer_append(f.pointer("aovs"), std::to_string(i));
       const Json& a = (*aovs)[i];
-      if (a == "weights") o.aov_weights = true;
-      else if (a == "dominant") o.aov_dominant = true;
-      else throw InputError(f.file(), at, "expected \"weights\" or \"dominant\"");
+      if (a == "weights")
+        o.aov_weights = true;
+      else if (a == "dominant")
+        o.aov_dominant = true;
+      else
+        throw InputError(f.file(), at, "expected \"weights\" or \"dominant\"");
     }
   }
   const bool depth_given = f.has("bit_depth");
   o.bit_depth = f.integer("bit_depth", 0, 8, 32);
   check_output_path(o, format_given, f.file(), f.pointer());
   if (!depth_given) o.bit_depth = o.format == ImageFormat::Png ? 8 : 16;
-  const bool ok = o.format == ImageFormat::Png ? (o.bit_depth == 8 || o.bit_depth == 16)
-                                               : (o.bit_depth == 16 || o.bit_depth == 32);
+  const bool ok =
+      o.format == ImageFormat::Png ? (o.bit_depth == 8 || o.bit_depth == 16) : (o.bit_depth == 16 || o.bit_depth == 32);
   if (!ok)
     f.fail("bit_depth", "is " + std::to_string(o.bit_depth) +
-                            (o.format == ImageFormat::Png ? "; expected 8 or 16 for PNG" : "; expected 16 (half) or 32 (float) for EXR"));
+                            (o.format == ImageFormat::Png ? "; expected 8 or 16 for PNG"
+                                                          : "; expected 16 (half) or 32 (float) for EXR"));
   f.finish();
   return o;
 }
@@ -67,7 +71,8 @@ LinearCamera read_camera(JsonFields& f) {
   if (!(c.fov_y > 0.0f && c.fov_y < 180.0f))
     f.fail("fov_y", "is " + std::to_string(c.fov_y) + "; expected degrees in (0, 180)");
   if (!(c.near > 0.0f)) f.fail("near", "is " + std::to_string(c.near) + "; expected a distance > 0");
-  if (!(c.far > c.near)) f.fail("far", "is " + std::to_string(c.far) + "; expected a distance > near (" + std::to_string(c.near) + ")");
+  if (!(c.far > c.near))
+    f.fail("far", "is " + std::to_string(c.far) + "; expected a distance > near (" + std::to_string(c.near) + ")");
   const glm::vec3 view = c.center - c.eye;
   if (glm::length(view) < 1e-12f) f.fail("center", "equals eye; expected a point the camera looks at");
   if (glm::length(c.up) < 1e-12f) f.fail("up", "is the zero vector; expected a direction");
@@ -114,9 +119,12 @@ glm::mat4 read_transform(JsonFields& f) {
   }
   const glm::vec3 translate = f.vec3("translate", glm::vec3(0.0f));
   glm::vec3 scale(1.0f);
-  if (const Json* s = f.get("scale"); s && s->is_number()) scale = glm::vec3(static_cast<float>(f.number("scale", 1.0)));
-  else scale = f.vec3("scale", scale);
-  if (scale.x == 0.0f || scale.y == 0.0f || scale.z == 0.0f) f.fail("scale", "has a zero factor; expected non-zero scales");
+  if (const Json* s = f.get("scale"); s && s->is_number())
+    scale = glm::vec3(static_cast<float>(f.number("scale", 1.0)));
+  else
+    scale = f.vec3("scale", scale);
+  if (scale.x == 0.0f || scale.y == 0.0f || scale.z == 0.0f)
+    f.fail("scale", "has a zero factor; expected non-zero scales");
   const glm::mat4 rotate(read_rotation(f, "rotate"));
   return glm::translate(glm::mat4(1.0f), translate) * rotate * glm::scale(glm::mat4(1.0f), scale);
 }
@@ -146,7 +154,8 @@ namespace {
 MeshItem read_mesh(JsonFields& f, const std::filesystem::path& base_dir) {
   MeshItem m;
   const bool has_file = f.has("file"), has_procedural = f.has("procedural");
-  if (has_file == has_procedural) f.fail(has_file ? "procedural" : "file", "expected exactly one of \"file\" or \"procedural\"");
+  if (has_file == has_procedural)
+    f.fail(has_file ? "procedural" : "file", "expected exactly one of \"file\" or \"procedural\"");
   if (has_file) {
     m.file = read_input_file(f, "file", base_dir);
   } else {
@@ -174,7 +183,7 @@ MeshItem read_mesh(JsonFields& f, const std::filesystem::path& base_dir) {
 Light read_light(JsonFields& f) {
   Light l;
   l.type = f.choice("type", "directional", {"directional", "headlight"}) == "headlight" ? LightType::Headlight
-                                                                                       : LightType::Directional;
+                                                                                        : LightType::Directional;
   l.direction = f.vec3("direction", l.direction);
   l.color = f.vec3("color", l.color);
   l.intensity = static_cast<float>(f.number("intensity", l.intensity));
@@ -231,9 +240,12 @@ Scene parse_scene(const Json& document, const std::string& file, const std::file
   read_panorama(root, scene);
   scene.meshes = read_list<MeshItem>(root, "meshes", [&](JsonFields& f) { return read_mesh(f, base_dir); });
   if (scene.meshes.empty()) root.fail("meshes", "expected an array of at least one mesh");
-  if (root.has("lights")) scene.lights = read_list<Light>(root, "lights", read_light);
-  else scene.lights = {Light{LightType::Headlight}};
-  if (scene.lights.size() > 8) root.fail("lights", "has " + std::to_string(scene.lights.size()) + " lights; expected at most 8");
+  if (root.has("lights"))
+    scene.lights = read_list<Light>(root, "lights", read_light);
+  else
+    scene.lights = {Light{LightType::Headlight}};
+  if (scene.lights.size() > 8)
+    root.fail("lights", "has " + std::to_string(scene.lights.size()) + " lights; expected at most 8");
   scene.ambient = root.vec3("ambient", scene.ambient);
   root.string("$schema", "");  // editors' schema reference, ignored
   root.finish();

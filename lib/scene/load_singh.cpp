@@ -41,7 +41,8 @@ Painted read_painted(JsonFields& f, const std::filesystem::path& base_dir) {
   if (p.intensity < 0.0f) f.fail("intensity", "is negative; expected >= 0");
   const bool has_attribute = f.has("attribute"), has_file = f.has("file");
   if (has_attribute == has_file)
-    f.fail(has_file ? "attribute" : "file", "expected exactly one of \"attribute\" (a mesh vertex scalar) or \"file\" (a weights file)");
+    f.fail(has_file ? "attribute" : "file",
+           "expected exactly one of \"attribute\" (a mesh vertex scalar) or \"file\" (a weights file)");
   if (has_attribute) {
     p.attribute = f.string("attribute", "");
     if (p.attribute.empty()) f.fail("attribute", "is empty; expected the name of a vertex scalar of the meshes");
@@ -86,12 +87,14 @@ void read_singh_cameras(JsonFields& root, Scene& scene, const std::filesystem::p
       if (root.has(key)) root.fail(key, "needs \"cameras\"");
     if (root.has("lighting") && !root.has("widgets") && !root.has("panorama"))
       root.fail("lighting", "needs \"cameras\", \"widgets\" or \"panorama\"");
-    scene.lighting = root.choice("lighting", "world", {"world", "blended"}) == "blended" ? SinghLighting::Blended : SinghLighting::World;
+    scene.lighting = root.choice("lighting", "world", {"world", "blended"}) == "blended" ? SinghLighting::Blended
+                                                                                         : SinghLighting::World;
     const bool aovs = scene.output.aov_weights || scene.output.aov_dominant;
     if (aovs && !root.has("widgets")) root.fail("output", "has \"aovs\", which need \"cameras\" or \"widgets\"");
     return;
   }
-  if (root.has("camera")) root.fail("cameras", "cannot be combined with \"camera\"; the master of \"cameras\" is the camera");
+  if (root.has("camera"))
+    root.fail("cameras", "cannot be combined with \"camera\"; the master of \"cameras\" is the camera");
   if (!list->is_array() || list->empty() || list->size() > 16)
     root.fail("cameras", "expected an array of 1 to 16 exploratory cameras");
   for (size_t i = 0; i < list->size(); ++i) {
@@ -99,8 +102,10 @@ void read_singh_cameras(JsonFields& root, Scene& scene, const std::filesystem::p
     scene.cameras.push_back(read_exploratory_camera(f, base_dir));
   }
   scene.master = root.integer("master", 0, 0, static_cast<int>(scene.cameras.size()) - 1);
-  scene.blend = root.choice("blend", "camera", {"camera", "points"}) == "points" ? BlendMode::Points : BlendMode::Camera;
-  scene.lighting = root.choice("lighting", "world", {"world", "blended"}) == "blended" ? SinghLighting::Blended : SinghLighting::World;
+  scene.blend =
+      root.choice("blend", "camera", {"camera", "points"}) == "points" ? BlendMode::Points : BlendMode::Camera;
+  scene.lighting = root.choice("lighting", "world", {"world", "blended"}) == "blended" ? SinghLighting::Blended
+                                                                                       : SinghLighting::World;
   scene.camera = scene.cameras[static_cast<size_t>(scene.master)].camera;
 }
 

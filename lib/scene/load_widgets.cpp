@@ -16,8 +16,10 @@ constexpr size_t kMaxWidgets = 15;
 WidgetVolume read_volume(JsonFields& f, WidgetType type) {
   WidgetVolume v;
   const bool has_sphere = f.has("sphere"), has_box = f.has("box");
-  if (has_sphere == has_box) f.fail(has_box ? "sphere" : "box", "expected exactly one of \"sphere\" or \"box\" (the source volume)");
-  if (type == WidgetType::Clip && has_sphere) f.fail("sphere", "a clipping widget's volume is a \"box\" (a section of the model)");
+  if (has_sphere == has_box)
+    f.fail(has_box ? "sphere" : "box", "expected exactly one of \"sphere\" or \"box\" (the source volume)");
+  if (type == WidgetType::Clip && has_sphere)
+    f.fail("sphere", "a clipping widget's volume is a \"box\" (a section of the model)");
   v.box = has_box;
   JsonFields vf(*f.get(has_box ? "box" : "sphere"), f.pointer(has_box ? "box" : "sphere"), f.file());
   v.center = vf.vec3("center", v.center);
@@ -29,7 +31,8 @@ WidgetVolume read_volume(JsonFields& f, WidgetType type) {
       vf.fail("r_out", "is " + std::to_string(v.r_out) + "; expected more than r_in (" + std::to_string(v.r_in) + ")");
   } else {
     v.half_size = 0.5f * vf.vec3("size", 2.0f * v.half_size);
-    if (!(v.half_size.x > 0.0f && v.half_size.y > 0.0f && v.half_size.z > 0.0f)) vf.fail("size", "expected three sizes > 0");
+    if (!(v.half_size.x > 0.0f && v.half_size.y > 0.0f && v.half_size.z > 0.0f))
+      vf.fail("size", "expected three sizes > 0");
     v.axes = read_rotation(vf, "rotate");
     if (type != WidgetType::Clip) {
       v.falloff = static_cast<float>(vf.number("falloff", 0.1));
@@ -64,7 +67,8 @@ Widget read_widget(JsonFields& f, std::vector<std::string>& parent_ids, std::vec
     if (w.type != WidgetType::Unwrap) f.fail("normal", "is only for unwrap widgets");
     w.has_normal = true;
     w.normal = f.vec3("normal", w.normal);
-    if (glm::length(w.normal) < 1e-12f) f.fail("normal", "is the zero vector; expected the surface normal at the center");
+    if (glm::length(w.normal) < 1e-12f)
+      f.fail("normal", "is the zero vector; expected the surface normal at the center");
     w.normal = glm::normalize(w.normal);
   }
   if (f.has("magnification") && w.type != WidgetType::Fisheye) f.fail("magnification", "is only for fisheye widgets");
@@ -110,8 +114,9 @@ void check_child_inside(const Widget& child, const Widget& parent, JsonFields& r
   }
   if (!inside)
     throw InputError(root.file(), "/widgets/" + std::to_string(index) + "/parent",
-                     "widget \"" + child.id + "\" reaches " + std::to_string(reach) + " from its center, outside the inner region of its parent \"" +
-                         parent.id + "\" (" + (p.box ? "its box" : "r_in " + std::to_string(p.r_in)) + "); a child must lie inside it");
+                     "widget \"" + child.id + "\" reaches " + std::to_string(reach) +
+                         " from its center, outside the inner region of its parent \"" + parent.id + "\" (" +
+                         (p.box ? "its box" : "r_in " + std::to_string(p.r_in)) + "); a child must lie inside it");
 }
 
 }  // namespace
@@ -119,23 +124,28 @@ void check_child_inside(const Widget& child, const Widget& parent, JsonFields& r
 void read_widgets(JsonFields& root, Scene& scene) {
   const Json* list = root.get("widgets");
   if (!list) return;
-  if (!scene.cameras.empty()) root.fail("widgets", "cannot be combined with \"cameras\"; widgets blend with \"camera\", the default camera");
-  if (!list->is_array() || list->empty() || list->size() > kMaxWidgets) root.fail("widgets", "expected an array of 1 to 15 widgets");
+  if (!scene.cameras.empty())
+    root.fail("widgets", "cannot be combined with \"cameras\"; widgets blend with \"camera\", the default camera");
+  if (!list->is_array() || list->empty() || list->size() > kMaxWidgets)
+    root.fail("widgets", "expected an array of 1 to 15 widgets");
   std::vector<std::string> parent_ids, chain_ids;
   for (size_t i = 0; i < list->size(); ++i) {
     JsonFields f((*list)[i], json_pointer_append(root.pointer("widgets"), std::to_string(i)), root.file());
     scene.widgets.push_back(read_widget(f, parent_ids, chain_ids));
     for (size_t j = 0; j < i; ++j)
-      if (scene.widgets[j].id == scene.widgets[i].id) f.fail("id", "\"" + scene.widgets[i].id + "\" is already the id of /widgets/" + std::to_string(j));
+      if (scene.widgets[j].id == scene.widgets[i].id)
+        f.fail("id", "\"" + scene.widgets[i].id + "\" is already the id of /widgets/" + std::to_string(j));
   }
   std::vector<int> successors(scene.widgets.size(), 0);
   for (size_t i = 0; i < scene.widgets.size(); ++i) {
     const std::string at = "/widgets/" + std::to_string(i);
-    if (!parent_ids[i].empty()) scene.widgets[i].parent = widget_index(scene.widgets, parent_ids[i], root, at + "/parent");
+    if (!parent_ids[i].empty())
+      scene.widgets[i].parent = widget_index(scene.widgets, parent_ids[i], root, at + "/parent");
     if (!chain_ids[i].empty()) {
       const int prev = widget_index(scene.widgets, chain_ids[i], root, at + "/chain");
       if (++successors[static_cast<size_t>(prev)] > 1)
-        throw InputError(root.file(), at + "/chain", "\"" + chain_ids[i] + "\" already has a widget chained after it; a chain is a sequence");
+        throw InputError(root.file(), at + "/chain",
+                         "\"" + chain_ids[i] + "\" already has a widget chained after it; a chain is a sequence");
       scene.widgets[i].chain = prev;
     }
     if (scene.widgets[i].parent == static_cast<int>(i) || scene.widgets[i].chain == static_cast<int>(i))

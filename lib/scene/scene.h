@@ -30,10 +30,10 @@ struct OutputSettings {
 };
 
 struct MeshItem {
-  std::string file;        // resolved path (relative paths are taken from the scene file's folder)
-  std::string procedural;  // "sphere" | "box" | "helix" | "knotted_mug" when there is no file
-  glm::mat4 transform{1.0f};   // object -> world: translate * rotate * scale, or "matrix"
-  glm::vec3 color{0.8f};       // linear RGB base color
+  std::string file;              // resolved path (relative paths are taken from the scene file's folder)
+  std::string procedural;        // "sphere" | "box" | "helix" | "knotted_mug" when there is no file
+  glm::mat4 transform{1.0f};     // object -> world: translate * rotate * scale, or "matrix"
+  glm::vec3 color{0.8f};         // linear RGB base color
   bool cull_back_faces = false;  // "back_faces": "draw" (default, two-sided) | "cull" (closed meshes, ~2x faster)
   int subdivide = 0;             // uniform subdivision levels (each: 4x the triangles), 0..8
   // "subdivide_adaptive": after the uniform levels, split the triangles whose edges bend under
@@ -74,10 +74,10 @@ struct Painted {
 struct ExploratoryCamera {
   LinearCamera camera;
   Viewport viewport;
-  float base = 0.0f;       // constant raw weight, >= 0
-  Dropoff positional;      // around the camera's center of interest
-  Dropoff directional;     // from the view axis to the frustum's edge
-  Painted painted;         // per-vertex values painted for this camera
+  float base = 0.0f;    // constant raw weight, >= 0
+  Dropoff positional;   // around the camera's center of interest
+  Dropoff directional;  // from the view axis to the frustum's edge
+  Painted painted;      // per-vertex values painted for this camera
 };
 
 // A widget's source volume (the widgets paper, section 9; DESIGN.md, "Widgets"): a sphere with
@@ -97,16 +97,16 @@ enum class WidgetType { Unwrap, Clip, Fisheye };
 // (where its volume appears on screen) and its relations to other widgets.
 struct Widget {
   WidgetType type = WidgetType::Unwrap;
-  std::string id;                 // unique
+  std::string id;  // unique
   WidgetVolume volume;
-  bool has_normal = false;        // unwrap: the surface normal at the center, given...
+  bool has_normal = false;             // unwrap: the surface normal at the center, given...
   glm::vec3 normal{0.0f, 0.0f, 1.0f};  // ...or taken from the mesh near the center (world, unit; docs/CONVENTIONS.md)
-  float magnification = 2.0f;     // fisheye: m > 0
-  bool auto_destination = true;   // "destination": "auto" (sections 6.2, 7.1) or {center, scale}
+  float magnification = 2.0f;          // fisheye: m > 0
+  bool auto_destination = true;        // "destination": "auto" (sections 6.2, 7.1) or {center, scale}
   glm::vec2 destination_center{0.0f};  // canonical screen space: where the volume's center lands
   float destination_scale = 1.0f;      // times the local camera's zoom, > 0
-  int parent = -1;                // index into widgets ("parent": id): its local camera is this one's default camera
-  int chain = -1;                 // index into widgets ("chain": id of the previous widget of the chain)
+  int parent = -1;  // index into widgets ("parent": id): its local camera is this one's default camera
+  int chain = -1;   // index into widgets ("chain": id of the previous widget of the chain)
 };
 
 // The widgets paper's keyframe panorama (section 11): keyframe cameras in order, each drawing the
@@ -126,31 +126,29 @@ enum class BlendMode { Camera, Points };
 enum class SinghLighting { World, Blended };
 
 struct Scene {
-  std::string file;            // the scene file as given, for messages
+  std::string file;  // the scene file as given, for messages
   OutputSettings output;
-  LinearCamera camera;                   // the linear camera; with "cameras", the master one
+  LinearCamera camera;                     // the linear camera; with "cameras", the master one
   std::vector<ExploratoryCamera> cameras;  // Singh's cameras (empty: one linear camera)
   int master = 0;                          // index into cameras
   BlendMode blend = BlendMode::Camera;     // Singh's interpolated camera, or blended points
   SinghLighting lighting = SinghLighting::World;
-  std::vector<Widget> widgets;             // the widgets paper's widgets over `camera` (the default camera)
-  bool has_panorama = false;               // "panorama": keyframe cameras instead of `camera`
+  std::vector<Widget> widgets;  // the widgets paper's widgets over `camera` (the default camera)
+  bool has_panorama = false;    // "panorama": keyframe cameras instead of `camera`
   PanoramaSettings panorama;
   std::vector<MeshItem> meshes;
-  std::vector<Light> lights;   // absent in the file: one headlight
-  glm::vec3 ambient{0.08f};    // linear RGB
-  std::string hash;            // 16 hex digits of the scene's JSON text, for metadata and records
+  std::vector<Light> lights;  // absent in the file: one headlight
+  glm::vec3 ambient{0.08f};   // linear RGB
+  std::string hash;           // 16 hex digits of the scene's JSON text, for metadata and records
 };
 
 // Reads and validates a scene file (an animated one at its first frame; scene_source.h has the
 // rest). Throws InputError "FILE: /json/pointer: what; expected".
 Scene load_scene(const std::filesystem::path& path);
 // Validates an already parsed document; `file` names it in messages, `base_dir` resolves paths.
-Scene parse_scene(const nlohmann::json& document, const std::string& file,
-                  const std::filesystem::path& base_dir);
+Scene parse_scene(const nlohmann::json& document, const std::string& file, const std::filesystem::path& base_dir);
 
 // Checks the output settings' path and format agree; used again after a -o override.
-void check_output_path(OutputSettings& output, bool format_given, const std::string& file,
-                       const std::string& pointer);
+void check_output_path(OutputSettings& output, bool format_given, const std::string& file, const std::string& pointer);
 
 }  // namespace pv

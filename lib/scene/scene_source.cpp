@@ -22,7 +22,8 @@ ValueOverride parse_override(const std::string& text, const std::string& option)
   o.pointer = text.substr(0, eq);
   o.origin = option + " " + text;
   try {
-    if (Json::json_pointer(o.pointer).empty()) throw InputError("", option, "\"" + text + "\" sets the whole scene; expected a pointer to one value");
+    if (Json::json_pointer(o.pointer).empty())
+      throw InputError("", option, "\"" + text + "\" sets the whole scene; expected a pointer to one value");
   } catch (const Json::exception&) {
     throw InputError("", option, "\"" + o.pointer + "\" is not a JSON pointer; expected one such as /camera/fov_y");
   }
@@ -35,11 +36,13 @@ ValueOverride parse_override(const std::string& text, const std::string& option)
 void apply_override(Json& document, const ValueOverride& o, const std::string& file) {
   const Json::json_pointer at(o.pointer);
   const Json::json_pointer parent = at.parent_pointer();
-  const std::string why = !document.contains(parent) ? (parent.empty() ? std::string("/") : parent.to_string()) + " is not in the scene"
+  const std::string why = !document.contains(parent)
+                              ? (parent.empty() ? std::string("/") : parent.to_string()) + " is not in the scene"
                           : !(document.at(parent).is_object() || document.at(parent).is_array())
                               ? parent.to_string() + " is a value, not an object or array"
-                          : document.at(parent).is_array() && !document.contains(at) ? "the array " + parent.to_string() + " has no such index"
-                                                                                       : "";
+                          : document.at(parent).is_array() && !document.contains(at)
+                              ? "the array " + parent.to_string() + " has no such index"
+                              : "";
   if (!why.empty()) throw InputError(file, o.pointer, "points to nothing: " + why + " (set by " + o.origin + ")");
   document[at] = o.value;
 }
@@ -54,8 +57,10 @@ namespace {
   for (auto o = source.overrides.rbegin(); o != source.overrides.rend(); ++o)
     if (pointer_within(where, o->pointer))
       throw InputError(e.file(), where, e.message() + " (set by " + o->origin + ")");
-  if (const std::string track = animation_source_at(source.animation, where); !track.empty() && where.rfind("/animation", 0) != 0)
-    throw InputError(e.file(), where, e.message() + " (animated by " + track + " at frame " + std::to_string(frame) + ")");
+  if (const std::string track = animation_source_at(source.animation, where);
+      !track.empty() && where.rfind("/animation", 0) != 0)
+    throw InputError(e.file(), where,
+                     e.message() + " (animated by " + track + " at frame " + std::to_string(frame) + ")");
   throw e;
 }
 
@@ -71,8 +76,9 @@ SceneSource build(const std::string& file, const std::filesystem::path& base_dir
   for (const ValueOverride& o : s.overrides)
     if (o.pointer.rfind("/animation", 0) != 0)
       if (const std::string track = animation_source_at(s.animation, o.pointer); !track.empty())
-        throw InputError(file, o.pointer, "is animated by " + track + ", which would override " + o.origin +
-                                              "; set the track's keys instead");
+        throw InputError(
+            file, o.pointer,
+            "is animated by " + track + ", which would override " + o.origin + "; set the track's keys instead");
   return s;
 }
 

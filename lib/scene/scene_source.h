@@ -16,9 +16,9 @@ namespace pv {
 
 // One value set from outside the file: -D /pointer=VALUE, or one value of a --sweep.
 struct ValueOverride {
-  std::string pointer;    // JSON pointer into the scene
-  nlohmann::json value;   // VALUE parsed as JSON, else the text as a string
-  std::string origin;     // "-D /camera/fov_y=40", for messages
+  std::string pointer;   // JSON pointer into the scene
+  nlohmann::json value;  // VALUE parsed as JSON, else the text as a string
+  std::string origin;    // "-D /camera/fov_y=40", for messages
 };
 
 // "/pointer=VALUE" -> override; VALUE is JSON when it parses as JSON, else a string.

@@ -41,8 +41,7 @@ double median_ms(int runs, const std::function<void()>& f) {
   for (int i = 0; i < runs; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     f();
-    ms.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(ms.begin(), ms.end());
   return ms[ms.size() / 2];
@@ -78,8 +77,7 @@ int main(int argc, char** argv) {
   std::printf(
       "Aloe: %dx%d, truth known at %.1f%% of the pixels, truth "
       "%.0f..%.0f px (%.0f%% of the width)\n",
-      l.cols, l.rows, 100.0 * cv::countNonZero(gt) / double(gt.total()), lo, hi,
-      100.0 * hi / l.cols);
+      l.cols, l.rows, 100.0 * cv::countNonZero(gt) / double(gt.total()), lo, hi, 100.0 * hi / l.cols);
 
   pv::DisparityOptions options;
   options.num_disparities = int(std::ceil((hi + 8) / 16.0)) * 16;
@@ -89,10 +87,9 @@ int main(int argc, char** argv) {
 
   // Plain StereoSGBM: the same parameters, its own left-right check (disp12MaxDiff = 1).
   std::vector<float> plain;
-  const double sgbm_ms =
-      median_ms(runs, [&] { plain = pv::plain_sgbm_disparity(gl, gr, options); });
-  std::printf("num_disparities %d, block %d, %d runs (times: medians)\n", options.num_disparities,
-              options.block_size, runs);
+  const double sgbm_ms = median_ms(runs, [&] { plain = pv::plain_sgbm_disparity(gl, gr, options); });
+  std::printf("num_disparities %d, block %d, %d runs (times: medians)\n", options.num_disparities, options.block_size,
+              runs);
   report("StereoSGBM (OpenCV)", score(plain, truth, gt.cols), sgbm_ms);
 
   pv::DisparityOptions raw = options;
@@ -119,8 +116,7 @@ int main(int argc, char** argv) {
     anchors_bad += std::abs(an.disparity - float(t)) > 1.0f;
   }
   report("ours, with anchors", score(b.disparity, truth, gt.cols), b_ms,
-         "  (" + std::to_string(b.anchors.size()) + " anchors of " + std::to_string(b.corners) +
-             " corners; " + std::to_string(anchors_bad) + " of " + std::to_string(anchors_known) +
-             " with truth off by > 1 px)");
+         "  (" + std::to_string(b.anchors.size()) + " anchors of " + std::to_string(b.corners) + " corners; " +
+             std::to_string(anchors_bad) + " of " + std::to_string(anchors_known) + " with truth off by > 1 px)");
   return 0;
 }

@@ -66,7 +66,8 @@ void BM_PanoramaClusters(benchmark::State& state) {
     switched = c.switched;
     benchmark::DoNotOptimize(c.cluster.data());
   }
-  state.SetLabel(std::string(o.occlusion ? "occlusion on" : "occlusion off") + ", " + std::to_string(switched) + " switched");
+  state.SetLabel(std::string(o.occlusion ? "occlusion on" : "occlusion off") + ", " + std::to_string(switched) +
+                 " switched");
 }
 BENCHMARK(BM_PanoramaClusters)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -33,7 +33,8 @@ Scene dragon_singh8_scene(BlendMode blend) {
   Scene scene = parse_scene(nlohmann::json::parse(R"({
     "output": {"width": 1920, "height": 1080, "samples": 1},
     "camera": {"eye": [-0.05, 0.2, 0.3], "center": [-0.01, 0.12, 0.0], "fov_y": 40, "near": 0.01, "far": 10},
-    "meshes": [{"procedural": "sphere"}]})"), "bench", ".");
+    "meshes": [{"procedural": "sphere"}]})"),
+                            "bench", ".");
   for (int i = 0; i < 8; ++i) {
     const float a = 2.0f * 3.14159265f * static_cast<float>(i) / 8.0f;
     ExploratoryCamera e;
@@ -98,15 +99,36 @@ void BM_ProjectDragonLinear(benchmark::State& state) {
 
 const int kAllThreads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
-BENCHMARK_CAPTURE(BM_ProjectDragonSingh8_Scalar, camera, BlendMode::Camera)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
-BENCHMARK_CAPTURE(BM_ProjectDragonSingh8, camera, BlendMode::Camera)->ArgName("threads")->Arg(1)->Arg(kAllThreads)
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
-BENCHMARK_CAPTURE(BM_ProjectDragonSingh8_Scalar, points, BlendMode::Points)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
-BENCHMARK_CAPTURE(BM_ProjectDragonSingh8, points, BlendMode::Points)->ArgName("threads")->Arg(1)->Arg(kAllThreads)
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_ProjectDragonSingh8_Scalar, camera, BlendMode::Camera)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_ProjectDragonSingh8, camera, BlendMode::Camera)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(kAllThreads)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_ProjectDragonSingh8_Scalar, points, BlendMode::Points)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_ProjectDragonSingh8, points, BlendMode::Points)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(kAllThreads)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0);
 BENCHMARK(BM_ProjectDragonLinear_Scalar)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
-BENCHMARK(BM_ProjectDragonLinear)->ArgName("threads")->Arg(1)->Arg(kAllThreads)
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_ProjectDragonLinear)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(kAllThreads)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0);
 
 }  // namespace
 }  // namespace pv

@@ -31,7 +31,8 @@ Scene dragon_scene() {
   Scene scene = parse_scene(nlohmann::json::parse(R"({
     "output": {"width": 1920, "height": 1080, "samples": 4, "background": [1, 1, 1, 1]},
     "camera": {"eye": [-0.05, 0.2, 0.3], "center": [-0.01, 0.12, 0.0], "fov_y": 40, "near": 0.01, "far": 10},
-    "meshes": [{"procedural": "sphere"}]})"), "bench", ".");
+    "meshes": [{"procedural": "sphere"}]})"),
+                            "bench", ".");
   return scene;
 }
 
@@ -133,7 +134,8 @@ void BM_WarmFrameWidgets(benchmark::State& state) {
         {"type": "unwrap", "id": "back", "sphere": {"center": [0.0, 0.12, -0.03], "r_in": 0.02, "r_out": 0.035}, "normal": [0, 0, -1]},
         {"type": "fisheye", "id": "head", "sphere": {"center": [-0.08, 0.15, 0.0], "r_in": 0.01, "r_out": 0.025}, "magnification": 2},
         {"type": "fisheye", "id": "tail", "sphere": {"center": [0.06, 0.1, 0.0], "r_in": 0.01, "r_out": 0.02}, "magnification": 1.5},
-        {"type": "clip", "id": "belly", "box": {"center": [0.0, 0.08, 0.0], "size": [0.04, 0.03, 0.06]}}]})"), "bench", ".");
+        {"type": "clip", "id": "belly", "box": {"center": [0.0, 0.08, 0.0], "size": [0.04, 0.03, 0.06]}}]})"),
+                        "bench", ".");
   }
   time_warm_frames(state, scene, mesh);
 }
@@ -156,7 +158,8 @@ void BM_WarmFramePanorama(benchmark::State& state) {
   scene.camera = arc(0.0f);
   if (state.range(0) > 0) {
     scene.has_panorama = true;
-    for (int i = 0; i < state.range(0); ++i) scene.panorama.keyframes.push_back(arc(-75.0f + 15.0f * static_cast<float>(i)));
+    for (int i = 0; i < state.range(0); ++i)
+      scene.panorama.keyframes.push_back(arc(-75.0f + 15.0f * static_cast<float>(i)));
   }
   time_warm_frames(state, scene, mesh);
 }
@@ -165,14 +168,40 @@ BENCHMARK(BM_LoadDragon)->Unit(benchmark::kMillisecond)->UseRealTime()->Iteratio
 BENCHMARK_CAPTURE(BM_FirstFrame, egl, Backend::Egl)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK_CAPTURE(BM_FirstFrame, osmesa, Backend::OSMesa)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 // Args: samples per pixel, back-face culling (0 = two-sided, the default; 1 = "back_faces": "cull").
-BENCHMARK_CAPTURE(BM_WarmFrame, egl, Backend::Egl)->ArgNames({"samples", "cull"})->ArgsProduct({{1, 4}, {0, 1}})
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
-BENCHMARK(BM_WarmFramePanorama)->ArgName("keyframes")->Arg(0)->Arg(11)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
-BENCHMARK(BM_WarmFrameWidgets)->ArgName("widgets")->Arg(0)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
-BENCHMARK(BM_WarmFrameSingh)->ArgNames({"cameras", "blend"})->Args({0, 0})->Args({8, 0})->Args({8, 1})
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
-BENCHMARK_CAPTURE(BM_WarmFrame, osmesa, Backend::OSMesa)->ArgNames({"samples", "cull"})->ArgsProduct({{1, 4}, {0, 1}})
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_WarmFrame, egl, Backend::Egl)
+    ->ArgNames({"samples", "cull"})
+    ->ArgsProduct({{1, 4}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+BENCHMARK(BM_WarmFramePanorama)
+    ->ArgName("keyframes")
+    ->Arg(0)
+    ->Arg(11)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+BENCHMARK(BM_WarmFrameWidgets)
+    ->ArgName("widgets")
+    ->Arg(0)
+    ->Arg(4)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+BENCHMARK(BM_WarmFrameSingh)
+    ->ArgNames({"cameras", "blend"})
+    ->Args({0, 0})
+    ->Args({8, 0})
+    ->Args({8, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_WarmFrame, osmesa, Backend::OSMesa)
+    ->ArgNames({"samples", "cull"})
+    ->ArgsProduct({{1, 4}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 }  // namespace
 }  // namespace pv

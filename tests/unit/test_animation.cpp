@@ -19,7 +19,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using pv_test::input_error;
 
-
 const char* kScene = R"({
   "output": {"width": 32, "height": 24},
   "camera": {"eye": [0, 0, 4], "center": [0, 0, 0], "fov_y": 40},
@@ -63,8 +62,8 @@ TEST(Interpolate, RotationsTakeTheShortPath) {
   EXPECT_NEAR(mid["degrees"].get<double>(), 0.0, 1e-3) << mid.dump();  // through 0, not 180
   const json quarter = pv::interpolate_values(a, b, 0.25, pv::Interpolation::Linear);
   EXPECT_NEAR(std::abs(quarter["degrees"].get<double>()), 5.0, 1e-3) << quarter.dump();
-  const json half_turn = pv::interpolate_values({{"axis", {1, 0, 0}}, {"degrees", 0}}, {{"axis", {1, 0, 0}}, {"degrees", 90}}, 0.5,
-                                                pv::Interpolation::Linear);
+  const json half_turn = pv::interpolate_values({{"axis", {1, 0, 0}}, {"degrees", 0}},
+                                                {{"axis", {1, 0, 0}}, {"degrees", 90}}, 0.5, pv::Interpolation::Linear);
   EXPECT_NEAR(half_turn["degrees"].get<double>(), 45.0, 1e-3);
   EXPECT_NEAR(half_turn["axis"][0].get<double>(), 1.0, 1e-5);
 }
@@ -105,7 +104,8 @@ TEST_F(AnimationTest, OrbitsTurnTheCamera) {
   const pv::SceneSource source = pv::load_scene_source(write(R"({
     "camera": {"eye": [0, 0, 4], "center": [0, 0, 0]},
     "meshes": [{"procedural": "box"}],
-    "animation": {"start": 0, "end": 4, "orbits": [{"camera": "/camera", "degrees": 360}]}})"), {});
+    "animation": {"start": 0, "end": 4, "orbits": [{"camera": "/camera", "degrees": 360}]}})"),
+                                                       {});
   const glm::vec3 quarter = pv::frame_scene(source, 1).camera.eye;  // 90 degrees about +y: +z -> +x
   EXPECT_NEAR(quarter.x, 4.0f, 1e-5);
   EXPECT_NEAR(quarter.z, 0.0f, 1e-5);
@@ -115,20 +115,24 @@ TEST_F(AnimationTest, OrbitsTurnTheCamera) {
 
 TEST_F(AnimationTest, FramesOutsideTheRangeAreErrors) {
   const pv::SceneSource source = pv::load_scene_source(write(kScene), {});
-  EXPECT_NE(input_error([&] { pv::frame_scene(source, 11); }).find("frame 11 is outside the animation's range 0-10"), std::string::npos);
+  EXPECT_NE(input_error([&] { pv::frame_scene(source, 11); }).find("frame 11 is outside the animation's range 0-10"),
+            std::string::npos);
 }
 
 TEST_F(AnimationTest, BadTracksAreLocated) {
   const std::string scene = write(R"({"meshes": [{"procedural": "box"}], "animation": {"tracks": [
       {"target": "/camera/fov_y", "keys": [{"frame": 0, "value": 30}]}]}})");
-  EXPECT_NE(input_error([&] { pv::load_scene_source(scene, {}); }).find("/animation/tracks/0/target: \"/camera/fov_y\" points to nothing"),
+  EXPECT_NE(input_error([&] {
+              pv::load_scene_source(scene, {});
+            }).find("/animation/tracks/0/target: \"/camera/fov_y\" points to nothing"),
             std::string::npos);
   const std::string file = write(R"({"meshes": [{"procedural": "box"}], "animation": {"tracks": [
       {"target": "/meshes/0/procedural", "keys": [{"frame": 0, "value": "sphere"}]}]}})");
   EXPECT_NE(input_error([&] { pv::load_scene_source(file, {}); }).find("cannot be animated"), std::string::npos);
   const std::string order = write(R"({"camera": {}, "meshes": [{"procedural": "box"}], "animation": {"tracks": [
       {"target": "/camera/fov_y", "keys": [{"frame": 3, "value": 30}, {"frame": 3, "value": 40}]}]}})");
-  EXPECT_NE(input_error([&] { pv::load_scene_source(order, {}); }).find("/animation/tracks/0/keys/1/frame"), std::string::npos);
+  EXPECT_NE(input_error([&] { pv::load_scene_source(order, {}); }).find("/animation/tracks/0/keys/1/frame"),
+            std::string::npos);
 }
 
 TEST_F(AnimationTest, ValidationErrorsNameTheTrackAndFrame) {
@@ -145,14 +149,22 @@ TEST_F(AnimationTest, OverridesApplyInOrderAndNameThemselves) {
   const std::string scene = write(R"({"camera": {"fov_y": 20}, "meshes": [{"procedural": "box"}]})");
   const auto d = [](const std::string& text) { return pv::parse_override(text); };
   EXPECT_FLOAT_EQ(pv::frame_scene(pv::load_scene_source(scene, {d("/camera/fov_y=35")}), 0).camera.fov_y, 35.0f);
-  EXPECT_FLOAT_EQ(pv::frame_scene(pv::load_scene_source(scene, {d("/camera/fov_y=35"), d("/camera/fov_y=45")}), 0).camera.fov_y, 45.0f);
+  EXPECT_FLOAT_EQ(
+      pv::frame_scene(pv::load_scene_source(scene, {d("/camera/fov_y=35"), d("/camera/fov_y=45")}), 0).camera.fov_y,
+      45.0f);
   EXPECT_EQ(d("/meshes/0/procedural=sphere").value, "sphere");  // not JSON: a string
-  const std::string wrong_type = input_error([&] { pv::frame_scene(pv::load_scene_source(scene, {d("/camera/fov_y=wide")}), 0); });
-  EXPECT_NE(wrong_type.find("/camera/fov_y: is a string; expected a number (set by -D /camera/fov_y=wide)"), std::string::npos) << wrong_type;
+  const std::string wrong_type =
+      input_error([&] { pv::frame_scene(pv::load_scene_source(scene, {d("/camera/fov_y=wide")}), 0); });
+  EXPECT_NE(wrong_type.find("/camera/fov_y: is a string; expected a number (set by -D /camera/fov_y=wide)"),
+            std::string::npos)
+      << wrong_type;
   const std::string nothing = input_error([&] { pv::load_scene_source(scene, {d("/cameras/0/fov_y=3")}); });
-  EXPECT_NE(nothing.find("/cameras/0/fov_y: points to nothing: /cameras/0 is not in the scene (set by -D /cameras/0/fov_y=3)"),
-            std::string::npos) << nothing;
-  const std::string unknown = input_error([&] { pv::frame_scene(pv::load_scene_source(scene, {d("/camera/fovy=3")}), 0); });
+  EXPECT_NE(nothing.find(
+                "/cameras/0/fov_y: points to nothing: /cameras/0 is not in the scene (set by -D /cameras/0/fov_y=3)"),
+            std::string::npos)
+      << nothing;
+  const std::string unknown =
+      input_error([&] { pv::frame_scene(pv::load_scene_source(scene, {d("/camera/fovy=3")}), 0); });
   EXPECT_NE(unknown.find("fov_y"), std::string::npos) << "suggests the nearest key: " << unknown;
   EXPECT_NE(unknown.find("(set by -D /camera/fovy=3)"), std::string::npos) << unknown;
   EXPECT_NE(input_error([&] { d("camera/fov_y=3"); }).find("not a JSON pointer"), std::string::npos);
@@ -161,13 +173,16 @@ TEST_F(AnimationTest, OverridesApplyInOrderAndNameThemselves) {
 
 TEST_F(AnimationTest, AValueSetTwiceWaysIsAnError) {
   const std::string scene = write(kScene);
-  const std::string tracked = input_error([&] { pv::load_scene_source(scene, {pv::parse_override("/camera/fov_y=35")}); });
+  const std::string tracked =
+      input_error([&] { pv::load_scene_source(scene, {pv::parse_override("/camera/fov_y=35")}); });
   EXPECT_NE(tracked.find("is animated by /animation/tracks/0"), std::string::npos) << tracked;
   const pv::SceneSource d = pv::load_scene_source(scene, {pv::parse_override("/camera/eye=[0,0,6]")});
-  const std::string swept = input_error([&] { pv::with_overrides(d, {pv::parse_override("/camera/eye=[1,0,6]", "--sweep")}); });
+  const std::string swept =
+      input_error([&] { pv::with_overrides(d, {pv::parse_override("/camera/eye=[1,0,6]", "--sweep")}); });
   EXPECT_NE(swept.find("set the same value"), std::string::npos) << swept;
   // Overriding a track's own keys is fine: the track then animates the new values.
-  const pv::SceneSource keys = pv::load_scene_source(scene, {pv::parse_override("/animation/tracks/0/keys/1/value=70")});
+  const pv::SceneSource keys =
+      pv::load_scene_source(scene, {pv::parse_override("/animation/tracks/0/keys/1/value=70")});
   EXPECT_FLOAT_EQ(pv::frame_scene(keys, 10).camera.fov_y, 70.0f);
 }
 

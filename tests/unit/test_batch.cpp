@@ -25,7 +25,6 @@ namespace fs = std::filesystem;
 using pv::InputError;
 using pv_test::input_error;
 
-
 TEST(FrameList, ParsesRangesStepsAndLists) {
   EXPECT_EQ(pv::parse_frame_list("7"), (std::vector<int>{7}));
   EXPECT_EQ(pv::parse_frame_list("0-4"), (std::vector<int>{0, 1, 2, 3, 4}));
@@ -36,7 +35,8 @@ TEST(FrameList, ParsesRangesStepsAndLists) {
 }
 
 TEST(FrameList, RejectsBadListsNamingTheItem) {
-  for (const char* bad : {"", "a", "1,,2", "5-3", "-3", "1-", "0-9:0", "0-9:-1", "3:2", "1,1", "0-4,2", "1.5", "0-99999999999"}) {
+  for (const char* bad :
+       {"", "a", "1,,2", "5-3", "-3", "1-", "0-9:0", "0-9:-1", "3:2", "1,1", "0-4,2", "1.5", "0-99999999999"}) {
     const std::string message = input_error([&] { pv::parse_frame_list(bad); });
     EXPECT_NE(message.find("--frames"), std::string::npos) << "accepted \"" << bad << "\": " << message;
   }
@@ -79,14 +79,20 @@ TEST(OutputPattern, FillsEveryPlaceholder) {
 
 TEST(OutputPattern, RejectsUnknownPlaceholdersAndEscapes) {
   const pv::OutputNameValues v{1, "s", {{"path", "../../etc"}}};
-  EXPECT_NE(input_error([&] { pv::expand_output_pattern("out/{fovy}.png", v, "-o"); }).find("{path}"), std::string::npos)
+  EXPECT_NE(input_error([&] { pv::expand_output_pattern("out/{fovy}.png", v, "-o"); }).find("{path}"),
+            std::string::npos)
       << "the message lists the valid placeholders";
-  EXPECT_NE(input_error([&] { pv::expand_output_pattern("out/{frame:x}.png", v, "-o"); }).find("frame format"), std::string::npos);
-  EXPECT_NE(input_error([&] { pv::expand_output_pattern("out/{frame.png", v, "-o"); }).find("unclosed"), std::string::npos);
+  EXPECT_NE(input_error([&] { pv::expand_output_pattern("out/{frame:x}.png", v, "-o"); }).find("frame format"),
+            std::string::npos);
+  EXPECT_NE(input_error([&] { pv::expand_output_pattern("out/{frame.png", v, "-o"); }).find("unclosed"),
+            std::string::npos);
   const std::string escape = input_error([&] { pv::expand_output_pattern("out/{path}/x.png", v, "-o"); });
   EXPECT_NE(escape.find("outside the output folder \"out\""), std::string::npos) << escape;
-  EXPECT_EQ(pv::expand_output_pattern("out/{path}.png", {1, "s", {{"path", ".."}}}, "-o"), "out/...png");  // a name, inside
-  EXPECT_NE(input_error([&] { pv::expand_output_pattern("{path}/x.png", {1, "s", {{"path", "/etc"}}}, "-o"); }).find("outside"),
+  EXPECT_EQ(pv::expand_output_pattern("out/{path}.png", {1, "s", {{"path", ".."}}}, "-o"),
+            "out/...png");  // a name, inside
+  EXPECT_NE(input_error([&] {
+              pv::expand_output_pattern("{path}/x.png", {1, "s", {{"path", "/etc"}}}, "-o");
+            }).find("outside"),
             std::string::npos);
 }
 
@@ -102,7 +108,8 @@ TEST(TaskSelection, ShardsCoverEveryItemExactlyOnce) {
       }
     }
     EXPECT_EQ(seen.size(), 23u);
-    for (size_t item = 0; item < 23; ++item) EXPECT_EQ(seen.count(item), 1u) << "item " << item << " with " << n << " shards";
+    for (size_t item = 0; item < 23; ++item)
+      EXPECT_EQ(seen.count(item), 1u) << "item " << item << " with " << n << " shards";
   }
 }
 
@@ -134,7 +141,8 @@ TEST(TaskSelection, RejectsBadShardsAndIndices) {
 }
 
 TEST(TaskSelection, AutoReadsTheEnginesIndexInOrder) {
-  for (const char* name : {"SLURM_ARRAY_TASK_ID", "JOB_COMPLETION_INDEX", "AWS_BATCH_JOB_ARRAY_INDEX"}) ::unsetenv(name);
+  for (const char* name : {"SLURM_ARRAY_TASK_ID", "JOB_COMPLETION_INDEX", "AWS_BATCH_JOB_ARRAY_INDEX"})
+    ::unsetenv(name);
   EXPECT_NE(input_error([] { pv::resolve_task_index("auto"); }).find("none of SLURM_ARRAY_TASK_ID"), std::string::npos);
   ::setenv("AWS_BATCH_JOB_ARRAY_INDEX", "5", 1);
   EXPECT_EQ(pv::resolve_task_index("auto"), 5);
@@ -143,8 +151,10 @@ TEST(TaskSelection, AutoReadsTheEnginesIndexInOrder) {
   ::setenv("SLURM_ARRAY_TASK_ID", "3", 1);
   EXPECT_EQ(pv::resolve_task_index("auto"), 3);
   ::setenv("SLURM_ARRAY_TASK_ID", "three", 1);
-  EXPECT_NE(input_error([] { pv::resolve_task_index("auto"); }).find("SLURM_ARRAY_TASK_ID is \"three\""), std::string::npos);
-  for (const char* name : {"SLURM_ARRAY_TASK_ID", "JOB_COMPLETION_INDEX", "AWS_BATCH_JOB_ARRAY_INDEX"}) ::unsetenv(name);
+  EXPECT_NE(input_error([] { pv::resolve_task_index("auto"); }).find("SLURM_ARRAY_TASK_ID is \"three\""),
+            std::string::npos);
+  for (const char* name : {"SLURM_ARRAY_TASK_ID", "JOB_COMPLETION_INDEX", "AWS_BATCH_JOB_ARRAY_INDEX"})
+    ::unsetenv(name);
 }
 
 class RecordTest : public ::testing::Test {
@@ -154,8 +164,16 @@ class RecordTest : public ::testing::Test {
     fs::create_directories(dir_);
     output_ = (dir_ / "f_0001.png").string();
     std::ofstream(output_, std::ios::binary) << "pixels";
-    pv::FrameRecord r{pv::kPolyviewVersion, "s.json", "abc", 1, nlohmann::json::object(), "f_0001.png",
-                      pv::sha256_file(output_), 6, 0.1, "2026-01-01T00:00:00Z"};
+    pv::FrameRecord r{pv::kPolyviewVersion,
+                      "s.json",
+                      "abc",
+                      1,
+                      nlohmann::json::object(),
+                      "f_0001.png",
+                      pv::sha256_file(output_),
+                      6,
+                      0.1,
+                      "2026-01-01T00:00:00Z"};
     pv::write_frame_record(r, output_);
   }
   void TearDown() override { fs::remove_all(dir_); }

@@ -26,7 +26,8 @@ using pv_test::RunResult;
 
 // A mug turning while the camera orbits it: every frame differs.
 std::string animated_scene(int frames, int width, int height) {
-  return R"({"output": {"width": )" + std::to_string(width) + R"(, "height": )" + std::to_string(height) + R"(, "path": "out/f_####.png"},
+  return R"({"output": {"width": )" + std::to_string(width) + R"(, "height": )" + std::to_string(height) +
+         R"(, "path": "out/f_####.png"},
     "camera": {"eye": [0, 0.5, 4], "center": [0, 0, 0], "fov_y": 35},
     "lights": [{"direction": [1, 1, 1]}],
     "meshes": [{"procedural": "knotted_mug", "transform": {"rotate": {"axis": [0, 1, 0], "degrees": 0}}}],
@@ -71,15 +72,20 @@ TEST_F(BatchCli, ShardsAndChunksTogetherEqualOneRun) {
   const fs::path scene = write("s.json", animated_scene(7, 64, 48));
   ASSERT_EQ(run("render " + scene.string() + " -o " + (dir_ / "one/f_####.png").string()).code, 0);
   for (int i = 0; i < 3; ++i)
-    ASSERT_EQ(run("render " + scene.string() + " -o " + (dir_ / "shards/f_####.png").string() + " --shard " + std::to_string(i) + "/3").code, 0);
+    ASSERT_EQ(run("render " + scene.string() + " -o " + (dir_ / "shards/f_####.png").string() + " --shard " +
+                  std::to_string(i) + "/3")
+                  .code,
+              0);
   expect_same_images(dir_ / "one", dir_ / "shards", 7);
   const RunResult plan = run("plan " + scene.string() + " --chunk-size 3");
   ASSERT_EQ(plan.code, 0) << plan.output;
   EXPECT_EQ(plan.output, "3\n");
   for (int t = 0; t < 3; ++t) {
     const std::string env = "SLURM_ARRAY_TASK_ID=" + std::to_string(t) + " ";
-    ASSERT_EQ(std::system((env + POLYVIEW_BINARY + " render " + scene.string() + " -o " + (dir_ / "chunks/f_####.png").string() +
-                           " --chunk-size 3 --task-index auto > /dev/null").c_str()), 0);
+    ASSERT_EQ(std::system((env + POLYVIEW_BINARY + " render " + scene.string() + " -o " +
+                           (dir_ / "chunks/f_####.png").string() + " --chunk-size 3 --task-index auto > /dev/null")
+                              .c_str()),
+              0);
   }
   expect_same_images(dir_ / "one", dir_ / "chunks", 7);
 }
@@ -89,19 +95,25 @@ TEST_F(BatchCli, VerifyNamesTheTasksToResubmit) {
   const std::string out = " -o " + (dir_ / "v/f_####.png").string();
   ASSERT_EQ(run("render " + scene.string() + out).code, 0);
   EXPECT_EQ(run("verify " + scene.string() + out + " --chunk-size 4").code, 0);
-  fs::remove(dir_ / "v/f_0005.png");                                   // task 1
-  std::ofstream(dir_ / "v/f_0009.png", std::ios::app) << "junk";      // task 2
+  fs::remove(dir_ / "v/f_0005.png");                              // task 1
+  std::ofstream(dir_ / "v/f_0009.png", std::ios::app) << "junk";  // task 2
   const RunResult r = run("verify " + scene.string() + out + " --chunk-size 4");
   EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("missing " + (dir_ / "v/f_0005.png").string() + " (frame 5, task 1)"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("damaged " + (dir_ / "v/f_0009.png").string() + " (frame 9, task 2)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("missing " + (dir_ / "v/f_0005.png").string() + " (frame 5, task 1)"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("damaged " + (dir_ / "v/f_0009.png").string() + " (frame 9, task 2)"), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("resubmit: 1,2\n"), std::string::npos) << r.output;
   // A changed scene makes every frame stale.
   const RunResult stale = run("verify " + scene.string() + out + " -D /camera/fov_y=50 --chunk-size 4");
   EXPECT_EQ(stale.code, 1);
   EXPECT_NE(stale.output.find("resubmit: 0,1,2\n"), std::string::npos) << stale.output;
   // Resubmitting those tasks completes the job.
-  for (int t : {1, 2}) ASSERT_EQ(run("render " + scene.string() + out + " --chunk-size 4 --task-index " + std::to_string(t) + " --skip-existing").code, 0);
+  for (int t : {1, 2})
+    ASSERT_EQ(
+        run("render " + scene.string() + out + " --chunk-size 4 --task-index " + std::to_string(t) + " --skip-existing")
+            .code,
+        0);
   EXPECT_EQ(run("verify " + scene.string() + out + " --chunk-size 4").code, 0);
 }
 
@@ -148,9 +160,11 @@ TEST_F(BatchCli, SweepsNameTheirOutputs) {
   const RunResult r = run("render " + scene.string() + " -o " + (dir_ / "sw/{name}_fov{fov_y}_{sweep}.png").string() +
                           " --sweep /camera/fov_y=20,40 --sweep '/meshes/0/color=[1,0,0],[0,0,1]'");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(images(dir_ / "sw"), (std::set<std::string>{"s_fov20_fov_y-20_color-[1,0,0].png", "s_fov20_fov_y-20_color-[0,0,1].png",
-                                                         "s_fov40_fov_y-40_color-[1,0,0].png", "s_fov40_fov_y-40_color-[0,0,1].png"}));
-  EXPECT_NE(read_bytes(dir_ / "sw/s_fov20_fov_y-20_color-[1,0,0].png"), read_bytes(dir_ / "sw/s_fov40_fov_y-40_color-[1,0,0].png"));
+  EXPECT_EQ(images(dir_ / "sw"),
+            (std::set<std::string>{"s_fov20_fov_y-20_color-[1,0,0].png", "s_fov20_fov_y-20_color-[0,0,1].png",
+                                   "s_fov40_fov_y-40_color-[1,0,0].png", "s_fov40_fov_y-40_color-[0,0,1].png"}));
+  EXPECT_NE(read_bytes(dir_ / "sw/s_fov20_fov_y-20_color-[1,0,0].png"),
+            read_bytes(dir_ / "sw/s_fov40_fov_y-40_color-[1,0,0].png"));
   const auto record = nlohmann::json::parse(read_bytes(dir_ / "sw/s_fov40_fov_y-40_color-[0,0,1].png.record.json"));
   EXPECT_EQ(record["sweep"]["/camera/fov_y"], 40);
 }
@@ -171,30 +185,37 @@ TEST_F(BatchCli, JsonLogReportsEveryFrame) {
 TEST_F(BatchCli, BadJobsExitTwoAndWriteNothing) {
   const std::string scene = write("s.json", animated_scene(10, 32, 24)).string();
   const std::string still = write("still.json", R"({"output": {"width": 32, "height": 24}, "camera": {},
-      "meshes": [{"procedural": "sphere"}]})").string();
+      "meshes": [{"procedural": "sphere"}]})")
+                                .string();
   const std::string out = " -o " + (dir_ / "out/f_####.png").string();
-  expect_bad("render " + scene + out + " -D /cameras/0/eye=[0,0,1]", "points to nothing: /cameras/0 is not in the scene");
-  expect_bad("render " + scene + out + " -D /camera/fov_y='\"wide\"'", "/camera/fov_y: is a string; expected a number (set by -D");
+  expect_bad("render " + scene + out + " -D /cameras/0/eye=[0,0,1]",
+             "points to nothing: /cameras/0 is not in the scene");
+  expect_bad("render " + scene + out + " -D /camera/fov_y='\"wide\"'",
+             "/camera/fov_y: is a string; expected a number (set by -D");
   expect_bad("render " + scene + out + " --frames 5-12", "frame 10 is outside the animation's range 0-9");
   expect_bad("render " + scene + out + " --frames ''", "--frames: is empty");
   expect_bad("render " + scene + out + " --frames 3-1", "ends before it starts");
   expect_bad("render " + scene + out + " --shard 3/2", "--shard: is \"3/2\"");
   expect_bad("render " + scene + out + " --shard 0/0", "--shard: is \"0/0\"");
   expect_bad("render " + scene + out + " --chunk-size 4 --task-index 3", "beyond the 3 tasks");
-  for (const char* name : {"SLURM_ARRAY_TASK_ID", "JOB_COMPLETION_INDEX", "AWS_BATCH_JOB_ARRAY_INDEX"}) ::unsetenv(name);
+  for (const char* name : {"SLURM_ARRAY_TASK_ID", "JOB_COMPLETION_INDEX", "AWS_BATCH_JOB_ARRAY_INDEX"})
+    ::unsetenv(name);
   expect_bad("render " + scene + out + " --chunk-size 4 --task-index auto", "none of SLURM_ARRAY_TASK_ID");
   expect_bad("render " + scene + " -o " + (dir_ / "out/f.png").string(), "add #### or {frame}");
-  expect_bad("render " + still + " -o " + (dir_ / "out/{sweep}/../../../x.png").string() + " --sweep /camera/fov_y=20,30",
-             "outside the output folder");
+  expect_bad(
+      "render " + still + " -o " + (dir_ / "out/{sweep}/../../../x.png").string() + " --sweep /camera/fov_y=20,30",
+      "outside the output folder");
   expect_bad("render " + still + " -o " + (dir_ / "out/{fov}.png").string() + " --sweep /camera/fov_y=20,30",
              "is not a placeholder; expected one of {frame}, {frame:04d}, ####, {name}, {sweep}, {fov_y}");
-  expect_bad("render " + still + " -o " + (dir_ / "out/a.png").string() + " --sweep /camera/fov_y=20,30", "and {sweep}");
+  expect_bad("render " + still + " -o " + (dir_ / "out/a.png").string() + " --sweep /camera/fov_y=20,30",
+             "and {sweep}");
   expect_bad("render " + scene + out + " -D /meshes/0/procedural=teapot", "(set by -D /meshes/0/procedural=teapot)");
 }
 
 TEST_F(BatchCli, OtherFailuresExitOne) {
   // Not the input's fault (here: a folder that cannot be made): retryable, exit 1.
-  const std::string scene = write("s.json", R"({"output": {"width": 16, "height": 16}, "meshes": [{"procedural": "sphere"}]})").string();
+  const std::string scene =
+      write("s.json", R"({"output": {"width": 16, "height": 16}, "meshes": [{"procedural": "sphere"}]})").string();
   const RunResult r = run("render " + scene + " -o /proc/polyview_cannot/f.png");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("cannot create the output folder"), std::string::npos) << r.output;
@@ -210,14 +231,17 @@ class SequenceCli : public BatchCli {
  protected:
   void expect_frame_equals_still(const std::string& scene, const std::string& target, const std::string& first,
                                  const std::string& last, const std::string& middle) {
-    const std::string track = "-D '/animation={\"tracks\": [{\"target\": \"" + target + "\", \"keys\": [{\"frame\": 0, \"value\": " +
-                              first + "}, {\"frame\": 4, \"value\": " + last + "}]}]}'";
+    const std::string track = "-D '/animation={\"tracks\": [{\"target\": \"" + target +
+                              "\", \"keys\": [{\"frame\": 0, \"value\": " + first +
+                              "}, {\"frame\": 4, \"value\": " + last + "}]}]}'";
     const std::string path = std::string(POLYVIEW_SOURCE_DIR) + "/scenes/" + scene + ".json";
-    const RunResult seq = run("render " + path + " " + track + " --frames 0-2 -D /output/width=160 -D /output/height=64 -o " +
-                              (dir_ / "seq/f_####.png").string());
+    const RunResult seq =
+        run("render " + path + " " + track + " --frames 0-2 -D /output/width=160 -D /output/height=64 -o " +
+            (dir_ / "seq/f_####.png").string());
     ASSERT_EQ(seq.code, 0) << seq.output;
-    const RunResult still = run("render " + path + " -D '" + target + "=" + middle + "' --frame 2 -D /output/width=160 -D /output/height=64 -o " +
-                                (dir_ / "still/f_####.png").string());
+    const RunResult still =
+        run("render " + path + " -D '" + target + "=" + middle +
+            "' --frame 2 -D /output/width=160 -D /output/height=64 -o " + (dir_ / "still/f_####.png").string());
     ASSERT_EQ(still.code, 0) << still.output;
     EXPECT_EQ(read_bytes(dir_ / "seq/f_0002.png"), read_bytes(dir_ / "still/f_0002.png")) << scene << " " << target;
     EXPECT_NE(read_bytes(dir_ / "seq/f_0000.png"), read_bytes(dir_ / "seq/f_0002.png")) << "the track changes nothing";
@@ -225,7 +249,8 @@ class SequenceCli : public BatchCli {
 };
 
 TEST_F(SequenceCli, SinghFramesEqualStills) {
-  expect_frame_equals_still("singh_fig6_directional", "/cameras/1/center", "[1.0, 0.0, -2.5]", "[2.0, 0.0, -2.5]", "[1.5, 0.0, -2.5]");
+  expect_frame_equals_still("singh_fig6_directional", "/cameras/1/center", "[1.0, 0.0, -2.5]", "[2.0, 0.0, -2.5]",
+                            "[1.5, 0.0, -2.5]");
 }
 
 TEST_F(SequenceCli, PanoramaFramesEqualStills) {

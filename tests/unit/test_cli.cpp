@@ -84,13 +84,18 @@ TEST_F(CliTest, BadSinghScenesExitTwoWithThePointer) {
 TEST_F(CliTest, BadWidgetScenesExitTwoWithThePointer) {
   const std::string head = R"({"meshes": [{"procedural": "helix"}], "widgets": [)";
   const std::string sphere = R"("sphere": {"center": [0, 0, 0], "r_in": 0.5, "r_out": 1})";
-  expect_bad_scene(head + R"({"type": "unwrap", "id": "a", "sphere": {"r_in": 2, "r_out": 1}}]})", "/widgets/0/sphere/r_out");
-  expect_bad_scene(head + R"({"type": "fisheye", "id": "a", )" + sphere + R"(, "magnification": 0}]})", "/widgets/0/magnification");
-  expect_bad_scene(head + R"({"type": "unwrap", "id": "a", )" + sphere + R"(, "parent": "nope"}]})", "/widgets/0/parent");
+  expect_bad_scene(head + R"({"type": "unwrap", "id": "a", "sphere": {"r_in": 2, "r_out": 1}}]})",
+                   "/widgets/0/sphere/r_out");
+  expect_bad_scene(head + R"({"type": "fisheye", "id": "a", )" + sphere + R"(, "magnification": 0}]})",
+                   "/widgets/0/magnification");
+  expect_bad_scene(head + R"({"type": "unwrap", "id": "a", )" + sphere + R"(, "parent": "nope"}]})",
+                   "/widgets/0/parent");
   expect_bad_scene(head + R"({"type": "unwrap", "id": "a", )" + sphere + R"(, "chain": "nope"}]})", "/widgets/0/chain");
-  expect_bad_scene(head + R"({"type": "unwrap", "id": "a", )" + sphere + R"(, "parent": "b"}, {"type": "unwrap", "id": "b", )" + sphere +
-                   R"(, "parent": "a"}]})", "/widgets/0/parent");
-  expect_bad_scene(head + R"({"type": "unwrap", "id": "a", )" + sphere + R"(}, {"type": "fisheye", "id": "b", "parent": "a", )" + sphere + "}]}",
+  expect_bad_scene(head + R"({"type": "unwrap", "id": "a", )" + sphere +
+                       R"(, "parent": "b"}, {"type": "unwrap", "id": "b", )" + sphere + R"(, "parent": "a"}]})",
+                   "/widgets/0/parent");
+  expect_bad_scene(head + R"({"type": "unwrap", "id": "a", )" + sphere +
+                       R"(}, {"type": "fisheye", "id": "b", "parent": "a", )" + sphere + "}]}",
                    "/widgets/1/parent");
 }
 
@@ -109,9 +114,11 @@ TEST_F(CliTest, WidgetRenderLogsTheLayout) {
 // Issue 5's bad panorama input through the program: exit 2 with the pointer, no image.
 TEST_F(CliTest, BadPanoramaScenesExitTwoWithThePointer) {
   const std::string head = R"({"meshes": [{"procedural": "knotted_mug"}], "panorama": {)";
-  const std::string a = R"({"eye": [-3, 0.3, 1.5], "center": [0, 0, 0]})", b = R"({"eye": [3, 0.3, 1.5], "center": [0, 0, 0]})";
+  const std::string a = R"({"eye": [-3, 0.3, 1.5], "center": [0, 0, 0]})",
+                    b = R"({"eye": [3, 0.3, 1.5], "center": [0, 0, 0]})";
   expect_bad_scene(head + R"("keyframes": [)" + a + "]}}", "/panorama/keyframes");
-  expect_bad_scene(head + R"("keyframes": [)" + a + R"(, {"eye": [0, 0, 5], "center": [0, 9, 0]}]}})", "/panorama/keyframes/1");
+  expect_bad_scene(head + R"("keyframes": [)" + a + R"(, {"eye": [0, 0, 5], "center": [0, 9, 0]}]}})",
+                   "/panorama/keyframes/1");
   expect_bad_scene(head + R"("keyframes": [)" + a + ", " + a + "]}}", "/panorama/keyframes/1");
   expect_bad_scene(head + R"("keyframes": [)" + a + ", " + b + R"(], "r_out": 0.5, "r_in": 0.5}})", "/panorama/r_in");
   expect_bad_scene(head + R"("keyframes": [)" + a + ", " + b + R"(], "r_in": 5}})", "/panorama/r_in");
@@ -131,7 +138,8 @@ TEST_F(CliTest, WeightsFileOfTheWrongLengthExitsTwo) {
 }
 
 TEST_F(CliTest, CorruptMeshExitsTwoNamingTheFile) {
-  const fs::path mesh = write("broken.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n1\n");
+  const fs::path mesh =
+      write("broken.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n1\n");
   const fs::path scene = write("scene.json", R"({"meshes": [{"file": "broken.ply"}]})");
   const fs::path image = dir_ / "out.png";
   const RunResult r = run("render " + scene.string() + " -o " + image.string());
@@ -259,7 +267,8 @@ TEST_F(CliTest, CompareExitCodesFollowIdiff) {
   EXPECT_EQ(run("compare " + a.string() + " " + b.string() + " --fail 1 --warn 0.001").code, 1);
   EXPECT_EQ(run("compare " + a.string() + " " + b.string() + " --fail 1 --warn 1").code, 0);
   EXPECT_EQ(run("compare " + a.string() + " " + b.string() + " --failpercent 100 --hardfail 0.001").code, 2);
-  const fs::path scene3 = write("small.json", R"({"output": {"width": 32, "height": 48}, "meshes": [{"procedural": "sphere"}]})");
+  const fs::path scene3 =
+      write("small.json", R"({"output": {"width": 32, "height": 48}, "meshes": [{"procedural": "sphere"}]})");
   ASSERT_EQ(run("render " + scene3.string() + " -o " + small.string()).code, 0);
   const RunResult size = run("compare " + a.string() + " " + small.string());
   EXPECT_EQ(size.code, 2);
@@ -315,7 +324,9 @@ std::pair<int, int> png_size(const fs::path& png) {
   std::ifstream in(png, std::ios::binary);
   unsigned char header[24] = {};
   in.read(reinterpret_cast<char*>(header), sizeof(header));
-  auto be32 = [&](int at) { return (header[at] << 24) | (header[at + 1] << 16) | (header[at + 2] << 8) | header[at + 3]; };
+  auto be32 = [&](int at) {
+    return (header[at] << 24) | (header[at + 1] << 16) | (header[at + 2] << 8) | header[at + 3];
+  };
   return {be32(16), be32(20)};
 }
 
@@ -324,7 +335,10 @@ TEST_F(CliTest, CheckPassesAGoldenCaseAndFailsABrokenOne) {
   fs::create_directories(golden / "sphere");
   write("golden/sphere/scene.json", kGood);
   write("golden/sphere/tolerance", "# why: same build, same bytes\n--fail 0.1 --failpercent 0.5\n--warn 0.004\n");
-  ASSERT_EQ(run("render " + (golden / "sphere/scene.json").string() + " -o " + (golden / "sphere/reference.png").string()).code, 0);
+  ASSERT_EQ(
+      run("render " + (golden / "sphere/scene.json").string() + " -o " + (golden / "sphere/reference.png").string())
+          .code,
+      0);
   const RunResult pass = run("check " + golden.string());
   EXPECT_EQ(pass.code, 0) << pass.output;
   EXPECT_EQ(pass.output.rfind("PASS sphere: max 0,", 0), 0u) << pass.output;
@@ -356,7 +370,10 @@ TEST_F(CliTest, CheckBadInputExitsTwoNamingTheFile) {
   const RunResult no_reference = run("check " + golden.string());
   EXPECT_EQ(no_reference.code, 2);
   EXPECT_NE(no_reference.output.find("no reference.png or reference.exr"), std::string::npos) << no_reference.output;
-  ASSERT_EQ(run("render " + (golden / "sphere/scene.json").string() + " -o " + (golden / "sphere/reference.png").string()).code, 0);
+  ASSERT_EQ(
+      run("render " + (golden / "sphere/scene.json").string() + " -o " + (golden / "sphere/reference.png").string())
+          .code,
+      0);
   const fs::path tolerance = write("golden/sphere/tolerance", "--fial 0.1\n");
   const fs::path report = dir_ / "report.html";
   const RunResult bad_tolerance = run("check " + golden.string() + " --report " + report.string());

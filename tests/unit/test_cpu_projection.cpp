@@ -91,7 +91,9 @@ std::vector<PvWeights> random_painted(Random& r, size_t count) {
   return painted;
 }
 
-bool near_the_image(glm::vec3 s) { return std::abs(s.x) <= 2.0f && std::abs(s.y) <= 2.0f && s.z >= -1.0f && s.z <= 2.0f; }
+bool near_the_image(glm::vec3 s) {
+  return std::abs(s.x) <= 2.0f && std::abs(s.y) <= 2.0f && s.z >= -1.0f && s.z <= 2.0f;
+}
 
 // The error of `got` in units of the tolerance's scale at `want` (1 near the image, M^2 off it).
 float screen_error(glm::vec3 got, glm::vec3 want) {
@@ -126,8 +128,8 @@ float smallest_depth(const PvSingh& singh, const PvCamera& linear, glm::vec3 p, 
 // Runs project_points and compares every point with the per-point twin. A point within 1e-3 of
 // a depth-0 plane it is divided by is ill-conditioned (rounding could flip the sign of its
 // depth): counted, not compared.
-Comparison compare(const PvSingh& singh, const std::vector<glm::vec3>& points,
-                   const std::vector<PvWeights>& painted, unsigned threads = 1) {
+Comparison compare(const PvSingh& singh, const std::vector<glm::vec3>& points, const std::vector<PvWeights>& painted,
+                   unsigned threads = 1) {
   const PvCamera linear = singh.cameras[0];
   std::vector<glm::vec3> screen(points.size());
   std::vector<PvWeights> weights(points.size());
@@ -140,7 +142,8 @@ Comparison compare(const PvSingh& singh, const std::vector<glm::vec3>& points,
                                               : glsl::pv_screen_from_clip(glsl::pv_singh_clip(singh, p, paint));
     const PvWeights want_w = glsl::pv_singh_weights(singh, p, paint);
     for (int i = 0; i < kMaxCameras; ++i)
-      c.max_weight_error = std::max(c.max_weight_error, std::abs(glsl::pv_weight_at(weights[j], i) - glsl::pv_weight_at(want_w, i)));
+      c.max_weight_error =
+          std::max(c.max_weight_error, std::abs(glsl::pv_weight_at(weights[j], i) - glsl::pv_weight_at(want_w, i)));
     float sum = 0.0f;
     for (int i = 0; i < singh.setup.x; ++i)
       sum += glsl::pv_raw_weight(singh.cameras[i], singh.influences[i], p, glsl::pv_weight_at(paint, i));
@@ -158,18 +161,19 @@ Comparison compare(const PvSingh& singh, const std::vector<glm::vec3>& points,
       c.max_off_error = std::max(c.max_off_error, e);
     }
     if (e > kTolerance)
-      ADD_FAILURE() << "point " << j << " (" << p.x << ", " << p.y << ", " << p.z << "): batch (" << screen[j].x
-                    << ", " << screen[j].y << ", " << screen[j].z << "), per-point twin (" << want.x << ", "
-                    << want.y << ", " << want.z << ")";
+      ADD_FAILURE() << "point " << j << " (" << p.x << ", " << p.y << ", " << p.z << "): batch (" << screen[j].x << ", "
+                    << screen[j].y << ", " << screen[j].z << "), per-point twin (" << want.x << ", " << want.y << ", "
+                    << want.z << ")";
   }
   return c;
 }
 
 void report(const char* what, const Comparison& c) {
-  std::printf("%s: %zu points near the image (max error %.3g), %zu off it (max error / M^2 %.3g), %zu ill-conditioned, "
-              "%zu master fallbacks, max weight error %.3g\n",
-              what, c.near_image, c.max_near_error, c.off_image, c.max_off_error, c.ill_conditioned, c.fallbacks,
-              c.max_weight_error);
+  std::printf(
+      "%s: %zu points near the image (max error %.3g), %zu off it (max error / M^2 %.3g), %zu ill-conditioned, "
+      "%zu master fallbacks, max weight error %.3g\n",
+      what, c.near_image, c.max_near_error, c.off_image, c.max_off_error, c.ill_conditioned, c.fallbacks,
+      c.max_weight_error);
 }
 
 TEST(CpuProjection, MatchesThePerPointTwinOnRandomSetups) {
@@ -181,7 +185,8 @@ TEST(CpuProjection, MatchesThePerPointTwinOnRandomSetups) {
         SCOPED_TRACE(testing::Message() << "blend " << blend << ", " << n << " cameras, trial " << trial);
         const PvSingh singh = random_setup(r, n, blend);
         const std::vector<glm::vec3> points = random_points(r, 500 + static_cast<size_t>(r.integer(0, 63)));
-        const std::vector<PvWeights> painted = trial % 2 == 0 ? random_painted(r, points.size()) : std::vector<PvWeights>{};
+        const std::vector<PvWeights> painted =
+            trial % 2 == 0 ? random_painted(r, points.size()) : std::vector<PvWeights>{};
         const Comparison c = compare(singh, points, painted);
         EXPECT_LE(c.max_weight_error, 1e-6f);
         total.add(c);

@@ -31,8 +31,10 @@ TEST_P(GpuTest, ContextIsOpenGL45Core) {
   EXPECT_NE(info.version.find("4.5"), std::string::npos) << info.version;
   EXPECT_FALSE(info.renderer.empty());
   EXPECT_GE(info.max_samples, 4);
-  if (GetParam() == Backend::OSMesa) EXPECT_EQ(info.backend, "osmesa");
-  else EXPECT_EQ(info.backend.rfind("egl", 0), 0u);
+  if (GetParam() == Backend::OSMesa)
+    EXPECT_EQ(info.backend, "osmesa");
+  else
+    EXPECT_EQ(info.backend.rfind("egl", 0), 0u);
 }
 
 TEST_P(GpuTest, VertexProgramMatchesCpuTwin) {

@@ -31,8 +31,7 @@ const char* kTwoBoxes = R"({"meshes": [
 
 std::vector<glm::dvec3> box_corners(glm::dvec3 center, glm::dvec3 half) {
   std::vector<glm::dvec3> out;
-  for (int i = 0; i < 8; ++i)
-    out.push_back(center + half * glm::dvec3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1));
+  for (int i = 0; i < 8; ++i) out.push_back(center + half * glm::dvec3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1));
   return out;
 }
 
@@ -52,7 +51,10 @@ TEST_F(Capture, SilhouettesMatchTheManifestsCameras) {
   const pv::ObjectMovie om = pv::load_object_movie(s.output);
   ASSERT_EQ(om.views.size(), 6u * 3 + 1);
   const glm::dvec3 x = om.frame.x, z = om.frame.z, y = glm::cross(z, x);
-  auto to_orf = [&](const glm::dvec3& w) { const glm::dvec3 d = w - om.frame.origin; return glm::dvec3(glm::dot(d, x), glm::dot(d, y), glm::dot(d, z)); };
+  auto to_orf = [&](const glm::dvec3& w) {
+    const glm::dvec3 d = w - om.frame.origin;
+    return glm::dvec3(glm::dot(d, x), glm::dot(d, y), glm::dot(d, z));
+  };
   const std::vector<std::vector<glm::dvec3>> boxes = {box_corners({0.8, 0.1, 0.0}, {0.3, 0.5, 0.2}),
                                                       box_corners({-0.6, -0.2, 0.3}, {0.25, 0.25, 0.25})};
   for (const pv::OmView& v : om.views) {
@@ -64,8 +66,9 @@ TEST_F(Capture, SilhouettesMatchTheManifestsCameras) {
     for (const auto& corners : boxes) {
       std::vector<cv::Point> points, hull;
       for (const glm::dvec3& c : corners) {
-        const glm::dvec2 p = pv::project_to_pixels(pv::intrinsic_matrix(v.intrinsics), pv::camera_rotation(v.pan, v.tilt),
-                                                   pv::camera_center(om, v), to_orf(c));
+        const glm::dvec2 p =
+            pv::project_to_pixels(pv::intrinsic_matrix(v.intrinsics), pv::camera_rotation(v.pan, v.tilt),
+                                  pv::camera_center(om, v), to_orf(c));
         points.emplace_back(static_cast<int>(std::lround(p.x * 256)), static_cast<int>(std::lround(p.y * 256)));
       }
       cv::convexHull(points, hull);
@@ -103,7 +106,8 @@ TEST_F(Capture, ProceduralMeshOmLoadsHasAlphaAndRectifies) {
     EXPECT_TRUE(h.has_alpha);
     const pv::Image image = pv::read_image(om.folder / v.image);
     float lo = 1.0f, hi = 0.0f;
-    for (size_t i = 3; i < image.rgba.size(); i += 4) lo = std::min(lo, image.rgba[i]), hi = std::max(hi, image.rgba[i]);
+    for (size_t i = 3; i < image.rgba.size(); i += 4)
+      lo = std::min(lo, image.rgba[i]), hi = std::max(hi, image.rgba[i]);
     EXPECT_EQ(lo, 0.0f);
     EXPECT_EQ(hi, 1.0f);
   }
@@ -131,7 +135,8 @@ TEST_F(Capture, ProceduralMeshOmLoadsHasAlphaAndRectifies) {
       for (size_t i = 3; i < rectified[k].rgba.size(); i += 4) {
         a1 += rectified[k].rgba[i];
         const size_t p = i / 4, x = p % r.width, y = p / r.width;
-        if (x == 0 || y == 0 || x + 1 == static_cast<size_t>(r.width) || y + 1 == static_cast<size_t>(r.height)) border += rectified[k].rgba[i];
+        if (x == 0 || y == 0 || x + 1 == static_cast<size_t>(r.width) || y + 1 == static_cast<size_t>(r.height))
+          border += rectified[k].rgba[i];
       }
       EXPECT_NEAR(a1 / (a0 * scale), 1.0, 0.05) << "scale " << scale;
       EXPECT_EQ(border, 0.0);
@@ -153,7 +158,10 @@ TEST_F(Capture, CommandLineCapturesValidatesAndRectifies) {
   // Outside the captured range: exit 2, one line naming the manifest and the range.
   r = run_polyview("om rectify " + om.string() + " --pan 200 --tilt 20 -o " + (dir_ / "rect2").string());
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_EQ(r.output.rfind((om / "manifest.json").string() + ": pan 200, tilt 20 is outside the captured range (pan 0..90", 0), 0u) << r.output;
+  EXPECT_EQ(r.output.rfind(
+                (om / "manifest.json").string() + ": pan 200, tilt 20 is outside the captured range (pan 0..90", 0),
+            0u)
+      << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "rect2"));
   // A manifest naming a missing image: exit 2, located.
   fs::remove(om / "view_0004.png");

@@ -40,8 +40,7 @@ SyntheticPair make_pair(double focal, double baseline, double depth) {
   // Left(x) = T(x + 16); Right(x) = T(x + 16 + d), so Left(x) = Right(x - d).
   cv::Mat mapx(kH, kW, CV_32F), mapy(kH, kW, CV_32F), l, r;
   for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x)
-      mapx.at<float>(y, x) = float(x + 16), mapy.at<float>(y, x) = float(y);
+    for (int x = 0; x < kW; ++x) mapx.at<float>(y, x) = float(x + 16), mapy.at<float>(y, x) = float(y);
   cv::remap(noise, l, mapx, mapy, cv::INTER_LINEAR);
   mapx += p.disparity;
   cv::remap(noise, r, mapx, mapy, cv::INTER_CUBIC);
@@ -66,8 +65,7 @@ TEST(IbrDisparity, PlaneAtKnownDepthWithinHalfPixel) {
   o.num_disparities = 32;
   for (bool anchors : {false, true}) {
     o.anchors = anchors;
-    const pv::DisparityResult r =
-        pv::compute_disparity(p.left, p.right, o, p.left_mask, p.right_mask);
+    const pv::DisparityResult r = pv::compute_disparity(p.left, p.right, o, p.left_mask, p.right_mask);
     ASSERT_EQ(r.width, kW);
     int inside = 0, off = 0, unknown = 0;
     double worst = 0;
@@ -96,8 +94,7 @@ TEST(IbrDisparity, AnchorsMatchTheSyntheticPair) {
   pv::DisparityOptions o;
   o.num_disparities = 32;
   int corners = 0;
-  const std::vector<pv::Anchor> anchors =
-      pv::match_anchors(p.left, p.right, o, p.left_mask, p.right_mask, &corners);
+  const std::vector<pv::Anchor> anchors = pv::match_anchors(p.left, p.right, o, p.left_mask, p.right_mask, &corners);
   EXPECT_GT(corners, 100);
   EXPECT_GT(anchors.size(), size_t(corners) / 4) << "kept " << anchors.size() << " of " << corners;
   for (const pv::Anchor& a : anchors) {
@@ -143,16 +140,12 @@ TEST(IbrDisparity, AloeNoWorseThanStereoSGBM) {
   const pv::GrayImage gr = pv::gray_from_u8(r.data, r.cols, r.rows, 1);
   std::vector<float> truth;
   gt.reshape(1, 1).convertTo(truth, CV_32F);
-  const pv::DisparityErrors sgbm =
-      pv::measure_disparity(pv::plain_sgbm_disparity(gl, gr, o), truth, gt.cols);
-  const pv::DisparityErrors ours =
-      pv::measure_disparity(pv::compute_disparity(gl, gr, o).disparity, truth, gt.cols);
-  EXPECT_LE(ours.over_1px, sgbm.over_1px)
-      << "bad > 1 px: ours " << pv::percent(ours.over_1px, ours.known) << "%, StereoSGBM "
-      << pv::percent(sgbm.over_1px, sgbm.known) << "%";
-  EXPECT_LE(ours.over_2px, sgbm.over_2px)
-      << "bad > 2 px: ours " << pv::percent(ours.over_2px, ours.known) << "%, StereoSGBM "
-      << pv::percent(sgbm.over_2px, sgbm.known) << "%";
+  const pv::DisparityErrors sgbm = pv::measure_disparity(pv::plain_sgbm_disparity(gl, gr, o), truth, gt.cols);
+  const pv::DisparityErrors ours = pv::measure_disparity(pv::compute_disparity(gl, gr, o).disparity, truth, gt.cols);
+  EXPECT_LE(ours.over_1px, sgbm.over_1px) << "bad > 1 px: ours " << pv::percent(ours.over_1px, ours.known)
+                                          << "%, StereoSGBM " << pv::percent(sgbm.over_1px, sgbm.known) << "%";
+  EXPECT_LE(ours.over_2px, sgbm.over_2px) << "bad > 2 px: ours " << pv::percent(ours.over_2px, ours.known)
+                                          << "%, StereoSGBM " << pv::percent(sgbm.over_2px, sgbm.known) << "%";
 }
 
 }  // namespace

@@ -64,7 +64,8 @@ Novel prepare_novel(const pv::PanTilt& d) {
   const pv::TriangleHit hit = pv::locate_direction(c.triangulation, d.pan, d.tilt);
   Novel n;
   n.prepared = pv::prepare_true_triangle(c.om, c.triangulation, hit.triangle, c.views);
-  n.weights = pv::weights_in_rectification_order(c.triangulation.triangles[hit.triangle], n.prepared.rectification, hit);
+  n.weights =
+      pv::weights_in_rectification_order(c.triangulation.triangles[hit.triangle], n.prepared.rectification, hit);
   n.truth = c.renderer->render(d);
   return n;
 }
@@ -74,7 +75,8 @@ Novel prepare_novel(const pv::PanTilt& d) {
 pv::Image cross_dissolve(const pv::PreparedTriangle& p, const std::array<double, 3>& w) {
   pv::Image blend = p.originals[0];
   for (size_t i = 0; i < blend.rgba.size(); ++i)
-    blend.rgba[i] = static_cast<float>(w[0] * p.originals[0].rgba[i] + w[1] * p.originals[1].rgba[i] + w[2] * p.originals[2].rgba[i]);
+    blend.rgba[i] = static_cast<float>(w[0] * p.originals[0].rgba[i] + w[1] * p.originals[1].rgba[i] +
+                                       w[2] * p.originals[2].rgba[i]);
   return blend;
 }
 
@@ -116,9 +118,10 @@ TEST(IbrMorph, BeatsTheNearestViewAndACrossDissolveAgainstTheTruth) {
     const double psnr_blended_vs_exact_truth = pv::compare_views(morph, n.truth).psnr;
     const double view = pv::compare_views(n.prepared.originals[nearest], n.truth).psnr;
     const double blend = pv::compare_views(dissolve, n.truth).psnr;
-    std::printf("weights %.3f %.3f %.3f: PSNR morph %.2f dB (blended rotation, its truth; %.2f against the exact "
-                "truth), morph %.2f dB (exact rotation); nearest view %.2f dB, cross-dissolve %.2f dB\n",
-                n.weights[0], n.weights[1], n.weights[2], psnr, psnr_blended_vs_exact_truth, psnr_exact, view, blend);
+    std::printf(
+        "weights %.3f %.3f %.3f: PSNR morph %.2f dB (blended rotation, its truth; %.2f against the exact "
+        "truth), morph %.2f dB (exact rotation); nearest view %.2f dB, cross-dissolve %.2f dB\n",
+        n.weights[0], n.weights[1], n.weights[2], psnr, psnr_blended_vs_exact_truth, psnr_exact, view, blend);
     EXPECT_GT(psnr, c.min_psnr);
     EXPECT_GT(psnr_exact, c.min_psnr);
     EXPECT_GT(psnr_exact, view + 6.0);
@@ -139,9 +142,9 @@ TEST(IbrMorph, CapturedDirectionReturnsTheViewBitExactly) {
   Capture& c = mug();
   const pv::TriangleHit hit = pv::locate_direction(c.triangulation, 30.0, 30.0);
   const pv::PreparedTriangle p = pv::prepare_true_triangle(c.om, c.triangulation, hit.triangle, c.views);
-  const pv::Image image = pv::morph_view(p, pv::weights_in_rectification_order(c.triangulation.triangles[hit.triangle],
-                                                                                p.rectification, hit),
-                                         c.renderer->intrinsics());
+  const pv::Image image = pv::morph_view(
+      p, pv::weights_in_rectification_order(c.triangulation.triangles[hit.triangle], p.rectification, hit),
+      c.renderer->intrinsics());
   EXPECT_TRUE(image.rgba == c.views[4].rgba);  // view 4 = pan 30, tilt 30 (tilt-major)
 }
 
@@ -197,7 +200,9 @@ TEST(IbrMorph, DerectificationAtACapturedViewUndoesItsHomography) {
 TEST(IbrMorph, PlaneAtOneDepthMovesByThePredictedShift) {
   const int w = 48, h = 40;
   const float s = 0.25f;
-  auto texture = [](int x, int y, int c) { return 0.5f + 0.4f * std::sin(0.37f * x + 1.3f * c) * std::cos(0.23f * y - c); };
+  auto texture = [](int x, int y, int c) {
+    return 0.5f + 0.4f * std::sin(0.37f * x + 1.3f * c) * std::cos(0.23f * y - c);
+  };
   pv::PreparedTriangle p;
   p.rectification.width = w;
   p.rectification.height = h;
@@ -233,7 +238,9 @@ TEST(IbrMorph, PlaneAtOneDepthMovesByThePredictedShift) {
   for (int k = 1; k < 3; ++k) std::fill(p.rectified[k].rgba.begin(), p.rectified[k].rgba.end(), 0.0f);
   const pv::Image one = pv::warp_to_novel_view(p, warp, {1.0, 0.0, 0.0}, {});
   const pv::Image& view = p.rectified[0];
-  auto at = [&](int px, int py, int c) { return view.rgba[(size_t(std::min(py, h - 1)) * w + std::min(px, w - 1)) * 4 + c]; };
+  auto at = [&](int px, int py, int c) {
+    return view.rgba[(size_t(std::min(py, h - 1)) * w + std::min(px, w - 1)) * 4 + c];
+  };
   compared = 0;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {

@@ -183,7 +183,8 @@ TEST_F(ObjectMovieTest, MissingManifestIsAnInputError) {
 }
 
 TEST(CapturePlan, RangesExpandAndWrap) {
-  const auto d = pv::plan_directions(pv::parse_angle_steps("0:360:30", "--pan"), pv::parse_angle_steps("-90:90:45", "--tilt"), 0, 0);
+  const auto d = pv::plan_directions(pv::parse_angle_steps("0:360:30", "--pan"),
+                                     pv::parse_angle_steps("-90:90:45", "--tilt"), 0, 0);
   // 12 pans (360 repeats 0) at 3 tilts off the poles, one view at each pole.
   EXPECT_EQ(d.size(), 12u * 3 + 2);
   EXPECT_EQ(d.front().tilt, -90.0);

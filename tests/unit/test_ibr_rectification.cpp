@@ -44,8 +44,8 @@ TEST_P(Rectification, ViewsShareTheOrientationOfTheTrianglesNormal) {
     EXPECT_NEAR(glm::determinant(Rr), 1.0, 1e-12);
     const glm::dvec3 x = glm::transpose(Rr)[0], z = glm::transpose(Rr)[2];  // rows of R_r
     const glm::dvec3 normal = glm::normalize(glm::cross(r.centers[1] - r.centers[0], r.centers[2] - r.centers[0]));
-    EXPECT_NEAR(std::abs(glm::dot(z, normal)), 1.0, 1e-12);      // viewing axis along the triangle's normal
-    EXPECT_LT(glm::dot(z, r.centers[0]), 0.0);                   // ... towards the object
+    EXPECT_NEAR(std::abs(glm::dot(z, normal)), 1.0, 1e-12);  // viewing axis along the triangle's normal
+    EXPECT_LT(glm::dot(z, r.centers[0]), 0.0);               // ... towards the object
     EXPECT_NEAR(glm::dot(x, glm::normalize(r.centers[1] - r.centers[0])), 1.0, 1e-12);  // x along C1 -> C2
     for (int k = 0; k < 3; ++k) {
       const pv::OmView& v = om.views[r.views[k]];
@@ -72,8 +72,8 @@ TEST_P(Rectification, PointsMoveOnlyAlongThePredictedBaselines) {
       for (int k = 0; k < 3; ++k) {
         const pv::OmView& v = om.views[r.views[k]];
         // Project with the original camera, then apply H_i.
-        const glm::dvec2 p = pv::project_to_pixels(pv::intrinsic_matrix(v.intrinsics), pv::camera_rotation(v.pan, v.tilt),
-                                                   pv::camera_center(om, v), P);
+        const glm::dvec2 p = pv::project_to_pixels(pv::intrinsic_matrix(v.intrinsics),
+                                                   pv::camera_rotation(v.pan, v.tilt), pv::camera_center(om, v), P);
         rectified[k] = apply(r.homographies[k], p);
         EXPECT_LT(glm::length(rectified[k] - pv::rectified_pixel(r, k, P)), 1e-6);
       }

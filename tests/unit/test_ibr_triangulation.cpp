@@ -20,14 +20,10 @@ struct Grid {
 // Full sphere with poles; partial ranges under and over a hemisphere; a full ring of pans with
 // open caps; a hole in pan with a pole; jittered grids.
 const Grid kGrids[] = {
-    {"sphere", {0, 330, 30}, {-90, 90, 30}, 0},
-    {"quarter", {0, 90, 30}, {0, 60, 30}, 0},
-    {"ring_open_caps", {0, 330, 30}, {-30, 60, 30}, 0},
-    {"wedge_hole_pole", {0, 270, 45}, {-60, 90, 30}, 0},
-    {"over_half", {-120, 120, 30}, {-60, 60, 30}, 0},
-    {"upper_band", {10, 100, 15}, {30, 75, 15}, 0},
-    {"quarter_jittered", {0, 90, 30}, {0, 60, 30}, 3},
-    {"ring_jittered", {0, 330, 30}, {-30, 60, 30}, 3},
+    {"sphere", {0, 330, 30}, {-90, 90, 30}, 0},          {"quarter", {0, 90, 30}, {0, 60, 30}, 0},
+    {"ring_open_caps", {0, 330, 30}, {-30, 60, 30}, 0},  {"wedge_hole_pole", {0, 270, 45}, {-60, 90, 30}, 0},
+    {"over_half", {-120, 120, 30}, {-60, 60, 30}, 0},    {"upper_band", {10, 100, 15}, {30, 75, 15}, 0},
+    {"quarter_jittered", {0, 90, 30}, {0, 60, 30}, 3},   {"ring_jittered", {0, 330, 30}, {-30, 60, 30}, 3},
     {"sphere_jittered", {0, 345, 15}, {-90, 90, 15}, 2},
 };
 
@@ -40,13 +36,15 @@ bool in_spherical_triangle(const glm::dvec3& a, const glm::dvec3& b, const glm::
 int containing_triangles(const pv::ViewTriangulation& t, const glm::dvec3& d) {
   int count = 0;
   for (const pv::ViewTriangle& tri : t.triangles)
-    count += in_spherical_triangle(t.directions[tri.views[0]], t.directions[tri.views[1]], t.directions[tri.views[2]], d);
+    count +=
+        in_spherical_triangle(t.directions[tri.views[0]], t.directions[tri.views[1]], t.directions[tri.views[2]], d);
   return count;
 }
 
 // Van Oosterom and Strackee's solid angle of a spherical triangle.
 double solid_angle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
-  return 2.0 * std::atan2(std::abs(glm::dot(a, glm::cross(b, c))), 1.0 + glm::dot(a, b) + glm::dot(b, c) + glm::dot(c, a));
+  return 2.0 *
+         std::atan2(std::abs(glm::dot(a, glm::cross(b, c))), 1.0 + glm::dot(a, b) + glm::dot(b, c) + glm::dot(c, a));
 }
 
 glm::dvec3 random_direction(std::mt19937& g) {
@@ -80,7 +78,9 @@ TEST_P(Triangulation, CoversTheRangeOnceAndNothingElse) {
   double sag = 0.0;
   for (double row : {grid.tilt.first, grid.tilt.last})
     if (std::abs(row) < 89.0)
-      sag = std::max(sag, glm::degrees(std::atan(std::tan(glm::radians(std::abs(row))) / std::cos(glm::radians(grid.pan.step / 2)))) - std::abs(row));
+      sag = std::max(sag, glm::degrees(std::atan(std::tan(glm::radians(std::abs(row))) /
+                                                 std::cos(glm::radians(grid.pan.step / 2)))) -
+                              std::abs(row));
   const double margin = grid.jitter + sag + 0.2;
   std::mt19937 g(5);
   int inside = 0, outside = 0;
@@ -140,8 +140,10 @@ TEST(TriangulationErrors, OutsideTheRangeStatesIt) {
     ADD_FAILURE() << "no error";
   } catch (const pv::InputError& e) {
     EXPECT_EQ(e.file(), "om/manifest.json");
-    EXPECT_NE(e.message().find("pan 180, tilt 10 is outside the captured range (pan 0..90 (counter-clockwise), tilt 0..60"),
-              std::string::npos) << e.what();
+    EXPECT_NE(
+        e.message().find("pan 180, tilt 10 is outside the captured range (pan 0..90 (counter-clockwise), tilt 0..60"),
+        std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(pv::locate_direction(t, 45, 75), pv::InputError);  // above the top row
   EXPECT_THROW(pv::locate_direction(t, -10, 30), pv::InputError);

@@ -42,7 +42,8 @@ float weight(const PvWeights& w, int k) { return glsl::pv_weight_at(w, k); }
 // The `points` blend: sum_k w_k * project_point(shifted camera k, p).
 glm::vec2 screen(const KeyframePanorama& pano, const PvWeights& w, glm::vec3 p) {
   glm::vec2 s(0.0f);
-  for (size_t k = 0; k < pano.view.cameras.size(); ++k) s += weight(w, static_cast<int>(k)) * glm::vec2(project_point(pano.view.cameras[k], p));
+  for (size_t k = 0; k < pano.view.cameras.size(); ++k)
+    s += weight(w, static_cast<int>(k)) * glm::vec2(project_point(pano.view.cameras[k], p));
   return s;
 }
 
@@ -70,7 +71,8 @@ TEST(KeyframePanorama, ClustersAreTheNearestCenters) {
   for (size_t v = 0; v < sphere.positions.size(); ++v) {
     int best = 0;
     for (int i = 1; i < 4; ++i)
-      if (glm::length(sphere.positions[v] - c.centers[i]) < glm::length(sphere.positions[v] - c.centers[best])) best = i;
+      if (glm::length(sphere.positions[v] - c.centers[i]) < glm::length(sphere.positions[v] - c.centers[best]))
+        best = i;
     ASSERT_EQ(c.nearest[v], best) << "vertex " << v;
     ASSERT_EQ(c.cluster[v], best) << "vertex " << v;
     ++used[best];
@@ -123,7 +125,8 @@ TEST(KeyframePanorama, ContinuousShareIsHalfThePapersWithDefaultRadii) {
   const RayCaster rc(sphere.positions, sphere.indices);
   const std::vector<PvCamera> keys = {orbit(-50), orbit(0), orbit(50)};
   const PanoramaClusters c = cluster_keyframes(keys, sphere.positions, sphere.normals, rc, options_for());
-  const KeyframePanorama paper = make_keyframe_panorama(keys, c, sphere.positions, options_for(false, PanoramaBlend::Paper));
+  const KeyframePanorama paper =
+      make_keyframe_panorama(keys, c, sphere.positions, options_for(false, PanoramaBlend::Paper));
   const KeyframePanorama cont = make_keyframe_panorama(keys, c, sphere.positions, options_for());
   int compared = 0;
   for (size_t v = 0; v < sphere.positions.size(); ++v) {
@@ -154,12 +157,14 @@ TEST(KeyframePanorama, PaperBlendJumpsAtTheBorderContinuousDoesNot) {
   // Eq. 5 as printed: at the border each side is drawn by the opposite camera.
   EXPECT_NEAR(weight(paper.weights[0], 1), 1.0f, 1e-3f);
   EXPECT_NEAR(weight(paper.weights[1], 0), 1.0f, 1e-3f);
-  const float paper_gap = glm::length(screen(paper, paper.weights[0], points[0]) - screen(paper, paper.weights[1], points[1]));
+  const float paper_gap =
+      glm::length(screen(paper, paper.weights[0], points[0]) - screen(paper, paper.weights[1], points[1]));
 
   const KeyframePanorama cont = make_keyframe_panorama(keys, c, points, options_for());
   for (int v = 0; v < 2; ++v)
     for (int k = 0; k < 2; ++k) EXPECT_NEAR(weight(cont.weights[v], k), 0.5f, 1e-3f) << "vertex " << v;
-  const float cont_gap = glm::length(screen(cont, cont.weights[0], points[0]) - screen(cont, cont.weights[1], points[1]));
+  const float cont_gap =
+      glm::length(screen(cont, cont.weights[0], points[0]) - screen(cont, cont.weights[1], points[1]));
   // The cameras alone put the two points ~1e-4 apart; the jump is the distance between the two
   // shifted cameras' images of the border.
   EXPECT_GT(paper_gap, 0.1f);
@@ -206,7 +211,8 @@ TEST(KeyframePanorama, OcclusionCheckMovesAFarSideVertex) {
 TEST(KeyframePanorama, ShiftedKeyframesPutTheirCentersAtTheDestinations) {
   const Mesh sphere = make_sphere();
   const RayCaster rc(sphere.positions, sphere.indices);
-  const std::vector<PvCamera> keys = {keyframe({-4, 1, 3}, {-0.3f, 0, 0}, 1.5f), orbit(0, 10), keyframe({4, -1, 3}, {0.2f, 0.1f, 0}, 1.5f)};
+  const std::vector<PvCamera> keys = {keyframe({-4, 1, 3}, {-0.3f, 0, 0}, 1.5f), orbit(0, 10),
+                                      keyframe({4, -1, 3}, {0.2f, 0.1f, 0}, 1.5f)};
   const PanoramaClusters c = cluster_keyframes(keys, sphere.positions, sphere.normals, rc, options_for());
   const PanoramaCameras initial = panorama_cameras(keys, c, options_for());
   PanoramaOptions widened = options_for();
@@ -214,9 +220,12 @@ TEST(KeyframePanorama, ShiftedKeyframesPutTheirCentersAtTheDestinations) {
   const PanoramaCameras moved = panorama_cameras(keys, c, widened);
   for (size_t i = 0; i < 3; ++i) {
     // Initial destinations: the centers seen by the average camera.
-    EXPECT_NEAR(glm::length(initial.destinations[i] - glm::vec2(project_point(initial.average_camera, c.centers[i]))), 0.0f, 1e-6f);
-    EXPECT_NEAR(glm::length(glm::vec2(project_point(initial.cameras[i], c.centers[i])) - initial.destinations[i]), 0.0f, 1e-6f);
-    EXPECT_NEAR(glm::length(glm::vec2(project_point(moved.cameras[i], c.centers[i])) - widened.destinations[i]), 0.0f, 1e-6f);
+    EXPECT_NEAR(glm::length(initial.destinations[i] - glm::vec2(project_point(initial.average_camera, c.centers[i]))),
+                0.0f, 1e-6f);
+    EXPECT_NEAR(glm::length(glm::vec2(project_point(initial.cameras[i], c.centers[i])) - initial.destinations[i]), 0.0f,
+                1e-6f);
+    EXPECT_NEAR(glm::length(glm::vec2(project_point(moved.cameras[i], c.centers[i])) - widened.destinations[i]), 0.0f,
+                1e-6f);
     // Only the cop changes.
     EXPECT_EQ(moved.cameras[i].eye, keys[i].eye);
     EXPECT_EQ(moved.cameras[i].forward, keys[i].forward);

@@ -56,8 +56,7 @@ class MeshLoad : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("polyview-mesh-" + std::to_string(::getpid()) + "-" + info->name());
+    dir_ = fs::temp_directory_path() / ("polyview-mesh-" + std::to_string(::getpid()) + "-" + info->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -167,8 +166,10 @@ std::string tetra_ply(const std::string& format) {
                   "property list uchar int vertex_indices\nelement edge 1\nproperty int vertex1\n"
                   "property int vertex2\nend_header\n";
   if (format == "ascii") {
-    for (const glm::vec3& p : kTetra) s += std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + " 7\n";
-    for (const auto& f : kTetraFaces) s += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
+    for (const glm::vec3& p : kTetra)
+      s += std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + " 7\n";
+    for (const auto& f : kTetraFaces)
+      s += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
     return s + "0 1\n";
   }
   const bool be = format == "binary_big_endian";
@@ -198,7 +199,8 @@ TEST_F(MeshLoad, BunnyAsciiPlyKeepsTheFilesVertices) {
   // The first and last vertex rows of the file, in the file's order.
   std::istringstream text(read_bytes(path));
   std::string line;
-  while (std::getline(text, line) && line != "end_header") {}
+  while (std::getline(text, line) && line != "end_header") {
+  }
   std::vector<glm::vec3> rows;
   for (int i = 0; i < 1889 && std::getline(text, line); ++i) {
     std::istringstream words(line);
@@ -212,7 +214,7 @@ TEST_F(MeshLoad, BunnyAsciiPlyKeepsTheFilesVertices) {
 }
 
 TEST_F(MeshLoad, CubePlyAsciiAndBinaryAgree) {
-  const pv::Mesh ascii = pv::load_mesh_file(data_file("assimp/PLY/cube.ply"));       // 6 quads
+  const pv::Mesh ascii = pv::load_mesh_file(data_file("assimp/PLY/cube.ply"));          // 6 quads
   const pv::Mesh binary = pv::load_mesh_file(data_file("assimp/PLY/cube_binary.ply"));  // 12 triangles
   for (const pv::Mesh* m : {&ascii, &binary}) {
     expect_valid(*m);
@@ -258,7 +260,8 @@ TEST_F(MeshLoad, StrayPreambleLineInPlyHeaderIsTolerated) {
 
 TEST_F(MeshLoad, BadPlySamplesThrow) {
   expect_throws_input_error(data_file("assimp/PLY/points.ply"), "no triangles");  // a point cloud
-  expect_throws_input_error(data_file("assimp/PLY/issue623.ply"), "bad PLY list length");  // header lacks the face element
+  expect_throws_input_error(data_file("assimp/PLY/issue623.ply"),
+                            "bad PLY list length");  // header lacks the face element
   // pond.0.ply declares 70,051 vertices of 31 bytes but ends 69 bytes short (Assimp accepts it).
   expect_throws_input_error(data_file("assimp/PLY/pond.0.ply"), "truncated");
 }
@@ -269,9 +272,9 @@ TEST_F(MeshLoad, TruncatedBunnyThrows) {
   const std::size_t faces_start = bytes.find("\n3 ", header_end);
   // Header cuts (Assimp 5.2 loops forever on some), vertex and face cuts. The last cut drops
   // the final row's last two values; a cut inside the very last number cannot be detected.
-  for (const std::size_t n : {std::size_t{1}, std::size_t{10}, std::size_t{100}, header_end - 1, header_end,
-                              header_end + 1000, faces_start - 3, faces_start + 1, bytes.size() / 2 + 7,
-                              bytes.size() - 12}) {
+  for (const std::size_t n :
+       {std::size_t{1}, std::size_t{10}, std::size_t{100}, header_end - 1, header_end, header_end + 1000,
+        faces_start - 3, faces_start + 1, bytes.size() / 2 + 7, bytes.size() - 12}) {
     SCOPED_TRACE(n);
     const fs::path p = scratch("bunny_" + std::to_string(n) + ".ply");
     write_bytes(p, bytes.substr(0, n));
@@ -287,10 +290,10 @@ TEST_F(MeshLoad, CorruptPlyValuesThrow) {
     return s;
   };
   const std::pair<std::string, std::string> cases[] = {
-      {variant("3 1 2 3\n", "3 1 2 9\n"), "out of range"},     // index past the 4 vertices
-      {variant("3 1 2 3\n", "3 1 2 -1\n"), "out of range"},    // negative index
-      {variant("3 1 2 3\n", "3 1 2 x\n"), "not a number"},     // garbage
-      {variant("3 1 2 3\n", "3 1 2 1.5\n"), "out of range"},   // fractional index
+      {variant("3 1 2 3\n", "3 1 2 9\n"), "out of range"},    // index past the 4 vertices
+      {variant("3 1 2 3\n", "3 1 2 -1\n"), "out of range"},   // negative index
+      {variant("3 1 2 3\n", "3 1 2 x\n"), "not a number"},    // garbage
+      {variant("3 1 2 3\n", "3 1 2 1.5\n"), "out of range"},  // fractional index
       {variant("3 1 2 3\n", "-3 1 2 3\n"), "bad PLY list length"},
       {variant("3 1 2 3\n", "4000000000 1 2 3\n"), "truncated"},  // refused before allocating
       {variant("format ascii", "format ebcdic"), "unknown PLY format"},
@@ -454,11 +457,10 @@ TEST_F(MeshLoad, GltfTransformsHierarchyMirrorAndSparse) {
   write_bytes(scratch("small.gltf"), kSmallGltf);
   const pv::Mesh m = pv::load_mesh_file(scratch("small.gltf"));
   expect_valid(m);
-  const glm::vec3 expected[12] = {
-      {1, 2, 3}, {1, 4, 3}, {-1, 2, 3},  // T(1,2,3) S(2) Rz(90 degrees)
-      {0, 0, 0}, {-1, 0, 0}, {0, 1, 0},  // mirrored in x
-      {0, 0, 0}, {2, 0, 0}, {0, 1, 0},   // S(2,1,1), with file normals
-      {0, 0, -1}, {3, 0, -1}, {0, 3, -1}};  // sparse positions (zeros, then two overrides)
+  const glm::vec3 expected[12] = {{1, 2, 3},  {1, 4, 3},  {-1, 2, 3},   // T(1,2,3) S(2) Rz(90 degrees)
+                                  {0, 0, 0},  {-1, 0, 0}, {0, 1, 0},    // mirrored in x
+                                  {0, 0, 0},  {2, 0, 0},  {0, 1, 0},    // S(2,1,1), with file normals
+                                  {0, 0, -1}, {3, 0, -1}, {0, 3, -1}};  // sparse positions (zeros, then two overrides)
   ASSERT_EQ(m.positions.size(), 12u);  // node 3 is in no scene; the line primitive is skipped
   for (int v = 0; v < 12; ++v) expect_vec_near(m.positions[v], expected[v], 1e-6f);
   ASSERT_EQ(m.indices.size(), 12u);
@@ -481,7 +483,8 @@ TEST_F(MeshLoad, GltfPrimitiveModes) {
   for (int i = 0; i <= 15; ++i) {
     SCOPED_TRACE(i);
     char name[96];
-    std::snprintf(name, sizeof name, "assimp/glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_%02d.gltf", i);
+    std::snprintf(name, sizeof name,
+                  "assimp/glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_%02d.gltf", i);
     const bool lines_or_points = i <= 3 || (i >= 7 && i <= 10);
     if (lines_or_points) {
       expect_throws_input_error(data_file(name), "no triangles");
@@ -492,7 +495,8 @@ TEST_F(MeshLoad, GltfPrimitiveModes) {
     EXPECT_EQ(m.indices.size() / 3, 2u);
     expect_bounds(m, {-0.5f, -0.5f, 0.0f}, {0.5f, 0.5f, 0.0f}, 1e-6f);
     for (std::size_t t = 0; t < m.indices.size(); t += 3) {  // all face the viewer (+z)
-      const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
+      const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]],
+                      c = m.positions[m.indices[t + 2]];
       EXPECT_GT(glm::cross(b - a, c - a).z, 0.0f);
     }
   }
@@ -537,7 +541,8 @@ TEST_F(MeshLoad, GltfWithWrongTypesOutsideGeometryLoads) {
 }
 
 TEST_F(MeshLoad, TruncatedGlbAndBufferThrow) {
-  for (const char* name : {"BoxTextured-glTF-Binary/BoxTextured.glb", "2CylinderEngine-glTF-Binary/2CylinderEngine.glb"}) {
+  for (const char* name :
+       {"BoxTextured-glTF-Binary/BoxTextured.glb", "2CylinderEngine-glTF-Binary/2CylinderEngine.glb"}) {
     const std::string bytes = read_bytes(data_file(std::string("assimp/glTF2/") + name));
     for (const std::size_t n : {std::size_t{4}, std::size_t{19}, std::size_t{20}, std::size_t{100}, bytes.size() / 3,
                                 bytes.size() - 100, bytes.size() - 1}) {
@@ -562,12 +567,19 @@ TEST_F(MeshLoad, GltfAccessorsPastTheirBufferThrow) {
   };
   const std::pair<std::string, std::string> cases[] = {
       {variant(R"("byteOffset": 44, "byteLength": 36})", R"("byteOffset": 44, "byteLength": 3600})"), "past the end"},
-      {variant(R"("componentType": 5126, "count": 3, "type": "VEC3"},)", R"("componentType": 5126, "count": 4, "type": "VEC3"},)"), "past the end"},
-      {variant(R"("byteOffset": 0, "byteLength": 36})", R"("byteOffset": 0, "byteLength": 36, "byteStride": 4})"), "byteStride"},
-      {variant(R"("componentType": 5123, "count": 3, "type": "SCALAR")", R"("componentType": 5126, "count": 3, "type": "SCALAR")"), "indices must be"},
+      {variant(R"("componentType": 5126, "count": 3, "type": "VEC3"},)",
+               R"("componentType": 5126, "count": 4, "type": "VEC3"},)"),
+       "past the end"},
+      {variant(R"("byteOffset": 0, "byteLength": 36})", R"("byteOffset": 0, "byteLength": 36, "byteStride": 4})"),
+       "byteStride"},
+      {variant(R"("componentType": 5123, "count": 3, "type": "SCALAR")",
+               R"("componentType": 5126, "count": 3, "type": "SCALAR")"),
+       "indices must be"},
       {variant(R"("type": "VEC3"},
-    {"bufferView": 1)", R"("type": "VEC2"},
-    {"bufferView": 1)"), "float VEC3"},
+    {"bufferView": 1)",
+               R"("type": "VEC2"},
+    {"bufferView": 1)"),
+       "float VEC3"},
       {variant(R"("children": [1])", R"("children": [1, 0])"), "not a tree"},
       {variant(R"("children": [1])", R"("children": [7])"), "node out of range"},
       {variant(R"("mesh": 2})", R"("mesh": 9})"), "mesh out of range"},
@@ -592,13 +604,14 @@ TEST_F(MeshLoad, ObjOffStlSamples) {
     float tol = 1e-4f;
   };
   // OBJ and STL corners are joined where they are identical (Assimp un-indexes them); OFF keeps its indexing.
-  const Case cases[] = {{"OBJ/box.obj", 8, 12, glm::vec3(-0.5f), glm::vec3(0.5f)},
-                        {"OBJ/spider.obj", 946, 1368, {-92.6552f, -42.2338f, -106.691f}, {57.9362f, 37.504f, 86.6912f}, 1e-3f},
-                        {"OFF/Cube.off", 8, 12, glm::vec3(-0.5f), glm::vec3(0.5f)},
-                        {"OFF/Wuson.off", 3205, 3732, {-0.459976f, -0.000566f, -1.62224f}, {0.459976f, 1.51525f, 1.62224f}},
-                        {"STL/Spider_ascii.stl", 3811, 1368, {-3.1149f, -4, -1.64933f}, {3.1149f, 4, 1.64933f}},
-                        {"STL/Spider_binary.stl", 3806, 1368, {-3.1149f, -4, -1.64933f}, {3.1149f, 4, 1.64933f}},
-                        {"STL/triangle_with_empty_solid.stl", 3, 1, {-1, -1, 0}, {1, 1, 0}}};
+  const Case cases[] = {
+      {"OBJ/box.obj", 8, 12, glm::vec3(-0.5f), glm::vec3(0.5f)},
+      {"OBJ/spider.obj", 946, 1368, {-92.6552f, -42.2338f, -106.691f}, {57.9362f, 37.504f, 86.6912f}, 1e-3f},
+      {"OFF/Cube.off", 8, 12, glm::vec3(-0.5f), glm::vec3(0.5f)},
+      {"OFF/Wuson.off", 3205, 3732, {-0.459976f, -0.000566f, -1.62224f}, {0.459976f, 1.51525f, 1.62224f}},
+      {"STL/Spider_ascii.stl", 3811, 1368, {-3.1149f, -4, -1.64933f}, {3.1149f, 4, 1.64933f}},
+      {"STL/Spider_binary.stl", 3806, 1368, {-3.1149f, -4, -1.64933f}, {3.1149f, 4, 1.64933f}},
+      {"STL/triangle_with_empty_solid.stl", 3, 1, {-1, -1, 0}, {1, 1, 0}}};
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
     const pv::Mesh m = pv::load_mesh_file(data_file(std::string("assimp/") + c.name));

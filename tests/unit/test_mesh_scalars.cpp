@@ -98,7 +98,8 @@ void expect_input_error(const fs::path& p, const std::string& where, const std::
   } catch (const pv::InputError& e) {
     EXPECT_EQ(e.file(), p.string());
     EXPECT_EQ(e.where(), where) << e.what();
-    EXPECT_NE(e.message().find(message_part), std::string::npos) << "'" << e.what() << "' lacks '" << message_part << "'";
+    EXPECT_NE(e.message().find(message_part), std::string::npos)
+        << "'" << e.what() << "' lacks '" << message_part << "'";
   }
 }
 
@@ -109,7 +110,7 @@ const uint8_t kRed[4] = {0, 128, 255, 7};
 const double kConfidence[4] = {0.25, 0.5, 0.75, 1.0};
 const int16_t kQuality[4] = {-300, 300, 0, 12345};  // bytes that differ when swapped
 const float kCam1[4] = {0.1f, 0.2f, 0.3f, 0.4f};
-const char* kCam1Text[4] = {"0.1", "0.2", "0.3", "0.4"};  // parsed straight to float, so exactly kCam1
+const char* kCam1Text[4] = {"0.1", "0.2", "0.3", "0.4"};             // parsed straight to float, so exactly kCam1
 const std::vector<int32_t> kTags[4] = {{0}, {2, 5, 6}, {1, 9}, {}};  // a vertex list property: skipped
 
 std::string square_ply(const std::string& format) {
@@ -123,7 +124,8 @@ std::string square_ply(const std::string& format) {
     const glm::vec3 p = kSquare[v];
     if (ascii) {
       std::ostringstream row;
-      row << p.x << ' ' << p.y << ' ' << p.z << ' ' << int{kRed[v]} << " 0 0 1 " << kConfidence[v] << ' ' << kTags[v].size();
+      row << p.x << ' ' << p.y << ' ' << p.z << ' ' << int{kRed[v]} << " 0 0 1 " << kConfidence[v] << ' '
+          << kTags[v].size();
       for (int32_t t : kTags[v]) row << ' ' << t;
       row << ' ' << kQuality[v] << ' ' << kCam1Text[v] << '\n';
       s += row.str();
@@ -170,17 +172,19 @@ TEST_F(MeshScalars, GzippedPlyKeepsItsScalars) {
 }
 
 TEST_F(MeshScalars, PlyWithPositionsOnlyHasNoScalars) {
-  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                          "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
-                          "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
   EXPECT_TRUE(pv::load_mesh_file(write("tri.ply", ply)).scalars.empty());
 }
 
 TEST_F(MeshScalars, PlyPropertyDeclaredTwiceThrows) {
-  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                          "property float z\nproperty float w\nproperty float w\nelement face 1\n"
-                          "property list uchar int vertex_indices\nend_header\n"
-                          "0 0 0 1 2\n1 0 0 1 2\n0 1 0 1 2\n3 0 1 2\n";
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nproperty float w\nproperty float w\nelement face 1\n"
+      "property list uchar int vertex_indices\nend_header\n"
+      "0 0 0 1 2\n1 0 0 1 2\n0 1 0 1 2\n3 0 1 2\n";
   expect_input_error(write("twice.ply", ply), "element vertex", "'w' declared twice");
 }
 
@@ -243,11 +247,12 @@ std::string scalar_gltf(const std::string& attributes0, const std::string& attri
   const std::string buffer = scalar_buffer();
   return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0, 1]}],
   "nodes": [{"mesh": 0}, {"mesh": 0, "scale": [-1, 1, 1]}],
-  "meshes": [{"primitives": [{"attributes": {"POSITION": 0)" + attributes0 +
-         R"(}}, {"attributes": {"POSITION": 1)" + attributes1 + "}}]}]," + kAccessors +
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0)" +
+         attributes0 + R"(}}, {"attributes": {"POSITION": 1)" + attributes1 + "}}]}]," + kAccessors +
          R"(
-  "buffers": [{"byteLength": )" + std::to_string(buffer.size()) +
-         R"(, "uri": "data:application/octet-stream;base64,)" + base64(buffer) + R"("}]})";
+  "buffers": [{"byteLength": )" +
+         std::to_string(buffer.size()) + R"(, "uri": "data:application/octet-stream;base64,)" + base64(buffer) +
+         R"("}]})";
 }
 
 // Both primitives with _PAINT_0 and _MASK in different component types, plus a VEC3 and a
@@ -259,7 +264,7 @@ const char* kGoodAttributes1 = R"(, "_PAINT_0": 3, "_MASK": 5, "_COLOR": 1, "_ID
 
 TEST_F(MeshScalars, GltfCustomScalarAttributesFollowTheirVerticesThroughMerging) {
   const pv::Mesh m = pv::load_mesh_file(write("paint.gltf", scalar_gltf(kGoodAttributes0, kGoodAttributes1)));
-  ASSERT_EQ(m.positions.size(), 12u);  // 2 primitives x 2 nodes
+  ASSERT_EQ(m.positions.size(), 12u);                                    // 2 primitives x 2 nodes
   ASSERT_EQ(names(m), (std::vector<std::string>{"_MASK", "_PAINT_0"}));  // glTF's attribute order: by name
   const float paint[6] = {0.1f, 0.2f, 0.3f, 0.0f, 51.0f / 255.0f, 1.0f};
   const float mask[6] = {0.0f, 1.0f, 13107.0f / 65535.0f, 0.5f, 0.25f, 0.125f};
@@ -281,7 +286,8 @@ TEST_F(MeshScalars, GltfSparseScalarAttribute) {
 
 TEST_F(MeshScalars, GzippedGltfKeepsItsScalars) {
   const pv::Mesh plain = pv::load_mesh_file(write("paint.gltf", scalar_gltf(kGoodAttributes0, kGoodAttributes1)));
-  const pv::Mesh zipped = pv::load_mesh_file(write("paint.gltf.gz", gzip(scalar_gltf(kGoodAttributes0, kGoodAttributes1))));
+  const pv::Mesh zipped =
+      pv::load_mesh_file(write("paint.gltf.gz", gzip(scalar_gltf(kGoodAttributes0, kGoodAttributes1))));
   ASSERT_EQ(names(zipped), names(plain));
   for (std::size_t s = 0; s < plain.scalars.size(); ++s) EXPECT_EQ(zipped.scalars[s].values, plain.scalars[s].values);
 }

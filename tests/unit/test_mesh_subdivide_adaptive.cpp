@@ -54,8 +54,8 @@ int expect_closed_and_wound(const Mesh& m) {
   std::map<std::tuple<float, float, float>, uint32_t> ids;
   std::vector<uint32_t> weld(m.positions.size());
   for (size_t v = 0; v < m.positions.size(); ++v)
-    weld[v] = ids.try_emplace({m.positions[v].x, m.positions[v].y, m.positions[v].z},
-                              static_cast<uint32_t>(ids.size())).first->second;
+    weld[v] = ids.try_emplace({m.positions[v].x, m.positions[v].y, m.positions[v].z}, static_cast<uint32_t>(ids.size()))
+                  .first->second;
   std::map<std::pair<uint32_t, uint32_t>, int> directed;
   for (size_t t = 0; t < m.indices.size(); t += 3)
     for (size_t k = 0; k < 3; ++k) ++directed[{weld[m.indices[t + k]], weld[m.indices[t + (k + 1) % 3]]}];
@@ -122,7 +122,8 @@ TEST(MeshAdaptiveSubdivide, ChildrenFaceTheWayTheirParentsFace) {
     const glm::vec3 a = fine.positions[fine.indices[t]], b = fine.positions[fine.indices[t + 1]],
                     c = fine.positions[fine.indices[t + 2]];
     const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
-    for (size_t k = 0; k < 3; ++k) ASSERT_GT(glm::dot(n, fine.normals[fine.indices[t + k]]), 0.999f) << "triangle " << t / 3;
+    for (size_t k = 0; k < 3; ++k)
+      ASSERT_GT(glm::dot(n, fine.normals[fine.indices[t + k]]), 0.999f) << "triangle " << t / 3;
   }
 }
 

@@ -20,7 +20,8 @@ Scene mug_panorama(const std::string& extra) {
     "panorama": {"keyframes": [
       {"eye": [-3, 0.3, 1.5], "center": [0, 0, 0], "fov_y": 40},
       {"eye": [0, 0.3, 3.2], "center": [0, 0, 0], "fov_y": 40},
-      {"eye": [3, 0.3, 1.5], "center": [0, 0, 0], "fov_y": 40}])" + extra + "}}";
+      {"eye": [3, 0.3, 1.5], "center": [0, 0, 0], "fov_y": 40}])" +
+                           extra + "}}";
   return parse_scene(nlohmann::json::parse(text), "panorama.json", ".");
 }
 

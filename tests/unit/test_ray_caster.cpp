@@ -64,7 +64,8 @@ TEST(RayCaster, BoxHitsAtKnownDistances) {
   EXPECT_NEAR(oblique.point.z, -0.25f, 1e-5f);
   // Rays through the face's center and along both diagonals (one of them the edge its two
   // triangles share) still hit.
-  for (const glm::vec3 o : {glm::vec3(0, 0, 5), glm::vec3(0.5f, 0.5f, 5), glm::vec3(0.5f, -0.5f, 5), glm::vec3(-0.9f, 0.9f, 5)}) {
+  for (const glm::vec3 o :
+       {glm::vec3(0, 0, 5), glm::vec3(0.5f, 0.5f, 5), glm::vec3(0.5f, -0.5f, 5), glm::vec3(-0.9f, 0.9f, 5)}) {
     const RayHit shared = rc.first_hit(o, {0, 0, -1});
     ASSERT_TRUE(shared.hit) << o.x << " " << o.y;
     EXPECT_NEAR(shared.distance, 4.0f, 1e-5f);
@@ -83,7 +84,8 @@ TEST(RayCaster, BoxHitsAtKnownDistances) {
 TEST(RayCaster, SphereHitNearTheRadius) {
   const Mesh sphere = make_sphere();  // radius 1, 64 x 32
   const RayCaster rc = caster_of(sphere);
-  for (const glm::vec3 towards : {glm::vec3(0, 0, 1), glm::vec3(0.6f, 0, 0.8f), glm::vec3(0, 1, 0), glm::vec3(-0.48f, 0.6f, -0.64f)}) {
+  for (const glm::vec3 towards :
+       {glm::vec3(0, 0, 1), glm::vec3(0.6f, 0, 0.8f), glm::vec3(0, 1, 0), glm::vec3(-0.48f, 0.6f, -0.64f)}) {
     const glm::vec3 dir = glm::normalize(towards);
     const glm::vec3 eye = 5.0f * dir;
     const RayHit hit = rc.first_hit(eye, -dir);

@@ -91,7 +91,8 @@ std::vector<float> label_band(const pv::Image& sheet, const pv::ContactSheetLayo
   const int x0 = l.gap + (index % l.columns) * (l.thumb_width + l.gap);
   const int y0 = l.gap + (index / l.columns) * (l.thumb_height + l.label_height + l.gap) + l.thumb_height;
   for (int y = y0; y < y0 + l.label_height; ++y)
-    for (int x = x0; x < x0 + l.thumb_width; ++x) band.push_back(sheet.rgba[(static_cast<size_t>(y) * sheet.width + x) * 4]);
+    for (int x = x0; x < x0 + l.thumb_width; ++x)
+      band.push_back(sheet.rgba[(static_cast<size_t>(y) * sheet.width + x) * 4]);
   return band;
 }
 
@@ -114,7 +115,8 @@ TEST(ContactSheet, ThumbnailsAndLabelsAreDrawnAndSurviveTheWriter) {
   // The thumbnail's centre is the frame's white; the unused fourth cell stays background.
   const auto red = [&](int x, int y) { return back.rgba[(static_cast<size_t>(y) * back.width + x) * 4]; };
   EXPECT_NEAR(red(l.gap + 60, l.gap + 45), 1.0f, 1e-3f);
-  const int fourth_x = l.gap + l.thumb_width + l.gap + 60, second_row_y = l.gap + l.thumb_height + l.label_height + l.gap;
+  const int fourth_x = l.gap + l.thumb_width + l.gap + 60,
+            second_row_y = l.gap + l.thumb_height + l.label_height + l.gap;
   EXPECT_LT(red(fourth_x, second_row_y + 45), 0.05f);
   // Every label band has text in it, and different names draw different text.
   for (int i = 0; i < 3; ++i) {

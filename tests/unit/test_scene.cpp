@@ -156,8 +156,7 @@ TEST(SceneRules, EnumsListTheirValues) {
 TEST(SceneRules, MissingFile) {
   expect_rejected(R"({"meshes": [{"file": "no/such/mesh.ply"}]})", "/meshes/0/file", "file not found");
   expect_rejected(R"({"meshes": [{"file": "${POLYVIEW_SURELY_UNSET_VAR}/a.ply"}]})", "/meshes/0/file", "not set");
-  expect_rejected(R"({"meshes": [{"file": "a.ply", "procedural": "box"}]})", "/meshes/0/procedural",
-                  "exactly one of");
+  expect_rejected(R"({"meshes": [{"file": "a.ply", "procedural": "box"}]})", "/meshes/0/procedural", "exactly one of");
   expect_rejected(R"({"meshes": []})", "/meshes", "at least one mesh");
 }
 
@@ -223,7 +222,8 @@ TEST(SceneSingh, BadCamerasAreRejectedWithTheirPointer) {
 }
 
 TEST(SceneSingh, PaintedLightingAovsAndAdaptiveSubdivisionLoad) {
-  const Scene s = parse(R"({"meshes": [{"procedural": "sphere", "subdivide_adaptive": {"tolerance": 0.25, "max_levels": 3}}],
+  const Scene s =
+      parse(R"({"meshes": [{"procedural": "sphere", "subdivide_adaptive": {"tolerance": 0.25, "max_levels": 3}}],
     "output": {"path": "o.exr", "aovs": ["weights", "dominant"]}, "lighting": "blended",
     "cameras": [{"painted": {"intensity": 2, "attribute": "paint"}}, {"eye": [1, 0, 5]}]})");
   EXPECT_TRUE(s.cameras[0].painted.enabled);
@@ -237,15 +237,16 @@ TEST(SceneSingh, PaintedLightingAovsAndAdaptiveSubdivisionLoad) {
 }
 
 TEST(SceneSingh, BadPaintedLightingAovsAreRejected) {
-  expect_rejected(singh(R"([{"painted": {"intensity": -1, "attribute": "a"}}])"), "/cameras/0/painted/intensity", ">= 0");
+  expect_rejected(singh(R"([{"painted": {"intensity": -1, "attribute": "a"}}])"), "/cameras/0/painted/intensity",
+                  ">= 0");
   expect_rejected(singh(R"([{"painted": {"intensity": 1}}])"), "/cameras/0/painted/file", "exactly one of");
   expect_rejected(singh(R"([{"painted": {"attribute": "a", "file": "w.txt"}}])"), "/cameras/0/painted/attribute",
                   "exactly one of");
   expect_rejected(singh(R"([{"painted": {"file": "no/such/weights.txt"}}])"), "/cameras/0/painted/file", "not found");
   expect_rejected(singh(kTwoCameras, R"(, "lighting": "headlight")"), "/lighting", "world | blended");
   expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "lighting": "blended"})", "/lighting", "needs \"cameras\"");
-  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "output": {"path": "o.exr", "aovs": ["weights"]}})", "/output",
-                  "need \"cameras\"");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "output": {"path": "o.exr", "aovs": ["weights"]}})",
+                  "/output", "need \"cameras\"");
   expect_rejected(singh(kTwoCameras, R"(, "output": {"path": "o.png", "aovs": ["dominant"]})"), "/output/aovs", "EXR");
   expect_rejected(singh(kTwoCameras, R"(, "output": {"path": "o.exr", "aovs": ["normals"]})"), "/output/aovs/0",
                   "\"weights\" or \"dominant\"");
@@ -284,35 +285,47 @@ TEST(SceneWidgets, WidgetsLoadWithVolumesAndRelations) {
 
 TEST(SceneWidgets, BadWidgetsAreRejectedWithTheirPointer) {
   const std::string sphere = R"("sphere": {"center": [0, 0, 0], "r_in": 0.5, "r_out": 1})";
-  expect_rejected(widgets(R"([{"type": "unwrap", "id": "a", "sphere": {"r_in": 1, "r_out": 1}}])"), "/widgets/0/sphere/r_out", "more than r_in");
-  expect_rejected(widgets(R"([{"type": "fisheye", "id": "a", )" + sphere + R"(, "magnification": 0}])"), "/widgets/0/magnification", "m > 0");
-  expect_rejected(widgets(R"([{"type": "fisheye", "id": "a", )" + sphere + R"(, "magnification": -2}])"), "/widgets/0/magnification", "m > 0");
-  expect_rejected(widgets(R"([{"type": "unwrap", "id": "a", )" + sphere + R"(, "parent": "zz"}])"), "/widgets/0/parent", "does not exist");
-  expect_rejected(widgets(R"([{"type": "unwrap", "id": "a", )" + sphere + R"(, "chain": "zz"}])"), "/widgets/0/chain", "does not exist");
-  expect_rejected(widgets(R"([{"type": "unwrap", "id": "a", )" + sphere + R"(, "parent": "b"}, {"type": "unwrap", "id": "b", )" + sphere +
-                          R"(, "parent": "a"}])"),
+  expect_rejected(widgets(R"([{"type": "unwrap", "id": "a", "sphere": {"r_in": 1, "r_out": 1}}])"),
+                  "/widgets/0/sphere/r_out", "more than r_in");
+  expect_rejected(widgets(R"([{"type": "fisheye", "id": "a", )" + sphere + R"(, "magnification": 0}])"),
+                  "/widgets/0/magnification", "m > 0");
+  expect_rejected(widgets(R"([{"type": "fisheye", "id": "a", )" + sphere + R"(, "magnification": -2}])"),
+                  "/widgets/0/magnification", "m > 0");
+  expect_rejected(widgets(R"([{"type": "unwrap", "id": "a", )" + sphere + R"(, "parent": "zz"}])"), "/widgets/0/parent",
+                  "does not exist");
+  expect_rejected(widgets(R"([{"type": "unwrap", "id": "a", )" + sphere + R"(, "chain": "zz"}])"), "/widgets/0/chain",
+                  "does not exist");
+  expect_rejected(widgets(R"([{"type": "unwrap", "id": "a", )" + sphere +
+                          R"(, "parent": "b"}, {"type": "unwrap", "id": "b", )" + sphere + R"(, "parent": "a"}])"),
                   "/widgets/0/parent", "cycle");
-  expect_rejected(widgets(R"([{"type": "unwrap", "id": "a", )" + sphere + R"(}, {"type": "fisheye", "id": "b", "parent": "a",
+  expect_rejected(
+      widgets(R"([{"type": "unwrap", "id": "a", )" + sphere + R"(}, {"type": "fisheye", "id": "b", "parent": "a",
                           "sphere": {"center": [0, 0, 0], "r_in": 0.2, "r_out": 0.6}}])"),
-                  "/widgets/1/parent", "inside");
+      "/widgets/1/parent", "inside");
   expect_rejected(widgets(R"([{"type": "clip", "id": "a", )" + sphere + "}]"), "/widgets/0/sphere", "box");
   expect_rejected(widgets(R"([{"type": "unwrap", "id": "a"}])"), "/widgets/0/box", "exactly one of");
-  expect_rejected(widgets(R"([{"type": "unwrap", "id": "a", )" + sphere + R"(}, {"type": "unwrap", "id": "a", )" + sphere + "}]"),
-                  "/widgets/1/id", "already");
-  expect_rejected(widgets(R"([{"type": "warp", "id": "a", )" + sphere + "}]"), "/widgets/0/type", "unwrap | clip | fisheye");
-  expect_rejected(widgets(R"([{"type": "clip", "id": "a", "normal": [0, 0, 1], "box": {}}])"), "/widgets/0/normal", "only for unwrap");
+  expect_rejected(
+      widgets(R"([{"type": "unwrap", "id": "a", )" + sphere + R"(}, {"type": "unwrap", "id": "a", )" + sphere + "}]"),
+      "/widgets/1/id", "already");
+  expect_rejected(widgets(R"([{"type": "warp", "id": "a", )" + sphere + "}]"), "/widgets/0/type",
+                  "unwrap | clip | fisheye");
+  expect_rejected(widgets(R"([{"type": "clip", "id": "a", "normal": [0, 0, 1], "box": {}}])"), "/widgets/0/normal",
+                  "only for unwrap");
   expect_rejected(widgets("[]"), "/widgets", "1 to 15");
-  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "cameras": [{}], "widgets": [{}]})", "/widgets", "cannot be combined");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "cameras": [{}], "widgets": [{}]})", "/widgets",
+                  "cannot be combined");
 }
 
 TEST(ScenePanorama, KeyframesOrAPathLoad) {
-  const Scene k = parse(R"({"meshes": [{"procedural": "sphere"}], "panorama": {"keyframes": [{"eye": [0, 0, 5]}, {"eye": [5, 0, 0]}],
+  const Scene k = parse(
+      R"({"meshes": [{"procedural": "sphere"}], "panorama": {"keyframes": [{"eye": [0, 0, 5]}, {"eye": [5, 0, 0]}],
     "occlusion": true, "blend": "paper", "r_out": 0.8, "r_in": 0.2, "destinations": [[-0.5, 0], [0.5, 0]]}})");
   ASSERT_TRUE(k.has_panorama);
   EXPECT_EQ(k.panorama.keyframes.size(), 2u);
   EXPECT_TRUE(k.panorama.occlusion && k.panorama.paper_blend);
   EXPECT_FLOAT_EQ(k.panorama.destinations[1].x, 0.5f);
-  const Scene p = parse(R"({"meshes": [{"procedural": "sphere"}], "panorama": {"path": {"cameras": [{"eye": [0, 0, 5]}, {"eye": [4, 0, 5]}], "samples": 5}}})");
+  const Scene p = parse(
+      R"({"meshes": [{"procedural": "sphere"}], "panorama": {"path": {"cameras": [{"eye": [0, 0, 5]}, {"eye": [4, 0, 5]}], "samples": 5}}})");
   ASSERT_EQ(p.panorama.keyframes.size(), 5u);
   EXPECT_FLOAT_EQ(p.panorama.keyframes[1].eye.x, 1.0f);  // evenly along the path
   EXPECT_FALSE(p.panorama.paper_blend);
@@ -320,13 +333,19 @@ TEST(ScenePanorama, KeyframesOrAPathLoad) {
 
 TEST(ScenePanorama, BadPanoramasAreRejected) {
   const std::string two = R"("keyframes": [{"eye": [0, 0, 5]}, {"eye": [5, 0, 0]}])";
-  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "panorama": {"keyframes": [{"eye": [0, 0, 5]}]}})", "/panorama/keyframes", "2 to 16");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "panorama": {"keyframes": [{"eye": [0, 0, 5]}]}})",
+                  "/panorama/keyframes", "2 to 16");
   expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "panorama": {}})", "/panorama/path", "exactly one of");
-  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "camera": {}, "panorama": {)" + two + "}}", "/panorama", "cannot be combined");
-  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "panorama": {)" + two + R"(, "r_out": 0}})", "/panorama/r_out", "> 0");
-  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "panorama": {)" + two + R"(, "destinations": [[0, 0]]}})", "/panorama/destinations", "one [x, y] per keyframe");
-  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "panorama": {)" + two + R"(, "blend": "smooth"}})", "/panorama/blend", "continuous | paper");
-  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "panorama": {"keyframes": [{"eye": [0, 0, 0]}, {}]}})", "/panorama/keyframes/0/center", "equals eye");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "camera": {}, "panorama": {)" + two + "}}", "/panorama",
+                  "cannot be combined");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "panorama": {)" + two + R"(, "r_out": 0}})",
+                  "/panorama/r_out", "> 0");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "panorama": {)" + two + R"(, "destinations": [[0, 0]]}})",
+                  "/panorama/destinations", "one [x, y] per keyframe");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "panorama": {)" + two + R"(, "blend": "smooth"}})",
+                  "/panorama/blend", "continuous | paper");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "panorama": {"keyframes": [{"eye": [0, 0, 0]}, {}]}})",
+                  "/panorama/keyframes/0/center", "equals eye");
 }
 
 TEST(SceneFile, SyntaxErrorGivesLineAndColumn) {
@@ -342,9 +361,7 @@ TEST(SceneFile, SyntaxErrorGivesLineAndColumn) {
   std::filesystem::remove(path);
 }
 
-TEST(SceneFile, MissingSceneFile) {
-  EXPECT_THROW(load_scene("/no/such/scene.json"), InputError);
-}
+TEST(SceneFile, MissingSceneFile) { EXPECT_THROW(load_scene("/no/such/scene.json"), InputError); }
 
 TEST(SceneFile, RelativeMeshPathsResolveFromTheSceneFolder) {
   const auto dir = std::filesystem::temp_directory_path() / "polyview_rel_scene";

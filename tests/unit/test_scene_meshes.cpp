@@ -20,7 +20,8 @@ Scene bent_box(const std::string& mesh_extra) {
     "cameras": [
       {"eye": [0, 0, 4], "center": [0, 0, 0], "fov_y": 50, "base": 1},
       {"eye": [4, 1, 1], "center": [1, 1, 1], "fov_y": 50, "positional": {"intensity": 4, "radius": 2.5, "decay": 2}}],
-    "meshes": [{"procedural": "box")" + mesh_extra + "}]}";
+    "meshes": [{"procedural": "box")" +
+                           mesh_extra + "}]}";
   return parse_scene(nlohmann::json::parse(text), "bent.json", ".");
 }
 

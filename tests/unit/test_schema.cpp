@@ -56,7 +56,8 @@ TEST(Schema, DocumentsExactlyTheKeysTheLoaderReads) {
   const std::set<std::string> read = loader_keys();
   ASSERT_GT(read.size(), 20u) << "the getter pattern no longer matches load_scene.cpp";
   for (const std::string& key : read) EXPECT_TRUE(documented.count(key)) << "not in schema.json: " << key;
-  for (const std::string& key : documented) EXPECT_TRUE(read.count(key)) << "schema.json key the loader ignores: " << key;
+  for (const std::string& key : documented)
+    EXPECT_TRUE(read.count(key)) << "schema.json key the loader ignores: " << key;
 }
 
 TEST(Schema, ShippedScenesLoad) {

@@ -80,7 +80,8 @@ TEST(SinghBlend, EqualWeightsAreTheHalfWayCamera) {
   rig.add(camera_at({-r * std::sin(a), 0, r * std::cos(a)}, {0, 0, 0}, 60, v2));
   const float zoom = 0.5f * (1.0f / std::tan(glm::radians(20.0f)) + 1.0f / std::tan(glm::radians(30.0f)));
   const Viewport mid{0.5f, 0.5f, 0.0f, 0.1f, 0.1f, 0.9f};
-  const PvCamera halfway = camera_at({0, 0, r * std::cos(a)}, {0, 0, 0}, glm::degrees(2.0f * std::atan(1.0f / zoom)), mid);
+  const PvCamera halfway =
+      camera_at({0, 0, r * std::cos(a)}, {0, 0, 0}, glm::degrees(2.0f * std::atan(1.0f / zoom)), mid);
   for (glm::vec3 p : kPoints) expect_near(rig.project(weights_of({0.5f, 0.5f}), p), project_point(halfway, p), 1e-5f);
 }
 
@@ -107,7 +108,7 @@ TEST(SinghBlend, RotationOfACameraRebuildsItsBasis) {
 TEST(SinghInfluence, PositionalDropOff) {
   const PvCamera c = camera_at({0, 0, 5}, {0, 0, 0}, 40);
   PvInfluence f{};
-  f.center = {0, 0, 0, 0.0f};      // no base weight
+  f.center = {0, 0, 0, 0.0f};               // no base weight
   f.positional = {2.0f, 4.0f, 2.0f, 1.0f};  // I = 2, R = 4, k = 2
   EXPECT_FLOAT_EQ(glsl::pv_raw_weight(c, f, {0, 0, 0}, 0), 2.0f);
   EXPECT_FLOAT_EQ(glsl::pv_raw_weight(c, f, {0, 2, 0}, 0), 2.0f * 0.25f);  // d = R/2: I (1/2)^2
@@ -118,20 +119,20 @@ TEST(SinghInfluence, PositionalDropOff) {
 TEST(SinghInfluence, DirectionalDropOffIsPrismatic) {
   const PvCamera c = camera_at({0, 0, 5}, {0, 0, 0}, 90);  // tan(fov_y / 2) = 1, tan(fov_x / 2) = 1.5
   PvInfluence f{};
-  f.directional = {1.0f, 1.0f, 1.0f, 1.0f};  // I = 1, R = 1 (the frustum's edge), k = 1
-  EXPECT_FLOAT_EQ(glsl::pv_raw_weight(c, f, {0, 0, 0}, 0), 1.0f);           // on the axis
-  EXPECT_NEAR(glsl::pv_raw_weight(c, f, {0, 2.5f, 0}, 0), 0.5f, 1e-6f);     // half-way to the top edge
-  EXPECT_NEAR(glsl::pv_raw_weight(c, f, {3.75f, 0, 0}, 0), 0.5f, 1e-6f);    // half-way to the right edge
-  EXPECT_NEAR(glsl::pv_raw_weight(c, f, {3.75f, 2.5f, 0}, 0), 0.5f, 1e-6f); // a corner of the same square iso-line
-  EXPECT_FLOAT_EQ(glsl::pv_raw_weight(c, f, {0, 5, 0}, 0), 0.0f);           // the edge
-  EXPECT_FLOAT_EQ(glsl::pv_raw_weight(c, f, {0, 0, 6}, 0), 0.0f);           // behind the camera
+  f.directional = {1.0f, 1.0f, 1.0f, 1.0f};                                  // I = 1, R = 1 (the frustum's edge), k = 1
+  EXPECT_FLOAT_EQ(glsl::pv_raw_weight(c, f, {0, 0, 0}, 0), 1.0f);            // on the axis
+  EXPECT_NEAR(glsl::pv_raw_weight(c, f, {0, 2.5f, 0}, 0), 0.5f, 1e-6f);      // half-way to the top edge
+  EXPECT_NEAR(glsl::pv_raw_weight(c, f, {3.75f, 0, 0}, 0), 0.5f, 1e-6f);     // half-way to the right edge
+  EXPECT_NEAR(glsl::pv_raw_weight(c, f, {3.75f, 2.5f, 0}, 0), 0.5f, 1e-6f);  // a corner of the same square iso-line
+  EXPECT_FLOAT_EQ(glsl::pv_raw_weight(c, f, {0, 5, 0}, 0), 0.0f);            // the edge
+  EXPECT_FLOAT_EQ(glsl::pv_raw_weight(c, f, {0, 0, 6}, 0), 0.0f);            // behind the camera
 }
 
 TEST(SinghInfluence, BasePaintedAndNormalisation) {
   std::array<PvCamera, kMaxCameras> cams{};
   std::array<PvInfluence, kMaxCameras> inf{};
   cams[0] = cams[1] = cams[2] = camera_at({0, 0, 5}, {0, 0, 0}, 40);
-  inf[0].center.w = 1.0f;                   // base 1
+  inf[0].center.w = 1.0f;                     // base 1
   inf[1].painted = {2.0f, 0.0f, 0.0f, 1.0f};  // 2 x painted value
   inf[2].center.w = 0.5f;
   const PvWeights w = camera_weights(cams, inf, 3, 0, {0, 0, 0}, {0.0f, 0.75f, 0.0f});

@@ -19,7 +19,8 @@ Scene occlusion_scene(float z0, float z1) {
       {"eye": [0, 0, 5], "center": [0, 0, 0], "fov_y": 30, "near": 0.1, "far": 20, "base": 1},
       {"eye": [0, 0, 5], "center": [0, 0, -1], "fov_y": 30, "near": 0.1, "far": 20,
        "positional": {"intensity": 1000, "radius": 0.9, "decay": 1},
-       "viewport": {"z0": )" + std::to_string(z0) + R"(, "z1": )" + std::to_string(z1) + R"(}}],
+       "viewport": {"z0": )" +
+                           std::to_string(z0) + R"(, "z1": )" + std::to_string(z1) + R"(}}],
     "meshes": [
       {"procedural": "box", "color": [1, 0, 0], "transform": {"translate": [0, 0, 1], "scale": 0.3}},
       {"procedural": "sphere", "color": [0, 0, 1], "transform": {"translate": [0, 0, -1], "scale": 0.5}}],

@@ -46,8 +46,10 @@ CameraRig three_cameras() {
     s.influences[s.n++] = f;
   };
   add({0, 0.5f, 4}, {0, 0, 0}, 40, {0.5f, 1, -0.5f, 0, 0, 1}, {{0, 0, 0, 0.2f}, {1, 1.5f, 2, 1}, {1, 1, 1, 1}, {}});
-  add({3.5f, 1, 2}, {0, 0, 0}, 50, {0.5f, 1, 0.5f, 0, 0.1f, 0.9f}, {{0, 0, 0, 0.1f}, {0, 0, 0, 0}, {2, 0.8f, 1.5f, 1}, {}});
-  add({0.2f, 0.3f, 1.8f}, {0.3f, 0.4f, 0.5f}, 25, {-0.4f, 0.4f, 0.2f, 0.3f, 0, 0.5f}, {{0, 0, 0, 0}, {3, 0.5f, 1, 1}, {}, {}});
+  add({3.5f, 1, 2}, {0, 0, 0}, 50, {0.5f, 1, 0.5f, 0, 0.1f, 0.9f},
+      {{0, 0, 0, 0.1f}, {0, 0, 0, 0}, {2, 0.8f, 1.5f, 1}, {}});
+  add({0.2f, 0.3f, 1.8f}, {0.3f, 0.4f, 0.5f}, 25, {-0.4f, 0.4f, 0.2f, 0.3f, 0, 0.5f},
+      {{0, 0, 0, 0}, {3, 0.5f, 1, 1}, {}, {}});
   return s;
 }
 
@@ -100,8 +102,8 @@ TEST_P(SinghGpuTest, VertexProgramMatchesCpuTwin) {
     const glm::vec3 p = mesh.positions[v];
     // The CPU twin taken apart: weights from camera_weights, then the blend of the mode.
     const PvWeights w = camera_weights(s.cameras, s.influences, s.n, 0, p);
-    const glm::vec3 cpu = mode == 0 ? project_point(glsl::pv_blend_cameras(block, w), p)
-                                    : glsl::pv_blend_points(block, w, p);
+    const glm::vec3 cpu =
+        mode == 0 ? project_point(glsl::pv_blend_cameras(block, w), p) : glsl::pv_blend_points(block, w, p);
     worst = std::max<double>(worst, glm::length(glm::vec3(gpu[v]) - cpu));
   }
   EXPECT_LT(worst, 1e-4) << "largest CPU/GPU difference in canonical units";
@@ -147,8 +149,8 @@ TEST(SinghScenes, MeshVertexProgramMatchesCpuTwin) {
         const glm::mat4& model = scene.meshes[m].transform;
         vertices += meshes[m].positions.size();
         const std::vector<PvWeights> painted = painted_values(scene, meshes[m]);
-        const auto clip = renderer.mesh_renderer().capture_clip_positions(renderer.mesh_ids()[m], model,
-                                                                          scene_gpu_camera(scene));
+        const auto clip =
+            renderer.mesh_renderer().capture_clip_positions(renderer.mesh_ids()[m], model, scene_gpu_camera(scene));
         for (size_t v = 0; v < clip.size(); ++v) {
           const glm::vec3 world(model * glm::vec4(meshes[m].positions[v], 1.0f));
           const PvWeights paint = painted.empty() ? glsl::pv_zero_weights() : painted[v];

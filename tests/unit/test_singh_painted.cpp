@@ -26,8 +26,10 @@ Scene two_camera_scene(const std::string& camera1, const std::string& root = "",
     "output": {"width": 96, "height": 64, "samples": 1, "path": "o.exr"},
     "cameras": [
       {"eye": [0, 0, 4], "center": [0, 0, 0], "fov_y": 40, "base": 1},
-      {"eye": [3.46, 0, 2], "center": [0, 0, 0], "fov_y": 40)" + camera1 + R"(}],
-    "meshes": [{"procedural": "sphere"}])" + root + "}";
+      {"eye": [3.46, 0, 2], "center": [0, 0, 0], "fov_y": 40)" +
+                           camera1 + R"(}],
+    "meshes": [{"procedural": "sphere"}])" +
+                           root + "}";
   return parse_scene(nlohmann::json::parse(text), "painted.json", base_dir);
 }
 
@@ -44,7 +46,7 @@ std::vector<glm::vec3> gpu_screen(const Scene& scene, const std::vector<Mesh>& m
   SceneRenderer renderer(scene, meshes, Backend::Auto);
   std::vector<glm::vec3> out;
   for (const glm::vec4& c : renderer.mesh_renderer().capture_clip_positions(renderer.mesh_ids()[0], glm::mat4(1.0f),
-                                                                             scene_gpu_camera(scene)))
+                                                                            scene_gpu_camera(scene)))
     out.push_back(glsl::pv_screen_from_clip(c));
   return out;
 }
@@ -62,7 +64,8 @@ TEST(SinghPainted, OverwhelmingPaintReproducesThePaintedCamera) {
   // Without the paint the image would be camera 0's, far from camera 1's.
   double apart = 0.0;
   for (const glm::vec3& p : meshes[0].positions)
-    apart = std::max<double>(apart, glm::length(project_point(singh.cameras[0], p) - project_point(singh.cameras[1], p)));
+    apart =
+        std::max<double>(apart, glm::length(project_point(singh.cameras[0], p) - project_point(singh.cameras[1], p)));
   EXPECT_GT(apart, 0.3);
 }
 
@@ -75,7 +78,8 @@ TEST(SinghPainted, VaryingPaintMatchesTheCpuTwin) {
   double worst = 0.0, w1_min = 1.0, w1_max = 0.0;
   for (size_t v = 0; v < gpu.size(); ++v) {
     const glm::vec3 p = meshes[0].positions[v];
-    worst = std::max<double>(worst, glm::length(gpu[v] - glsl::pv_screen_from_clip(glsl::pv_singh_clip(singh, p, painted[v]))));
+    worst = std::max<double>(
+        worst, glm::length(gpu[v] - glsl::pv_screen_from_clip(glsl::pv_singh_clip(singh, p, painted[v]))));
     const float w1 = glsl::pv_weight_at(glsl::pv_singh_weights(singh, p, painted[v]), 1);
     w1_min = std::min<double>(w1_min, w1);
     w1_max = std::max<double>(w1_max, w1);
@@ -84,7 +88,8 @@ TEST(SinghPainted, VaryingPaintMatchesTheCpuTwin) {
   // `polyview project`'s batched twin sees the same paint.
   const std::vector<ProjectedMesh> projected = project_scene(scene, meshes);
   double worst_project = 0.0;
-  for (size_t v = 0; v < gpu.size(); ++v) worst_project = std::max<double>(worst_project, glm::length(gpu[v] - projected[0].screen[v]));
+  for (size_t v = 0; v < gpu.size(); ++v)
+    worst_project = std::max<double>(worst_project, glm::length(gpu[v] - projected[0].screen[v]));
   EXPECT_LT(worst_project, 1e-4);
   EXPECT_LT(w1_min, 0.1);  // the paint really varies the weights
   EXPECT_GT(w1_max, 0.7);
@@ -106,14 +111,16 @@ TEST(SinghPainted, PlyVertexPropertyPaintsThroughTheScene) {
   const std::vector<PvWeights> painted = painted_values(scene, meshes[0]);
   ASSERT_EQ(painted.size(), meshes[0].positions.size());
   float lo = 1.0f, hi = 0.0f;
-  for (const PvWeights& p : painted) lo = std::min(lo, glsl::pv_weight_at(p, 1)), hi = std::max(hi, glsl::pv_weight_at(p, 1));
+  for (const PvWeights& p : painted)
+    lo = std::min(lo, glsl::pv_weight_at(p, 1)), hi = std::max(hi, glsl::pv_weight_at(p, 1));
   EXPECT_LT(lo, 0.3f);  // the scan's confidence varies over the surface
   EXPECT_GT(hi, 0.8f);
   const std::vector<glm::vec3> gpu = gpu_screen(scene, meshes);
   const PvSingh singh = singh_uniforms(scene);
   double worst = 0.0;
   for (size_t v = 0; v < gpu.size(); ++v)
-    worst = std::max<double>(worst, glm::length(gpu[v] - glsl::pv_screen_from_clip(glsl::pv_singh_clip(singh, meshes[0].positions[v], painted[v]))));
+    worst = std::max<double>(worst, glm::length(gpu[v] - glsl::pv_screen_from_clip(glsl::pv_singh_clip(
+                                                             singh, meshes[0].positions[v], painted[v]))));
   EXPECT_LT(worst, 1e-4);
 }
 
@@ -158,16 +165,18 @@ TEST(SinghPainted, MissingAttributeAndNaNAreRejected) {
     EXPECT_NE(std::string(e.what()).find("paint"), std::string::npos) << "lists what there is: " << e.what();
   }
   const Scene named = two_camera_scene(R"(, "painted": {"attribute": "paint"})");
-  EXPECT_THROW(check_painted_values(named, painted_sphere([](glm::vec3 p) { return p.x > 0.5f ? std::nanf("") : 0.0f; })),
-               InputError);
+  EXPECT_THROW(
+      check_painted_values(named, painted_sphere([](glm::vec3 p) { return p.x > 0.5f ? std::nanf("") : 0.0f; })),
+      InputError);
 }
 
 // EXR outputs (one sample per pixel): weights sum to the coverage, the dominant channel is their argmax (-1 on the
 // background), and Z is the depth along the master's axis (a sphere of radius 1 at distance 4:
 // 3 at the image center).
 TEST(SinghOutputs, WeightsDominantAndDepthChannels) {
-  const Scene scene = two_camera_scene(R"(, "directional": {"intensity": 4, "radius": 0.3, "decay": 1})",
-                                       R"(, "output": {"width": 96, "height": 64, "samples": 1, "path": "o.exr", "aovs": ["weights", "dominant"]})");
+  const Scene scene = two_camera_scene(
+      R"(, "directional": {"intensity": 4, "radius": 0.3, "decay": 1})",
+      R"(, "output": {"width": 96, "height": 64, "samples": 1, "path": "o.exr", "aovs": ["weights", "dominant"]})");
   SceneRenderer renderer(scene, load_scene_meshes(scene), Backend::Auto);
   const Image image = renderer.render(0);
   ASSERT_EQ(image.channels.size(), 3u);
@@ -205,7 +214,8 @@ TEST(SinghOutputs, WeightsDominantAndDepthChannels) {
 TEST(SinghOutputs, DepthOfIdenticalCamerasEqualsTheLinearDepth) {
   const char* camera = R"("eye": [0.3, 0.2, 4], "center": [0, 0, 0], "fov_y": 40, "near": 0.5, "far": 10)";
   const std::string singh_text = std::string(R"({"output": {"width": 64, "height": 48, "samples": 1, "path": "o.exr"},
-    "cameras": [{)") + camera + R"(, "base": 1}, {)" + camera + R"(, "base": 1}], "meshes": [{"procedural": "sphere"}]})";
+    "cameras": [{)") + camera + R"(, "base": 1}, {)" +
+                                 camera + R"(, "base": 1}], "meshes": [{"procedural": "sphere"}]})";
   const std::string linear_text = std::string(R"({"output": {"width": 64, "height": 48, "samples": 1, "path": "o.exr"},
     "camera": {)") + camera + R"(}, "meshes": [{"procedural": "sphere"}]})";
   const Scene singh = parse_scene(nlohmann::json::parse(singh_text), "singh.json", ".");

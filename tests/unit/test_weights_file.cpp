@@ -58,7 +58,11 @@ TEST_F(WeightsFile, ReadsNumbersBetweenSpacesCommasAndLines) {
   const std::string text = "# weights of camera 2\n0.5, 1\t2e-1\n\n+3 -1.5,  # the rest\n0,,7\r\n   .25";
   EXPECT_EQ(pv::load_weights_file(write("w.txt", text), 8),
             (std::vector<float>{0.5f, 1.0f, 0.2f, 3.0f, -1.5f, 0.0f, 7.0f, 0.25f}));
-  EXPECT_EQ(pv::load_weights_file(write("bom.txt", "\xEF\xBB\xBF" "1 2\r\n3\r\n"), 3), (std::vector<float>{1, 2, 3}));
+  EXPECT_EQ(pv::load_weights_file(write("bom.txt",
+                                        "\xEF\xBB\xBF"
+                                        "1 2\r\n3\r\n"),
+                                  3),
+            (std::vector<float>{1, 2, 3}));
   EXPECT_TRUE(pv::load_weights_file(write("empty.txt", "# nothing\n"), 0).empty());
   EXPECT_EQ(pv::load_weights_file(write("tight.txt", "4#comment right after\n5"), 2), (std::vector<float>{4, 5}));
 }

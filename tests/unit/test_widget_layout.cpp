@@ -31,8 +31,7 @@ PvCamera default_camera() { return camera_at({0, 0, 10}, {0, 0, 0}); }
 
 std::vector<glm::vec3> box_corners(glm::vec3 lo, glm::vec3 hi) {
   std::vector<glm::vec3> p;
-  for (int i = 0; i < 8; ++i)
-    p.push_back({(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z});
+  for (int i = 0; i < 8; ++i) p.push_back({(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z});
   return p;
 }
 glm::vec3 mean(const std::vector<glm::vec3>& p) {
@@ -84,8 +83,8 @@ void expect_placed_clear(const LayoutResult& r, const std::vector<glm::vec3>& mo
                          const std::vector<LayoutWidget>& widgets, size_t k) {
   const ScreenBox pm = screen_box(r.default_camera, model);
   const ScreenBox pv = screen_box(r.widgets[k].local, widgets[k].volume_points);
-  EXPECT_TRUE(on_screen(pv)) << "widget " << k << ": [" << pv.min.x << ", " << pv.max.x << "] x ["
-                             << pv.min.y << ", " << pv.max.y << "]";
+  EXPECT_TRUE(on_screen(pv)) << "widget " << k << ": [" << pv.min.x << ", " << pv.max.x << "] x [" << pv.min.y << ", "
+                             << pv.max.y << "]";
   EXPECT_TRUE(disjoint(pv, pm)) << "widget " << k << " overlaps p_m";
   EXPECT_TRUE(r.widgets[k].fits) << "widget " << k;
   EXPECT_NEAR(pv.min.x, r.widgets[k].box.min.x, kEps);
@@ -120,12 +119,14 @@ TEST(WidgetLayout, TheSideWithMoreRoomIsChosen) {
     const LayoutResult r = layout_destinations(default_camera(), model, w);
     const ScreenBox pm = screen_box(r.default_camera, model);
     const bool right = shift < 0.0f;  // the model on the left leaves more room on the right
-    EXPECT_EQ(r.steps, 0);             // and that room suffices: the default camera stays
+    EXPECT_EQ(r.steps, 0);            // and that room suffices: the default camera stays
     for (size_t k = 0; k < w.size(); ++k) {
       expect_placed_clear(r, model, w, k);
       EXPECT_EQ(r.widgets[k].placement, right ? Placement::Right : Placement::Left) << shift;
-      if (right) EXPECT_GE(r.widgets[k].box.min.x, pm.max.x);
-      else EXPECT_LE(r.widgets[k].box.max.x, pm.min.x);
+      if (right)
+        EXPECT_GE(r.widgets[k].box.min.x, pm.max.x);
+      else
+        EXPECT_LE(r.widgets[k].box.max.x, pm.min.x);
     }
   }
 }
@@ -149,7 +150,7 @@ TEST(WidgetLayout, Fig11FirstPlacementOffScreenPanAndZoomOutFixIt) {
   expect_placed_clear(r, kWideModel, w, 0);
   EXPECT_GT(r.steps, 1);  // at least one pan and one zoom
   EXPECT_LT(r.default_camera.lens.x, default_camera().lens.x);
-  EXPECT_LT(r.default_camera.cop.x, 0.0f);  // the model moved left, away from the crowded right
+  EXPECT_LT(r.default_camera.cop.x, 0.0f);                        // the model moved left, away from the crowded right
   EXPECT_EQ(r.widgets[0].local.lens.x, default_camera().lens.x);  // the volume keeps its scale
   EXPECT_TRUE(on_screen(screen_box(r.default_camera, kWideModel)));  // the model is seen whole too
 }
@@ -170,8 +171,7 @@ TEST(WidgetLayout, FisheyeStaysInPlaceWhenTheDefaultCameraZoomsOut) {
   const glm::vec3 at_d = project_point(r.default_camera, c), at_fish = project_point(r.widgets[1].local, c);
   EXPECT_NEAR(at_fish.x, at_d.x, kEps);
   EXPECT_NEAR(at_fish.y, at_d.y, kEps);
-  EXPECT_NEAR(r.widgets[1].local.lens.x / fish.local.lens.x,
-              r.default_camera.lens.x / default_camera().lens.x, 1e-6f);
+  EXPECT_NEAR(r.widgets[1].local.lens.x / fish.local.lens.x, r.default_camera.lens.x / default_camera().lens.x, 1e-6f);
 }
 
 TEST(WidgetLayout, ClippingSectionsStackedOnOneSideWithoutOverlap) {
@@ -231,8 +231,10 @@ TEST(WidgetLayout, ChainedWidgetsFollowEachOtherOutward) {
       const ScreenBox prev = screen_box(r.widgets[k - 1].local, w[k - 1].volume_points);
       const ScreenBox next = screen_box(r.widgets[k].local, w[k].volume_points);
       EXPECT_EQ(r.widgets[k].placement, Placement::Chained);
-      if (right) EXPECT_NEAR(next.min.x, prev.max.x, kEps) << k;
-      else EXPECT_NEAR(next.max.x, prev.min.x, kEps) << k;
+      if (right)
+        EXPECT_NEAR(next.min.x, prev.max.x, kEps) << k;
+      else
+        EXPECT_NEAR(next.max.x, prev.min.x, kEps) << k;
       EXPECT_NEAR(center_y(next), center_y(prev), kEps);
     }
   }
@@ -395,7 +397,8 @@ TEST(WidgetLayout, NoPlacementFitsEndsWithAWarningWithinTheStepBound) {
   // boxes can never both fit in the 1.96 usable width, whatever the default camera does.
   const std::vector<LayoutWidget> w = {unwrap_widget({-1, -0.2f, 0.9f}, {1, 0.2f, 1.1f}, {0, 0, 1}, 3.6f),
                                        unwrap_widget({-1, -0.2f, -1.1f}, {1, 0.2f, -0.9f}, {0, 0, -1}, 3.6f)};
-  for (const LayoutWidget& u : w) ASSERT_GT(screen_box(u.local, u.volume_points).max.x - screen_box(u.local, u.volume_points).min.x, 0.99f);
+  for (const LayoutWidget& u : w)
+    ASSERT_GT(screen_box(u.local, u.volume_points).max.x - screen_box(u.local, u.volume_points).min.x, 0.99f);
   const LayoutResult r = layout_destinations(default_camera(), kCube, w);
   EXPECT_EQ(r.steps, LayoutOptions{}.max_steps);
   ASSERT_FALSE(r.warnings.empty());
@@ -457,8 +460,7 @@ TEST(WidgetLayout, EightWidgetsFarBelowTenMilliseconds) {
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < kCalls; ++i) steps += layout_destinations(d, kTallModel, w).steps;
   const double per_call = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / kCalls;
-  std::printf("layout_destinations, 8 widgets, %d pan/zoom steps: %.1f us per call\n", steps / kCalls,
-              per_call * 1e6);
+  std::printf("layout_destinations, 8 widgets, %d pan/zoom steps: %.1f us per call\n", steps / kCalls, per_call * 1e6);
   RecordProperty("microseconds_per_call", std::to_string(per_call * 1e6));
   EXPECT_GT(steps, 0);
   EXPECT_LT(per_call, 1e-3);  // a tenth of the budget, even in a debug build

@@ -40,7 +40,9 @@ Rig rig(std::initializer_list<PvVolume> volumes) {
   return r;
 }
 
-float w(const Rig& r, glm::vec3 q, int i) { return glsl::pv_weight_at(glsl::pv_widget_weights(r.singh, r.widgets, q), i); }
+float w(const Rig& r, glm::vec3 q, int i) {
+  return glsl::pv_weight_at(glsl::pv_widget_weights(r.singh, r.widgets, q), i);
+}
 
 TEST(Widgets, FalloffIsEq3) {
   EXPECT_FLOAT_EQ(glsl::pv_falloff(0.0f), 1.0f);
@@ -82,8 +84,8 @@ TEST(Widgets, ChildTakesItsShareFromItsParent) {
   EXPECT_FLOAT_EQ(w(r, {0.2f, 0, 0}, 1), 0.0f);
   EXPECT_FLOAT_EQ(w(r, {0.75f, 0, 0}, 2), 0.5625f);  // the child's shell: blended with the parent
   EXPECT_FLOAT_EQ(w(r, {0.75f, 0, 0}, 1), 1.0f - 0.5625f);
-  EXPECT_FLOAT_EQ(w(r, {0.75f, 0, 0}, 0), 0.0f);     // the default camera has no part inside r_in
-  EXPECT_FLOAT_EQ(w(r, {2.5f, 0, 0}, 1), 0.5625f);   // outside the child: parent and default
+  EXPECT_FLOAT_EQ(w(r, {0.75f, 0, 0}, 0), 0.0f);    // the default camera has no part inside r_in
+  EXPECT_FLOAT_EQ(w(r, {2.5f, 0, 0}, 1), 0.5625f);  // outside the child: parent and default
   EXPECT_FLOAT_EQ(w(r, {2.5f, 0, 0}, 2), 0.0f);
 }
 

@@ -71,7 +71,8 @@ TEST(WidgetScenes, AutomaticDestinationsAreOnScreenAndClearOfTheModel) {
     glm::vec2 vlo(1e9f), vhi(-1e9f);
     const glm::vec3 half = w.volume.box ? w.volume.half_size : glm::vec3(w.volume.r_out);
     for (int c = 0; c < 8; ++c) {
-      const glm::vec3 p = w.volume.center + glm::vec3(c & 1 ? half.x : -half.x, c & 2 ? half.y : -half.y, c & 4 ? half.z : -half.z);
+      const glm::vec3 p =
+          w.volume.center + glm::vec3(c & 1 ? half.x : -half.x, c & 2 ? half.y : -half.y, c & 4 ? half.z : -half.z);
       const glm::vec2 s(project_point(setup.singh.cameras[k + 1], p));
       vlo = glm::min(vlo, s);
       vhi = glm::max(vhi, s);
