@@ -1,5 +1,5 @@
 // The t-DBVM morph (eq. 4): the novel camera, the checks, the warp and blend of the rectified
-// views (novel_rectified_view.cpp), and de-rectification to the output camera (step 4).
+// views (novel_view_warp.cpp, view_mesh_warp.cpp), and de-rectification to the output camera (step 4).
 #include "ibr/morph.h"
 
 #include <cmath>
