@@ -14,6 +14,7 @@
 #include "core/version.h"
 #include "image/image_io.h"
 #include "image/oiio_module.h"
+#include "augment/augmented_renderer.h"
 #include "render/scene_renderer.h"
 #include "render/scene_structure.h"
 
@@ -42,7 +43,7 @@ struct ActiveRenderer {
   size_t combo = SIZE_MAX;  // the combination last asked for (its key is then known)
   std::string key;
   Scene base;  // the scene it was made for (its lifetime covers the renderer's)
-  std::unique_ptr<SceneRenderer> renderer;
+  std::unique_ptr<FrameRenderer> renderer;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point& last) {
@@ -54,7 +55,7 @@ double seconds_since(std::chrono::steady_clock::time_point& last) {
 
 // Makes the renderer for a combination unless the current one serves it. Frames of the same
 // combination come in a row, so its base scene is read once, not per frame.
-SceneRenderer& renderer_for(const JobPlan& plan, size_t combo, ActiveRenderer& active, const RunOptions& options,
+FrameRenderer& renderer_for(const JobPlan& plan, size_t combo, ActiveRenderer& active, const RunOptions& options,
                             FrameWriter& writer, RunResult& result) {
   if (active.renderer && combo == active.combo) return *active.renderer;
   active.combo = combo;
@@ -66,17 +67,24 @@ SceneRenderer& renderer_for(const JobPlan& plan, size_t combo, ActiveRenderer& a
   active.renderer.reset();
   active.base = std::move(base);
   active.key = key;
+  if (active.base.has_augmented) {  // a panorama and object movies: no meshes
+    active.renderer = std::make_unique<AugmentedRenderer>(active.base, options.backend);
+    preload_image_module();
+    result.setup_s += seconds_since(clock);
+    return *active.renderer;
+  }
   // Meshes load on a second thread while this one starts GL (context, shaders, warm-up frame).
   auto meshes = std::async(std::launch::async, [&active] { return load_scene_meshes(active.base); });
-  active.renderer = std::make_unique<SceneRenderer>(active.base, options.backend);
+  auto mesh_renderer = std::make_unique<SceneRenderer>(active.base, options.backend);
+  SceneRenderer& r = *mesh_renderer;
+  active.renderer = std::move(mesh_renderer);
   // OpenImageIO loads while the first frame renders: started earlier, its dlopen holds the loader
   // lock Mesa's driver loading needs (docs/BENCHMARKS.md).
   preload_image_module();
   result.setup_s += seconds_since(clock);
-  active.renderer->upload(meshes.get());
+  r.upload(meshes.get());
   result.load_s += seconds_since(clock);
   if (options.log_setup) {  // the adjusted default camera and every destination, to the log
-    const SceneRenderer& r = *active.renderer;
     if (!active.base.widgets.empty()) {
       std::fprintf(stderr, "widgets: %s\n", r.widget_setup().report.c_str());
       for (const std::string& warning : r.widget_setup().layout.warnings)
@@ -110,7 +118,7 @@ RunResult run_job(const JobPlan& plan, const std::vector<size_t>& items, const R
     ImageMetadata metadata;
     OutputSettings output;
     try {
-      SceneRenderer& renderer = renderer_for(plan, item.combo, active, options, writer, result);
+      FrameRenderer& renderer = renderer_for(plan, item.combo, active, options, writer, result);
       auto clock = std::chrono::steady_clock::now();
       const Scene scene = item_scene(plan, item);
       renderer.set_scene(scene);

@@ -52,6 +52,10 @@ struct ObjectMovie {
   std::filesystem::path folder;  // where the images are (the manifest's folder)
   std::string manifest;          // the manifest's path as given, for messages
   double radius = 1.0;           // rho: the acquisition sphere's radius, ORF units, > 0
+  // The ORF z of the object's lowest point, the plane it stands on (an augmented panorama puts
+  // it on the SRF's plane). Optional in the manifest ("base_z"): a capture writes it from the mesh.
+  bool has_base_z = false;
+  double base_z = 0.0;
   ObjectFrame frame;
   CaptureRecord capture;
   std::vector<OmView> views;  // at least 1; no two with the same direction

@@ -70,6 +70,7 @@ Scene capture_scene(const CaptureSettings& s) {
 struct ObjectBounds {
   glm::dvec3 center{0.0};
   double radius = 0.0;  // of the sphere around center holding every vertex
+  double base_z = 0.0;  // ORF z (world y) of the lowest vertex, from the center
 };
 
 ObjectBounds world_bounds(const Scene& scene, const std::vector<Mesh>& meshes) {
@@ -83,7 +84,7 @@ ObjectBounds world_bounds(const Scene& scene, const std::vector<Mesh>& meshes) {
       points.push_back(w);
     }
   if (points.empty()) throw InputError(scene.file, "/meshes", "has no vertices; expected an object to capture");
-  ObjectBounds b{0.5 * (lo + hi), 0.0};
+  ObjectBounds b{0.5 * (lo + hi), 0.0, 0.5 * (lo.y - hi.y)};
   for (const glm::dvec3& w : points) b.radius = std::max(b.radius, glm::length(w - b.center));
   return b;
 }
@@ -130,6 +131,7 @@ ViewRenderer::ViewRenderer(const CaptureSettings& s, Backend backend) {
   const ObjectBounds object = world_bounds(scene_, meshes);
   object_center_ = object.center;
   object_radius_ = object.radius;
+  base_z_ = object.base_z;
   rho_ = choose_radius(s, object.radius);
   fov_y_ = s.fov_y;
   frame_ = {object.center, kOrfToWorld[0], kOrfToWorld[2]};
@@ -150,6 +152,8 @@ ObjectMovie ViewRenderer::object_movie(const CaptureSettings& s) const {
   om.folder = s.output;
   om.manifest = (s.output / kManifestName).string();
   om.radius = rho_;
+  om.has_base_z = true;
+  om.base_z = base_z_;
   om.frame = frame_;
   om.capture = {s.source, s.jitter, static_cast<int>(s.seed & 0x7fffffffu)};
   return om;

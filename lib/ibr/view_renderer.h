@@ -57,6 +57,7 @@ class ViewRenderer {
   Scene scene_;
   std::string base_hash_;
   glm::dvec3 object_center_{0.0};  // world
+  double base_z_ = 0.0;            // ORF z of the lowest vertex
   double object_radius_ = 0.0;     // of the sphere around object_center_ holding every vertex
   double rho_ = 0.0;
   double fov_y_ = 30.0;

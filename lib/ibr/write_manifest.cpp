@@ -26,6 +26,7 @@ nlohmann::json object_movie_json(const ObjectMovie& om) {
       {"radius", om.radius},
       {"object_frame",
        {{"origin", vector_json(om.frame.origin)}, {"x", vector_json(om.frame.x)}, {"z", vector_json(om.frame.z)}}}};
+  if (om.has_base_z) out["base_z"] = om.base_z;
   if (!om.capture.source.empty())
     out["capture"] = {{"source", om.capture.source}, {"jitter", om.capture.jitter}, {"seed", om.capture.seed}};
   out["views"] = std::move(views);

@@ -13,6 +13,7 @@
 #include "image/image.h"
 #include "image/image_io.h"
 #include "mesh/mesh.h"
+#include "render/frame_renderer.h"
 #include "render/panorama_setup.h"
 #include "render/widget_setup.h"
 #include "scene/scene.h"
@@ -32,7 +33,7 @@ FrameLighting scene_lighting(const Scene& scene);
 // Output pattern -> file name: the first run of '#' becomes the zero-padded frame number.
 std::string frame_output_path(const std::string& pattern, int frame);
 
-class SceneRenderer {
+class SceneRenderer : public FrameRenderer {
  public:
   // Makes the context and programs and draws one small warm-up frame at the scene's size, so
   // llvmpipe compiles its shaders and allocates the framebuffer while meshes are still loading.
@@ -46,11 +47,11 @@ class SceneRenderer {
   // The next frames' scene: an animated frame or a sweep's value of the scene the renderer was
   // made for, with the same meshes, outputs and camera counts (render/scene_structure.h). The
   // cameras, widget layout and panorama weights follow it; the same scene again costs nothing.
-  void set_scene(const Scene& scene);
-  Image render(int frame);
+  void set_scene(const Scene& scene) override;
+  Image render(int frame) override;
   const Scene& scene() const { return scene_; }
   // The metadata a frame of the current scene is written with (taken before the next set_scene).
-  ImageMetadata metadata(int frame) const;
+  ImageMetadata metadata(int frame) const override;
   // Writes a rendered frame to `path` atomically, with the scene's metadata.
   void write(int frame, const Image& image, const std::filesystem::path& path) const;
   const ContextInfo& context_info() const { return context_->info(); }

@@ -142,10 +142,11 @@ glm::mat3 read_rotation(JsonFields& f, std::string_view key) {
   return glm::mat3(glm::rotate(glm::mat4(1.0f), glm::radians(degrees), glm::normalize(axis)));
 }
 
-std::string read_input_file(JsonFields& f, std::string_view key, const std::filesystem::path& base_dir) {
+std::string read_input_file(JsonFields& f, std::string_view key, const std::filesystem::path& base_dir, bool folder_ok) {
   std::filesystem::path p = expand_environment(f.string(key, ""), f, key);
   if (p.is_relative()) p = base_dir / p;
-  if (!std::filesystem::is_regular_file(p)) f.fail(key, "file not found: " + p.string());
+  if (!std::filesystem::is_regular_file(p) && !(folder_ok && std::filesystem::is_directory(p)))
+    f.fail(key, (folder_ok ? "file or folder not found: " : "file not found: ") + p.string());
   return p.lexically_normal().string();
 }
 
@@ -238,9 +239,13 @@ Scene parse_scene(const Json& document, const std::string& file, const std::file
   read_singh_cameras(root, scene, base_dir);
   read_widgets(root, scene);
   read_panorama(root, scene);
+  read_augmented(root, scene, base_dir);
   scene.meshes = read_list<MeshItem>(root, "meshes", [&](JsonFields& f) { return read_mesh(f, base_dir); });
-  if (scene.meshes.empty()) root.fail("meshes", "expected an array of at least one mesh");
-  if (root.has("lights"))
+  if (scene.meshes.empty() && !scene.has_augmented)
+    root.fail("meshes", "expected an array of at least one mesh (or an \"augmented_panorama\")");
+  if (scene.has_augmented)
+    scene.lights.clear();
+  else if (root.has("lights"))
     scene.lights = read_list<Light>(root, "lights", read_light);
   else
     scene.lights = {Light{LightType::Headlight}};

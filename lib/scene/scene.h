@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "camera/camera.h"
+#include "scene/augmented_scene.h"
 #include "image/image.h"
 
 namespace pv {
@@ -136,6 +137,8 @@ struct Scene {
   std::vector<Widget> widgets;  // the widgets paper's widgets over `camera` (the default camera)
   bool has_panorama = false;    // "panorama": keyframe cameras instead of `camera`
   PanoramaSettings panorama;
+  bool has_augmented = false;  // "augmented_panorama": a panorama with object movies, no meshes
+  AugmentedScene augmented;
   std::vector<MeshItem> meshes;
   std::vector<Light> lights;  // absent in the file: one headlight
   glm::vec3 ambient{0.08f};   // linear RGB

@@ -48,6 +48,7 @@ add_dependencies(test_ibr_capture polyview)
 pv_unit_test(test_ibr_morph SOURCES test_ibr_morph.cpp LIBS pv_ibr_capture)
 pv_unit_test(test_pano SOURCES test_srf.cpp test_pano_view.cpp test_pano_gpu.cpp test_close_up.cpp
              LIBS pv_pano)
+pv_unit_test(test_augment SOURCES test_augment.cpp LIBS pv_augment)
 pv_unit_test(test_pano_cli SOURCES test_pano_cli.cpp LIBS pv_pano nlohmann_json::nlohmann_json)
 target_compile_definitions(test_pano_cli PRIVATE POLYVIEW_BINARY="$<TARGET_FILE:polyview>")
 add_dependencies(test_pano_cli polyview)
