@@ -15,3 +15,7 @@ target_link_libraries(bench_tdbvm PRIVATE pv_ibr_capture polyview_warnings)
 # The t-DBVM morph at 640x480 from a prepared triangle in memory (true depths from the renderer).
 add_executable(bench_morph bench_morph.cpp)
 target_link_libraries(bench_morph PRIVATE pv_ibr_capture benchmark::benchmark polyview_warnings)
+
+# Augmented-panorama frames at 1920x1080 on interior.exr (scripts/benchmark-augment.sh).
+add_executable(bench_augment bench_augment.cpp)
+target_link_libraries(bench_augment PRIVATE pv_augment pv_ibr_capture benchmark::benchmark polyview_warnings)
