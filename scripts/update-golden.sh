@@ -19,5 +19,8 @@ for c in "${cases[@]}"; do
   done
   # A new case: EXR when its scene asks for EXR output, else PNG.
   [ -n "$ref" ] || ref="$dir/reference.$(grep -q '\.exr"' "$dir/scene.json" && echo exr || echo png)"
-  build/cli/polyview render "$dir/scene.json" -o "$ref"
+  frame=()
+  [ -f "$dir/frame" ] && frame=(--frames "$(tr -d ' \n' < "$dir/frame")")
+  case "$c" in augmented_*) scripts/augmented-data.sh build/cli/polyview "$POLYVIEW_DATA" >/dev/null ;; esac
+  build/cli/polyview render "$dir/scene.json" -o "$ref" "${frame[@]}"
 done

@@ -186,12 +186,13 @@ Image AugmentedRenderer::render(int) {
   Image image = dewarper_->render(info_.view);
   // The panorama's radiance is scaled to display; the object movies' views are display-referred already.
   apply_exposure(image, scene_.augmented.exposure);
-  draw_shadows(image, camera);
-  draw_objects(image, camera);
+  // A close-up is a sharper shot of the background: it fades in under the shadows and objects.
   const AugmentedScene& a = scene_.augmented;
   if (a.hop.close_up >= 0 && info_.close_up_alpha > 0.0)
     composite_close_up(image, camera, close_ups_[size_t(a.hop.close_up)], close_up_views_[size_t(a.hop.close_up)],
                        info_.close_up_alpha);
+  draw_shadows(image, camera);
+  draw_objects(image, camera);
   return image;
 }
 

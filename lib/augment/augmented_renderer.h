@@ -1,6 +1,6 @@
 // polyview augment: frames of an augmented panorama (the augmented-panoramas paper, Fig. 8): the
-// background (the GPU dewarp of the panorama), then each placement's shadow, then the objects far
-// to near, then a close-up fading in during a hop. One GL context and one panorama texture serve
+// background (the GPU dewarp of the panorama, a close-up fading in over it during a hop), then
+// each placement's shadow, then the objects far to near. One GL context and one panorama texture serve
 // every frame; object-movie views are kept while their direction does not change.
 #pragma once
 

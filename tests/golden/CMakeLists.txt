@@ -3,6 +3,12 @@
 add_test(NAME fetch_test_data COMMAND ${PROJECT_SOURCE_DIR}/scripts/fetch-data.sh ${POLYVIEW_DATA_DIR})
 set_tests_properties(fetch_test_data PROPERTIES FIXTURES_SETUP test_data TIMEOUT 900)
 
+# The augmented-panorama scenes' object movies and close-up, made with polyview (needs blender-data).
+add_test(NAME make_augmented_data COMMAND ${PROJECT_SOURCE_DIR}/scripts/augmented-data.sh $<TARGET_FILE:polyview>
+                                          ${POLYVIEW_DATA_DIR})
+set_tests_properties(make_augmented_data PROPERTIES FIXTURES_SETUP augmented_data FIXTURES_REQUIRED test_data
+                     TIMEOUT 300)
+
 file(GLOB golden_cases LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(case_dir IN LISTS golden_cases)
   if(NOT EXISTS ${case_dir}/scene.json)
@@ -12,7 +18,11 @@ foreach(case_dir IN LISTS golden_cases)
   add_test(NAME golden_${case}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_golden.sh $<TARGET_FILE:polyview> ${case_dir}
                    ${CMAKE_CURRENT_BINARY_DIR}/${case})
-  set_tests_properties(golden_${case} PROPERTIES FIXTURES_REQUIRED test_data TIMEOUT 300
+  set(fixtures test_data)
+  if(case MATCHES "^augmented_")
+    set(fixtures "test_data;augmented_data")
+  endif()
+  set_tests_properties(golden_${case} PROPERTIES FIXTURES_REQUIRED "${fixtures}" TIMEOUT 300
                        ENVIRONMENT "POLYVIEW_DATA=${POLYVIEW_DATA_DIR}")
 endforeach()
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # One golden case: renders CASE_DIR/scene.json and compares it with CASE_DIR/reference.{png,exr}
-# using the options in CASE_DIR/tolerance. A failure keeps the output and a diff image in OUT_DIR.
+# using the options in CASE_DIR/tolerance, at the frame in CASE_DIR/frame when there is one.
+# A failure keeps the output and a diff image in OUT_DIR.
 # Usage: run_golden.sh POLYVIEW CASE_DIR OUT_DIR [--backend B]
 set -euo pipefail
 polyview="$1" case_dir="$2" out_dir="$3"
@@ -13,7 +14,10 @@ done
 ext="${reference##*.}"
 mkdir -p "$out_dir"
 rm -f "$out_dir/output.$ext" "$out_dir/diff.png"
-"$polyview" render "$case_dir/scene.json" -o "$out_dir/output.$ext" "$@"
+# A case of an animated scene names the frame it checks in CASE_DIR/frame.
+frame=()
+[ -f "$case_dir/frame" ] && frame=(--frames "$(tr -d ' \n' < "$case_dir/frame")")
+"$polyview" render "$case_dir/scene.json" -o "$out_dir/output.$ext" "${frame[@]}" "$@"
 tolerance=$(grep -v '^#' "$case_dir/tolerance" | tr '\n' ' ')
 status=0
 # shellcheck disable=SC2086  # the tolerance is a list of options

@@ -11,7 +11,9 @@
 #include "augment/layer_warp.h"
 #include "augment_fixtures.h"
 #include "core/error.h"
+#include "pano/dewarp.h"
 #include "pano/dewarped_view.h"
+#include "pano_fixtures.h"
 
 namespace {
 
@@ -232,6 +234,62 @@ TEST(AugmentScene, OutsideTheCapturedRangeNamesThePlacement) {
     EXPECT_NE(std::string(e.what()).find("outside the captured range"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("/augmented_panorama/placements/0/shadow"), std::string::npos) << e.what();
   }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+// The hop of the paper's browsing module on a close-up made by dewarping interior.exr at a narrow
+// field of view (so the true close-up camera is known): at progress 1 the view is the close-up's
+// and the frame is the close-up itself; at 0 it is the browsing view with no close-up drawn.
+TEST(AugmentHop, EndsOnTheCloseUpAndStartsWithoutIt) {
+  if (!std::filesystem::exists(pv_test::kInteriorExr)) GTEST_SKIP() << pv_test::kInteriorExr << " is absent";
+  const auto dir = temp_folder("hop");
+  const pv::DewarpedView truth{-50.0, -33.7, 12.0, 0.0, 480, 360};
+  const pv::Panorama pano = pv::load_panorama(pv_test::kInteriorExr, pv::PanoProjection::Equirectangular);
+  pv::write_image(pv::dewarp_cpu(pano, truth), dir / "close.exr", pv::ImageFormat::Exr, 32, {});
+  pv::Scene scene;
+  scene.file = "hop.json";
+  scene.has_augmented = true;
+  scene.output.width = 480;
+  scene.output.height = 360;
+  scene.augmented.panorama = pv_test::kInteriorExr;
+  scene.augmented.view = {-58.0, -32.0, 50.0, 0.0, 480, 360};
+  pv::CloseUpSpec c;
+  c.id = "desk";
+  c.image = (dir / "close.exr").string();
+  c.view = {-58.0, -32.0, 50.0, 0.0, 640, 480};
+  const pv::PinholeCamera close_camera = pv::view_camera(truth);
+  pv::DewarpedView clicked{-58.0, -32.0, 50.0, 0.0, 640, 480};
+  const pv::PinholeCamera click_camera = pv::view_camera(clicked);
+  c.image_points = {glm::dvec2(60, 45), glm::dvec2(425, 70), glm::dvec2(440, 325), glm::dvec2(35, 305)};
+  for (size_t i = 0; i < 4; ++i)  // clicked to a hundredth of a pixel
+    c.view_points[i] = glm::round(100.0 * *pv::pixel_of_direction(click_camera, pv::ray_of_pixel(close_camera, c.image_points[i]))) / 100.0;
+  scene.augmented.close_ups = {c};
+  scene.augmented.hop.close_up = 0;
+  pv::AugmentedRenderer renderer(scene, pv::Backend::Auto);
+  const pv::Image start = renderer.render(0);
+  scene.augmented.hop.close_up = -1;
+  renderer.set_scene(scene);
+  EXPECT_EQ(renderer.render(0).rgba, start.rgba) << "progress 0 draws no close-up";
+
+  scene.augmented.hop = {0, 1.0};
+  renderer.set_scene(scene);
+  EXPECT_NEAR(renderer.info().view.pan, truth.pan, 0.01);
+  EXPECT_NEAR(renderer.info().view.tilt, truth.tilt, 0.01);
+  EXPECT_NEAR(pv::focal_length_px(renderer.info().view), pv::focal_length_px(truth), 0.002 * pv::focal_length_px(truth));
+  const pv::Image end = renderer.render(0);
+  const pv::Image close = pv::read_image(dir / "close.exr");
+  double worst = 0.0;
+  for (int y = 2; y < end.height - 2; ++y)
+    for (int x = 2; x < end.width - 2; ++x)
+      for (int k = 0; k < 3; ++k) {
+        const size_t i = (size_t(y) * end.width + x) * 4 + k;
+        worst = std::max(worst, std::abs(double(end.rgba[i]) - close.rgba[i]) / (0.05 + close.rgba[i]));
+      }
+  EXPECT_LT(worst, 0.05) << "at progress 1 the frame is the close-up (relative difference)";
   std::filesystem::remove_all(dir);
 }
 
