@@ -1,8 +1,13 @@
-// polyview validate SCENE: checks a scene (and that its mesh files load) without rendering.
+// polyview validate SCENE: checks a scene (and that its mesh files load, or for an augmented panorama
+// that its object movies load and its SRFs solve) without rendering.
 #include <cmath>
 #include <cstdio>
 
 #include "cli/commands.h"
+#include "core/error.h"
+#include "ibr/captured_range.h"
+#include "ibr/object_movie.h"
+#include "pano/srf.h"
 #include "render/scene_renderer.h"
 
 namespace pv::cli {
@@ -13,8 +18,39 @@ struct ValidateParams {
   bool skip_meshes = false;
 };
 
+// An augmented panorama: its object movies (manifests and images) load and its SRFs solve.
+int validate_augmented(const ValidateParams& p, const Scene& scene) {
+  const AugmentedScene& a = scene.augmented;
+  std::vector<std::string> lines;
+  for (size_t i = 0; i < a.srfs.size(); ++i) {
+    const SrfSpec& s = a.srfs[i];
+    const DewarpedView view{s.view.pan, s.view.tilt, s.view.fov_y, s.view.focal_px, s.view.width, s.view.height};
+    const std::string at = "/augmented_panorama/srfs/" + std::to_string(i);
+    SrfResult result;
+    try {
+      result = solve_srf(view_camera(view), {s.points[0], s.points[1], s.points[2], s.points[3]}, scene.file);
+    } catch (const InputError& e) {
+      throw InputError(scene.file, at + "/points", e.message());
+    }
+    lines.push_back("  " + at + " \"" + s.id + "\": " + std::to_string(result.solutions.size()) + " Necker solution(s)");
+  }
+  for (size_t i = 0; i < a.placements.size(); ++i) {
+    const ObjectMovie om = load_object_movie(a.placements[i].object_movie);
+    std::vector<PanTilt> directions;
+    for (const OmView& v : om.views) directions.push_back({v.pan, v.tilt});
+    lines.push_back("  /augmented_panorama/placements/" + std::to_string(i) + ": " + std::to_string(om.views.size()) +
+                    " views, " + describe_range(captured_range(directions)));
+  }
+  std::printf("%s: ok (augmented panorama: %zu placements, %zu SRFs, %zu close-ups, %dx%d, scene hash %s)\n",
+              p.scene.c_str(), a.placements.size(), a.srfs.size(), a.close_ups.size(), scene.output.width,
+              scene.output.height, scene.hash.c_str());
+  for (const std::string& line : lines) std::printf("%s\n", line.c_str());
+  return kExitOk;
+}
+
 int run_validate(const ValidateParams& p) {
   const Scene scene = load_scene(p.scene);
+  if (scene.has_augmented) return validate_augmented(p, scene);
   // Meshes first: "ok" is printed only when everything loaded.
   const std::vector<Mesh> meshes = p.skip_meshes ? std::vector<Mesh>{} : load_scene_meshes(scene);
   std::printf("%s: ok (%zu meshes, %dx%d, scene hash %s)\n", p.scene.c_str(), scene.meshes.size(), scene.output.width,
