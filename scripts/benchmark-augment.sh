@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Augmented-panorama benchmark for docs/BENCHMARKS.md (issue 8): 1920x1080 frames of interior.exr
+# with the bunny and the dragon on the desk, each with its shadow, their views morphed by t-DBVM
+# (tests/bench/bench_augment.cpp), against the background alone in the same run.
+# Usage: scripts/benchmark-augment.sh [REPETITIONS]   (needs a build: scripts/setup.sh)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/fetch-data.sh >/dev/null
+echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(date -u +%F), load $(cut -d' ' -f1-3 /proc/loadavg)"
+build/tests/bench/bench_augment --benchmark_repetitions="${1:-3}" --benchmark_report_aggregates_only=true
