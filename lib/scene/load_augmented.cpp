@@ -25,7 +25,7 @@ AugmentedView read_view(JsonFields& f, bool sized) {
   if (!(std::abs(v.tilt) <= 90.0)) f.fail("tilt", "is " + std::to_string(v.tilt) + "; expected degrees in [-90, 90]");
   if (!(v.fov_y > 0.0 && v.fov_y < 180.0))
     f.fail("fov_y", "is " + std::to_string(v.fov_y) + "; expected degrees in (0, 180)");
-  if (!(v.focal_px >= 0.0 && v.focal_px < 1e7))
+  if (!(v.focal_px >= 0.0 && v.focal_px < 1e7) || (f.has("focal_px") && v.focal_px == 0.0))
     f.fail("focal_px", "is " + std::to_string(v.focal_px) + "; expected a focal length in pixels > 0");
   if (sized) {
     if (!f.has("width") || !f.has("height"))
@@ -103,9 +103,10 @@ int find_id(JsonFields& f, std::string_view key, const std::vector<std::string>&
     if (ids[i] == id) return static_cast<int>(i);
   std::string known;
   for (const std::string& i : ids) known += (known.empty() ? "" : ", ") + i;
+  const std::string expected = ids.empty() ? "; there are none" : "; expected one of: " + known;
+  if (!f.get(key)) f.fail(key, "is missing" + expected);
   const std::string near = nearest_name(id, ids);
-  f.fail(key, "\"" + id + "\" names no " + what + (near.empty() ? "" : " (did you mean \"" + near + "\"?)") +
-                  "; expected one of: " + known);
+  f.fail(key, "\"" + id + "\" names no " + what + (near.empty() ? "" : " (did you mean \"" + near + "\"?)") + expected);
 }
 
 OmPlacement read_placement(JsonFields& f, const std::vector<std::string>& srf_ids,

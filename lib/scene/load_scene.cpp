@@ -143,11 +143,17 @@ glm::mat3 read_rotation(JsonFields& f, std::string_view key) {
 }
 
 std::string read_input_file(JsonFields& f, std::string_view key, const std::filesystem::path& base_dir, bool folder_ok) {
-  std::filesystem::path p = expand_environment(f.string(key, ""), f, key);
+  const std::string given = f.string(key, "");
+  if (given.empty())  // else the path would be base_dir, a folder that exists
+    f.fail(key, std::string(f.get(key) ? "is empty" : "is missing") + "; expected the path of a " +
+                    (folder_ok ? "file or folder" : "file") + " (relative to the scene file)");
+  std::filesystem::path p = expand_environment(given, f, key);
   if (p.is_relative()) p = base_dir / p;
   if (!std::filesystem::is_regular_file(p) && !(folder_ok && std::filesystem::is_directory(p)))
     f.fail(key, (folder_ok ? "file or folder not found: " : "file not found: ") + p.string());
-  return p.lexically_normal().string();
+  p = p.lexically_normal();
+  if (!p.has_filename()) p = p.parent_path();  // "om/" names the folder "om"
+  return p.string();
 }
 
 namespace {
