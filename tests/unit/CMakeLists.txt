@@ -12,7 +12,7 @@ endfunction()
 
 pv_unit_test(test_mesh SOURCES test_mesh_load.cpp test_mesh_procedural.cpp LIBS pv_mesh)
 pv_unit_test(test_camera SOURCES test_camera.cpp LIBS pv_camera)
-pv_unit_test(test_scene SOURCES test_scene.cpp LIBS pv_scene)
+pv_unit_test(test_scene SOURCES test_scene.cpp test_scene_augmented.cpp LIBS pv_scene)
 pv_unit_test(test_gpu SOURCES test_gpu.cpp LIBS pv_gpu)
 pv_unit_test(test_cli SOURCES test_cli.cpp LIBS pv_mesh)
 target_compile_definitions(test_cli PRIVATE POLYVIEW_BINARY="$<TARGET_FILE:polyview>")

@@ -1,6 +1,8 @@
-// `polyview dewarp` and `polyview srf`: outputs, exposure, JSON, overlays, and bad input (exit 2,
-// a located one-line message, no output file).
+// `polyview dewarp`, `polyview srf` and `polyview render` of augmented scenes: outputs, exposure,
+// JSON, overlays, and bad input (exit 2, a located one-line message, no output file).
 #include <gtest/gtest.h>
+
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -204,6 +206,61 @@ TEST_F(PanoCli, SrfOnTheInteriorDesk) {
   EXPECT_GT(tilt_of_z(j["solutions"][1]), 45.0) << r.output;  // the Necker twin: 113
   EXPECT_TRUE(fs::exists(out("desk_right.png")));
   EXPECT_TRUE(fs::exists(out("desk_left.png")));
+}
+
+// An augmented scene (augmented_panorama.srfs[0] clicked as `points`, "x,y,..." in the 320x240 view
+// pan 30, tilt -20, fov 60) with `placements` (a JSON array), rendering to `output`.
+std::string augmented_scene(const std::string& pano, const std::string& points, const std::string& placements,
+                            const std::string& output) {
+  nlohmann::json clicks = nlohmann::json::array();
+  std::stringstream text(points);
+  for (std::string x, y; std::getline(text, x, ',') && std::getline(text, y, ',');)
+    clicks.push_back({std::stod(x), std::stod(y)});
+  nlohmann::json scene = {
+      {"output", {{"width", 160}, {"height", 120}, {"path", output}}},
+      {"augmented_panorama",
+       {{"panorama", pano},
+        {"view", {{"pan", 30}, {"tilt", -20}, {"fov_y", 60}}},
+        {"srfs",
+         nlohmann::json::array({{{"id", "box"},
+                                 {"view", {{"pan", 30}, {"tilt", -20}, {"fov_y", 60}, {"width", 320}, {"height", 240}}},
+                                 {"points", clicks}}})},
+        {"placements", nlohmann::json::parse(placements)}}}};
+  return scene.dump(2);
+}
+
+TEST_F(PanoCli, RenderAugmentedDegenerateSrfExitsTwo) {
+  const std::string pano = smooth_exr();
+  // O, X and Y on one line: the face OXY is seen edge-on.
+  const fs::path scene =
+      write("collinear.json", augmented_scene(pano, "100,100,150,100,200,100,120,40", "[]", out("a.png")));
+  const RunResult r = run("render " + scene.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(scene.string() + ": /augmented_panorama/srfs/0/points: collinear points: O, X and Y"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "a.png"));
+  // The clicks of a real box render.
+  const fs::path good = write("box.json", augmented_scene(pano, box_clicks().points, "[]", out("b.png")));
+  const RunResult ok = run("render " + good.string());
+  EXPECT_EQ(ok.code, 0) << ok.output;
+  EXPECT_TRUE(fs::exists(dir_ / "b.png"));
+}
+
+TEST_F(PanoCli, RenderAugmentedObjectMovieWithoutManifestExitsTwo) {
+  const std::string pano = smooth_exr();
+  fs::create_directories(dir_ / "om");  // a folder, but no manifest.json in it
+  const fs::path scene =
+      write("no_manifest.json",
+            augmented_scene(pano, box_clicks().points, R"([{"object_movie": "om", "srf": "box"}])", out("a.png")));
+  const RunResult r = run("render " + scene.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find((dir_ / "om" / "manifest.json").string() + ": object movie manifest not found"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("placement /augmented_panorama/placements/0 of " + scene.string()), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "a.png"));
 }
 
 }  // namespace
