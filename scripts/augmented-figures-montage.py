@@ -24,7 +24,7 @@ def frame(name, f):
 
 
 panels = [('augmented_desk_bunny', 0, 'bunny OM on the desk, with shadow'),
-          ('augmented_desk_two', 0, 'a second OM (dragon)'),
+          ('augmented_two_places', 0, 'a second OM (dragon) on the corridor floor'),
           ('augmented_desk_pan', 0, 'pan sequence: frame 0 (pan -70)'),
           ('augmented_desk_pan', 24, 'pan sequence: frame 24 (pan -40)'),
           ('augmented_desk_rotate', 0, 'rotating the OM: yaw 200'),
