@@ -32,7 +32,8 @@ int validate_augmented(const ValidateParams& p, const Scene& scene) {
     } catch (const InputError& e) {
       throw InputError(scene.file, at + "/points", e.message());
     }
-    lines.push_back("  " + at + " \"" + s.id + "\": " + std::to_string(result.solutions.size()) + " Necker solution(s)");
+    lines.push_back("  " + at + " \"" + s.id + "\": " + std::to_string(result.solutions.size()) +
+                    " Necker solution(s)");
   }
   for (size_t i = 0; i < a.placements.size(); ++i) {
     const ObjectMovie om = load_object_movie(a.placements[i].object_movie);

@@ -54,8 +54,8 @@ auto for_placement(const std::string& where, const std::string& scene_file, F f)
 AugmentedRenderer::AugmentedRenderer(const Scene& scene, std::unique_ptr<GlContext> context)
     : scene_(scene), context_(std::move(context)) {
   const AugmentedScene& a = scene.augmented;
-  panorama_ = load_panorama(a.panorama, a.cylindrical ? PanoProjection::Cylindrical : PanoProjection::Equirectangular,
-                            a.vfov);
+  panorama_ =
+      load_panorama(a.panorama, a.cylindrical ? PanoProjection::Cylindrical : PanoProjection::Equirectangular, a.vfov);
   dewarper_ = std::make_unique<PanoramaDewarper>(*context_, panorama_);
   for (size_t i = 0; i < a.placements.size(); ++i) {
     const OmPlacement& p = a.placements[i];
@@ -65,9 +65,8 @@ AugmentedRenderer::AugmentedRenderer(const Scene& scene, std::unique_ptr<GlConte
       ObjectMovie om = load_object_movie(p.object_movie);
       if (!om.has_base_z && !estimated_base_z_.count(p.object_movie))
         estimated_base_z_[p.object_movie] = object_base_z(om);
-      sources_[key] = std::make_unique<OmViewSource>(std::move(om), p.views, [](const std::string& note) {
-        std::fprintf(stderr, "note: %s\n", note.c_str());
-      });
+      sources_[key] = std::make_unique<OmViewSource>(
+          std::move(om), p.views, [](const std::string& note) { std::fprintf(stderr, "note: %s\n", note.c_str()); });
       return 0;
     });
   }
@@ -155,12 +154,16 @@ void AugmentedRenderer::draw_shadows(Image& image, const PinholeCamera& camera) 
     const SrfSolution& srf = info_.srfs[size_t(a.placements[i].srf)];
     const PlacedObject& object = info_.objects[i];
     const glm::dvec3 light = glm::normalize(srf.rotation * s.light);
-    const OmViewImage& map = for_placement(pointer(i) + "/shadow", scene_.file,
-                                           [&]() -> const OmViewImage& { return source_of(i).view(orf_direction(object, light)); });
+    const OmViewImage& map = for_placement(pointer(i) + "/shadow", scene_.file, [&]() -> const OmViewImage& {
+      return source_of(i).view(orf_direction(object, light));
+    });
     const glm::dmat3 h =
         view_homography(camera, shadow_points(object, map, light, shadow_plane(srf, s.plane), info_.base_z[i]));
-    const WarpedLayer layer = warp_layer(alpha_only(map.image), h, image.width, image.height, s.softness * map.image.height);
-    if (std::getenv("PV_DEBUG_LAYERS")) std::fprintf(stderr, "shadow %zu: %d,%d %dx%d map pan %g tilt %g\n", i, layer.x0, layer.y0, layer.width, layer.height, map.direction.pan, map.direction.tilt);
+    const WarpedLayer layer =
+        warp_layer(alpha_only(map.image), h, image.width, image.height, s.softness * map.image.height);
+    if (std::getenv("PV_DEBUG_LAYERS"))
+      std::fprintf(stderr, "shadow %zu: %d,%d %dx%d map pan %g tilt %g\n", i, layer.x0, layer.y0, layer.width,
+                   layer.height, map.direction.pan, map.direction.tilt);
     darken(image, layer, s.opacity);
   }
 }
@@ -174,8 +177,9 @@ void AugmentedRenderer::draw_objects(Image& image, const PinholeCamera& camera) 
   });
   for (size_t i : order) {
     const PlacedObject& object = info_.objects[i];
-    const OmViewImage& view = for_placement(pointer(i), scene_.file,
-                                            [&]() -> const OmViewImage& { return source_of(i).view(observation_direction(object)); });
+    const OmViewImage& view = for_placement(pointer(i), scene_.file, [&]() -> const OmViewImage& {
+      return source_of(i).view(observation_direction(object));
+    });
     composite_over(image, warp_layer(view.image, object_homography(camera, object, view, info_.base_z[i]), image.width,
                                      image.height));
   }

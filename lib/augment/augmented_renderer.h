@@ -22,10 +22,10 @@ namespace pv {
 
 // What a frame drew, for tests and logs.
 struct AugmentedFrameInfo {
-  DewarpedView view;                        // after the hop
-  std::vector<PlacedObject> objects;        // in scene order
-  std::vector<double> base_z;               // per placement, ORF
-  std::vector<SrfSolution> srfs;            // the chosen solution of each SRF
+  DewarpedView view;                  // after the hop
+  std::vector<PlacedObject> objects;  // in scene order
+  std::vector<double> base_z;         // per placement, ORF
+  std::vector<SrfSolution> srfs;      // the chosen solution of each SRF
   double close_up_alpha = 0.0;
 };
 
@@ -59,8 +59,8 @@ class AugmentedRenderer : public FrameRenderer {
   std::unique_ptr<PanoramaDewarper> dewarper_;
   std::map<std::string, std::unique_ptr<OmViewSource>> sources_;  // by folder and view choice
   std::map<std::string, double> estimated_base_z_;                // by folder
-  std::vector<CloseUp> close_ups_;      // images at the scene's exposure (close_up_raw_ scaled)
-  std::vector<Image> close_up_raw_;     // as read: linear, in the panorama's units
+  std::vector<CloseUp> close_ups_;   // images at the scene's exposure (close_up_raw_ scaled)
+  std::vector<Image> close_up_raw_;  // as read: linear, in the panorama's units
   double close_up_exposure_ = 0.0;
   std::vector<DewarpedView> close_up_views_;
   AugmentedFrameInfo info_;

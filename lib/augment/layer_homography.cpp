@@ -31,7 +31,7 @@ glm::dmat3 object_homography(const PinholeCamera& camera, const PlacedObject& ob
   const glm::dmat3 plate = plate_points(object, view);
   const glm::dvec3 q = plate_point_of(plate, view, glm::dvec3(0.0, 0.0, base_z));
   const glm::dvec3 normal = object.orientation * glm::normalize(view.center);  // the plate's, PRF
-  const glm::dvec3 ray = glm::normalize(object.contact);                        // from C_P (the origin)
+  const glm::dvec3 ray = glm::normalize(object.contact);                       // from C_P (the origin)
   const glm::dvec3 on_ray = ray * (glm::dot(normal, object.center) / glm::dot(normal, ray));
   return view_homography(camera, with_translation(plate, on_ray - q));
 }
@@ -49,9 +49,9 @@ glm::dmat3 shadow_points(const PlacedObject& object, const OmViewImage& light_vi
   const glm::dmat3 cast = glm::dmat3(1.0) - glm::outerProduct(light, plane.normal) / nl;
   const glm::dmat3 onto = with_translation(cast * plate, light * (glm::dot(plane.normal, plane.point) / nl));
   const glm::dvec3 contact = prf_point(object, glm::dvec3(0.0, 0.0, base_z));
-  const glm::dvec3 contact_shadow = onto * glm::dvec3(project_to_pixels(light_view.K, light_view.R, light_view.center,
-                                                                        glm::dvec3(0.0, 0.0, base_z)),
-                                                      1.0);
+  const glm::dvec3 contact_shadow =
+      onto *
+      glm::dvec3(project_to_pixels(light_view.K, light_view.R, light_view.center, glm::dvec3(0.0, 0.0, base_z)), 1.0);
   // The slide is along the plane (both points lie on it when the contact is on the plane).
   const glm::dvec3 slide = contact - contact_shadow;
   return with_translation(onto, slide - plane.normal * glm::dot(plane.normal, slide));

@@ -32,8 +32,9 @@ WarpedLayer warp_layer(const Image& source, const glm::dmat3& homography, int vi
   WarpedLayer out;
   if (source.width < 2 || source.height < 2) return out;
   double lo_x = 1e300, lo_y = 1e300, hi_x = -1e300, hi_y = -1e300;
-  for (const glm::dvec2 corner : {glm::dvec2(-0.5, -0.5), glm::dvec2(source.width - 0.5, -0.5),
-                                  glm::dvec2(-0.5, source.height - 0.5), glm::dvec2(source.width - 0.5, source.height - 0.5)}) {
+  for (const glm::dvec2 corner :
+       {glm::dvec2(-0.5, -0.5), glm::dvec2(source.width - 0.5, -0.5), glm::dvec2(-0.5, source.height - 0.5),
+        glm::dvec2(source.width - 0.5, source.height - 0.5)}) {
     const glm::dvec3 q = homography * glm::dvec3(corner, 1.0);
     if (!(q.z > 0.0)) return out;
     lo_x = std::min(lo_x, q.x / q.z), hi_x = std::max(hi_x, q.x / q.z);
@@ -54,7 +55,8 @@ WarpedLayer warp_layer(const Image& source, const glm::dmat3& homography, int vi
     cv::resize(image, reduced, cv::Size(w, hgt), 0, 0, cv::INTER_AREA);
     const double sx = static_cast<double>(source.width) / w, sy = static_cast<double>(source.height) / hgt;
     // Reduced pixel (x, y) covers source pixels around (x + 0.5) s - 0.5.
-    const glm::dmat3 up(glm::dvec3(sx, 0.0, 0.0), glm::dvec3(0.0, sy, 0.0), glm::dvec3(0.5 * sx - 0.5, 0.5 * sy - 0.5, 1.0));
+    const glm::dmat3 up(glm::dvec3(sx, 0.0, 0.0), glm::dvec3(0.0, sy, 0.0),
+                        glm::dvec3(0.5 * sx - 0.5, 0.5 * sy - 0.5, 1.0));
     h = homography * up;
     blur_sigma *= static_cast<double>(w) / source.width;
     image = reduced;

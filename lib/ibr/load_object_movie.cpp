@@ -150,7 +150,8 @@ ObjectMovie parse_object_movie(const Json& document, const std::string& manifest
   om.radius = ranged(root, "radius", 1e-12, 1e12, "the acquisition sphere's radius > 0");
   if (root.has("base_z")) {
     om.has_base_z = true;
-    om.base_z = ranged(root, "base_z", -om.radius, om.radius, "the ORF z of the object's lowest point, within the acquisition sphere");
+    om.base_z = ranged(root, "base_z", -om.radius, om.radius,
+                       "the ORF z of the object's lowest point, within the acquisition sphere");
   }
   root.optional_object("object_frame", [&](JsonFields& f) { om.frame = read_frame(f); });
   root.optional_object("capture", [&](JsonFields& f) { om.capture = read_capture(f); });

@@ -13,10 +13,10 @@ namespace pv {
 
 // A pinhole view from the panorama's center (lib/pano/dewarped_view.h has the conventions).
 struct AugmentedView {
-  double pan = 0.0;       // degrees, right positive; 0 = the panorama's center column
-  double tilt = 0.0;      // degrees, up positive, in [-90, 90]
-  double fov_y = 60.0;    // degrees, vertical, in (0, 180)
-  double focal_px = 0.0;  // > 0 replaces fov_y
+  double pan = 0.0;           // degrees, right positive; 0 = the panorama's center column
+  double tilt = 0.0;          // degrees, up positive, in [-90, 90]
+  double fov_y = 60.0;        // degrees, vertical, in (0, 180)
+  double focal_px = 0.0;      // > 0 replaces fov_y
   int width = 0, height = 0;  // the view's size: the output's for the browsing view, given for clicks
 };
 
@@ -24,7 +24,7 @@ struct AugmentedView {
 // cuboid in a dewarped view, and which of the two Necker solutions to use.
 struct SrfSpec {
   std::string id;
-  AugmentedView view;               // the view the points were clicked in (width, height required)
+  AugmentedView view;                // the view the points were clicked in (width, height required)
   std::array<glm::dvec2, 4> points;  // pixels: O, X, Y, Z
   bool left_handed = false;          // which of the Necker pair: the right-handed one unless asked
 };

@@ -92,7 +92,8 @@ ShadowSpec read_shadow(JsonFields& f) {
   s.opacity = f.number("opacity", s.opacity);
   if (!(s.opacity >= 0.0 && s.opacity <= 1.0)) f.fail("opacity", "expected a value in [0, 1]");
   s.softness = f.number("softness", s.softness);
-  if (!(s.softness >= 0.0 && s.softness <= 0.5)) f.fail("softness", "expected a fraction of the map's height in [0, 0.5]");
+  if (!(s.softness >= 0.0 && s.softness <= 0.5))
+    f.fail("softness", "expected a fraction of the map's height in [0, 0.5]");
   f.finish();
   return s;
 }
@@ -110,10 +111,11 @@ int find_id(JsonFields& f, std::string_view key, const std::vector<std::string>&
 }
 
 OmPlacement read_placement(JsonFields& f, const std::vector<std::string>& srf_ids,
-                         const std::filesystem::path& base_dir) {
+                           const std::filesystem::path& base_dir) {
   OmPlacement p;
   p.object_movie = read_input_file(f, "object_movie", base_dir, true);
-  if (std::filesystem::is_regular_file(p.object_movie)) p.object_movie = std::filesystem::path(p.object_movie).parent_path();
+  if (std::filesystem::is_regular_file(p.object_movie))
+    p.object_movie = std::filesystem::path(p.object_movie).parent_path();
   p.srf = find_id(f, "srf", srf_ids, "SRF of /augmented_panorama/srfs");
   const glm::vec2 position = f.vec2("position", glm::vec2(0.0f));
   p.position = {position.x, position.y};
@@ -153,7 +155,8 @@ std::vector<T> read_list(JsonFields& f, std::string_view key, size_t max, Read r
   const Json* list = f.get(key);
   if (!list) return out;
   if (!list->is_array()) f.fail(key, "expected an array");
-  if (list->size() > max) f.fail(key, "has " + std::to_string(list->size()) + " entries; the limit is " + std::to_string(max));
+  if (list->size() > max)
+    f.fail(key, "has " + std::to_string(list->size()) + " entries; the limit is " + std::to_string(max));
   for (size_t i = 0; i < list->size(); ++i) {
     JsonFields item((*list)[i], json_pointer_append(f.pointer(key), std::to_string(i)), f.file());
     out.push_back(read(item));
@@ -192,9 +195,9 @@ void read_augmented(JsonFields& root, Scene& scene, const std::filesystem::path&
     srf_ids.push_back(a.srfs[i].id);
   }
   a.placements = read_list<OmPlacement>(f, "placements", kMaxPlacements,
-                                       [&](JsonFields& pf) { return read_placement(pf, srf_ids, base_dir); });
+                                        [&](JsonFields& pf) { return read_placement(pf, srf_ids, base_dir); });
   a.close_ups = read_list<CloseUpSpec>(f, "close_ups", kMaxPlacements,
-                                        [&](JsonFields& cf) { return read_close_up(cf, base_dir); });
+                                       [&](JsonFields& cf) { return read_close_up(cf, base_dir); });
   std::vector<std::string> close_up_ids;
   for (const CloseUpSpec& c : a.close_ups) close_up_ids.push_back(c.id);
   if (const Json* hop = f.get("hop")) {

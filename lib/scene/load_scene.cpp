@@ -142,7 +142,8 @@ glm::mat3 read_rotation(JsonFields& f, std::string_view key) {
   return glm::mat3(glm::rotate(glm::mat4(1.0f), glm::radians(degrees), glm::normalize(axis)));
 }
 
-std::string read_input_file(JsonFields& f, std::string_view key, const std::filesystem::path& base_dir, bool folder_ok) {
+std::string read_input_file(JsonFields& f, std::string_view key, const std::filesystem::path& base_dir,
+                            bool folder_ok) {
   const std::string given = f.string(key, "");
   if (given.empty())  // else the path would be base_dir, a folder that exists
     f.fail(key, std::string(f.get(key) ? "is empty" : "is missing") + "; expected the path of a " +

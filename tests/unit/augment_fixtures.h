@@ -17,7 +17,8 @@
 namespace pv_test {
 
 // Draws one view: colour (premultiplied RGBA) of pixel (x, y) given the view's camera.
-using ViewPainter = std::function<glm::vec4(int x, int y, const glm::dmat3& K, const glm::dmat3& R, const glm::dvec3& C)>;
+using ViewPainter =
+    std::function<glm::vec4(int x, int y, const glm::dmat3& K, const glm::dmat3& R, const glm::dvec3& C)>;
 
 // An OM of 36 views (pan 0..330 step 30, tilt 0, 30, 60), size w x h, fov_y 30, rho = 3.
 inline pv::ObjectMovie write_synthetic_om(const std::filesystem::path& folder, int w, int h, const ViewPainter& paint,
@@ -35,8 +36,12 @@ inline pv::ObjectMovie write_synthetic_om(const std::filesystem::path& folder, i
       pv::OmView v;
       v.pan = pan;
       v.tilt = tilt;
-      v.intrinsics = {0.5 * h / std::tan(glm::radians(15.0)), 0.5 * h / std::tan(glm::radians(15.0)), 0.5 * (w - 1),
-                      0.5 * (h - 1), w, h};
+      v.intrinsics = {0.5 * h / std::tan(glm::radians(15.0)),
+                      0.5 * h / std::tan(glm::radians(15.0)),
+                      0.5 * (w - 1),
+                      0.5 * (h - 1),
+                      w,
+                      h};
       char name[32];
       std::snprintf(name, sizeof(name), "view_%04d.exr", index++);
       v.image = name;

@@ -9,6 +9,7 @@
 #include "augment/augmented_renderer.h"
 #include "augment/layer_homography.h"
 #include "augment/layer_warp.h"
+#include "ibr/view_geometry.h"
 #include "augment_fixtures.h"
 #include "core/error.h"
 #include "pano/dewarp.h"
@@ -159,16 +160,46 @@ TEST(AugmentShadow, FallsAwayFromTheLightAndLengthensAsItLowers) {
     const glm::dvec2 from(std::cos(glm::radians(pan)), std::sin(glm::radians(pan)));
     double length[2] = {0.0, 0.0};
     for (const int elevation : {60, 30}) {
-      const glm::dvec3 light(std::cos(glm::radians(double(elevation))) * from, std::sin(glm::radians(double(elevation))));
+      const glm::dvec3 light(std::cos(glm::radians(double(elevation))) * from,
+                             std::sin(glm::radians(double(elevation))));
       const glm::dvec2 offset = shadow_offset(renderer, source, light);
       const double angle = glm::degrees(std::acos(glm::dot(glm::normalize(offset), -from)));
       EXPECT_LT(angle, 2.0) << "light from pan " << pan << ", elevation " << elevation << ": the shadow is at ("
                             << offset.x << ", " << offset.y << ")";
       const double expected = scale * r / std::tan(glm::radians(double(elevation)));
-      EXPECT_NEAR(glm::length(offset), expected, 0.2 * expected) << "light from pan " << pan << ", elevation " << elevation;
+      EXPECT_NEAR(glm::length(offset), expected, 0.2 * expected)
+          << "light from pan " << pan << ", elevation " << elevation;
       length[elevation == 30] = glm::length(offset);
     }
     EXPECT_GT(length[1], 2.0 * length[0]) << "a lower light casts a longer shadow (pan " << pan << ")";
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// Near a wall the paper casts onto the SRF's y-z or x-z plane: every shadow-map pixel lands on the
+// chosen plane, and the contact point's shadow is the contact point when it lies on that plane.
+TEST(AugmentShadow, MapPixelsLandOnTheChosenPlane) {
+  const auto dir = temp_folder("planes");
+  pv_test::write_synthetic_om(dir / "om", 64, 48, pv_test::ball({1, 1, 1}, 0.5), -0.5);
+  pv::Scene scene = flat_scene(dir, 0.5f);
+  scene.augmented.placements = {placement((dir / "om").string(), {0.0, 0.0}, 30.0)};  // at O: on all three planes' line
+  pv::AugmentedRenderer renderer(scene, pv::Backend::Auto);
+  pv::OmViewSource source(pv::load_object_movie(dir / "om"), pv::OmViewChoice::Nearest, {});
+  const pv::SrfSolution& srf = renderer.info().srfs[0];
+  const pv::PlacedObject& object = renderer.info().objects[0];
+  for (const auto& [plane, light] : {std::pair{pv::ShadowPlane::XY, glm::dvec3(0.3, 0.2, 1.0)},
+                                     std::pair{pv::ShadowPlane::YZ, glm::dvec3(-1.0, 0.2, 0.4)},
+                                     std::pair{pv::ShadowPlane::XZ, glm::dvec3(0.2, -1.0, 0.4)}}) {
+    const glm::dvec3 l = srf.rotation * glm::normalize(light);
+    const pv::OmViewImage& map = source.view(pv::orf_direction(object, l));
+    const pv::ShadowPlaneGeometry geometry = pv::shadow_plane(srf, plane);
+    const glm::dmat3 cast = pv::shadow_points(object, map, l, geometry, -0.5);
+    for (const glm::dvec2 p : {glm::dvec2(0, 0), glm::dvec2(63, 0), glm::dvec2(0, 47), glm::dvec2(31.5, 23.5)}) {
+      const glm::dvec3 s = cast * glm::dvec3(p, 1.0);
+      EXPECT_NEAR(glm::dot(geometry.normal, s - geometry.point), 0.0, 1e-6) << "plane " << int(plane);
+    }
+    const glm::dvec2 contact_pixel = pv::project_to_pixels(map.K, map.R, map.center, glm::dvec3(0.0, 0.0, -0.5));
+    EXPECT_LT(glm::length(cast * glm::dvec3(contact_pixel, 1.0) - object.contact), 1e-6) << "plane " << int(plane);
   }
   std::filesystem::remove_all(dir);
 }
@@ -183,9 +214,9 @@ TEST(AugmentCompose, NearerObjectCoversFartherWhateverTheSceneOrder) {
   const glm::dvec3 o = 1000.0 * pv::pano_direction(20.0, -40.0);
   const glm::dvec3 near_center = o + glm::dvec3(50.0, 0.0, 30.0);
   const double t = (o.z + 10.0) / near_center.z;  // > 1: farther along the same ray
-  scene.augmented.placements = {placement((dir / "red").string(), {50.0, 0.0}, 30.0),
-                                placement((dir / "green").string(),
-                                          {t * near_center.x - o.x, t * near_center.y - o.y}, 10.0)};
+  scene.augmented.placements = {
+      placement((dir / "red").string(), {50.0, 0.0}, 30.0),
+      placement((dir / "green").string(), {t * near_center.x - o.x, t * near_center.y - o.y}, 10.0)};
   for (int swap = 0; swap < 2; ++swap) {
     if (swap) std::swap(scene.augmented.placements[0], scene.augmented.placements[1]);
     pv::AugmentedRenderer renderer(scene, pv::Backend::Auto);
@@ -266,7 +297,9 @@ TEST(AugmentHop, EndsOnTheCloseUpAndStartsWithoutIt) {
   const pv::PinholeCamera click_camera = pv::view_camera(clicked);
   c.image_points = {glm::dvec2(60, 45), glm::dvec2(425, 70), glm::dvec2(440, 325), glm::dvec2(35, 305)};
   for (size_t i = 0; i < 4; ++i)  // clicked to a hundredth of a pixel
-    c.view_points[i] = glm::round(100.0 * *pv::pixel_of_direction(click_camera, pv::ray_of_pixel(close_camera, c.image_points[i]))) / 100.0;
+    c.view_points[i] =
+        glm::round(100.0 * *pv::pixel_of_direction(click_camera, pv::ray_of_pixel(close_camera, c.image_points[i]))) /
+        100.0;
   scene.augmented.close_ups = {c};
   scene.augmented.hop.close_up = 0;
   pv::AugmentedRenderer renderer(scene, pv::Backend::Auto);
@@ -279,7 +312,8 @@ TEST(AugmentHop, EndsOnTheCloseUpAndStartsWithoutIt) {
   renderer.set_scene(scene);
   EXPECT_NEAR(renderer.info().view.pan, truth.pan, 0.01);
   EXPECT_NEAR(renderer.info().view.tilt, truth.tilt, 0.01);
-  EXPECT_NEAR(pv::focal_length_px(renderer.info().view), pv::focal_length_px(truth), 0.002 * pv::focal_length_px(truth));
+  EXPECT_NEAR(pv::focal_length_px(renderer.info().view), pv::focal_length_px(truth),
+              0.002 * pv::focal_length_px(truth));
   const pv::Image end = renderer.render(0);
   const pv::Image close = pv::read_image(dir / "close.exr");
   double worst = 0.0;
