@@ -161,9 +161,6 @@ void AugmentedRenderer::draw_shadows(Image& image, const PinholeCamera& camera) 
         view_homography(camera, shadow_points(object, map, light, shadow_plane(srf, s.plane), info_.base_z[i]));
     const WarpedLayer layer =
         warp_layer(alpha_only(map.image), h, image.width, image.height, s.softness * map.image.height);
-    if (std::getenv("PV_DEBUG_LAYERS"))
-      std::fprintf(stderr, "shadow %zu: %d,%d %dx%d map pan %g tilt %g\n", i, layer.x0, layer.y0, layer.width,
-                   layer.height, map.direction.pan, map.direction.tilt);
     darken(image, layer, s.opacity);
   }
 }
