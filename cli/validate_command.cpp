@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "augment/scene_view.h"
 #include "cli/commands.h"
 #include "core/error.h"
 #include "ibr/captured_range.h"
@@ -24,11 +25,11 @@ int validate_augmented(const ValidateParams& p, const Scene& scene) {
   std::vector<std::string> lines;
   for (size_t i = 0; i < a.srfs.size(); ++i) {
     const SrfSpec& s = a.srfs[i];
-    const DewarpedView view{s.view.pan, s.view.tilt, s.view.fov_y, s.view.focal_px, s.view.width, s.view.height};
     const std::string at = "/augmented_panorama/srfs/" + std::to_string(i);
     SrfResult result;
     try {
-      result = solve_srf(view_camera(view), {s.points[0], s.points[1], s.points[2], s.points[3]}, scene.file);
+      result = solve_srf(view_camera(dewarped_view(s.view)), {s.points[0], s.points[1], s.points[2], s.points[3]},
+                         scene.file);
     } catch (const InputError& e) {
       throw InputError(scene.file, at + "/points", e.message());
     }

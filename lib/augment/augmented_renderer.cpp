@@ -6,6 +6,7 @@
 
 #include "augment/layer_homography.h"
 #include "augment/layer_warp.h"
+#include "augment/scene_view.h"
 #include "core/error.h"
 #include "ibr/object_movie.h"
 #include "image/image_io.h"
@@ -13,17 +14,6 @@
 
 namespace pv {
 namespace {
-
-DewarpedView dewarped(const AugmentedView& v) {
-  DewarpedView d;
-  d.pan = v.pan;
-  d.tilt = v.tilt;
-  d.fov_y = v.fov_y;
-  d.focal_px = v.focal_px;
-  d.width = v.width;
-  d.height = v.height;
-  return d;
-}
 
 std::string source_key(const OmPlacement& p) {
   return p.object_movie + (p.views == OmViewChoice::Nearest ? "|nearest" : "|morph");
@@ -76,7 +66,7 @@ AugmentedRenderer::AugmentedRenderer(const Scene& scene, std::unique_ptr<GlConte
     close_up.image = read_image(c.image);
     close_up_raw_.push_back(close_up.image);
     close_up.image_points = c.image_points;
-    close_up.view = dewarped(c.view);
+    close_up.view = dewarped_view(c.view);
     close_up.view_points = c.view_points;
     close_ups_.push_back(std::move(close_up));
   }
@@ -103,7 +93,7 @@ void AugmentedRenderer::set_scene(const Scene& scene) {
     const SrfClicks clicks{s.points[0], s.points[1], s.points[2], s.points[3]};
     SrfResult result;
     try {
-      result = solve_srf(view_camera(dewarped(s.view)), clicks, scene_.file);
+      result = solve_srf(view_camera(dewarped_view(s.view)), clicks, scene_.file);
     } catch (const InputError& e) {
       throw InputError(scene_.file, at + "/points", e.message() + (e.where().empty() ? "" : " (" + e.where() + ")"));
     }
@@ -139,7 +129,7 @@ void AugmentedRenderer::set_scene(const Scene& scene) {
       throw InputError(scene_.file, at + e.where(), e.message());
     }
   }
-  info_.view = dewarped(a.view);
+  info_.view = dewarped_view(a.view);
   if (a.hop.close_up >= 0) {
     info_.view = hop_view(info_.view, close_up_views_[size_t(a.hop.close_up)], a.hop.progress);
     info_.close_up_alpha = a.hop.progress;
