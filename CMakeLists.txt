@@ -12,6 +12,12 @@ endif()
 
 option(POLYVIEW_BUILD_TESTS "Build unit and golden tests" ON)
 option(POLYVIEW_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer over everything (scripts/test-sanitized.sh).
+option(POLYVIEW_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(POLYVIEW_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Every dependency through find_package or pkg-config (all from Debian 12).
 find_package(PkgConfig REQUIRED)

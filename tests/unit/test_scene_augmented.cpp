@@ -198,7 +198,7 @@ TEST_F(AugmentedScene, ObjectMovieAsFolderOrManifestResolvesToTheFolder) {
 TEST_F(AugmentedScene, ShadowOnTheYzPlane) {
   Json scene = with("/placements/0/shadow/plane", "y-z");
   scene[Json::json_pointer("/augmented_panorama/placements/0/shadow/light")] = {2, 0, 0};
-  const ShadowSpec& s = parse(scene).augmented.placements[0].shadow;
+  const ShadowSpec s = parse(scene).augmented.placements[0].shadow;  // a copy: the scene is a temporary
   EXPECT_EQ(s.plane, ShadowPlane::YZ);
   EXPECT_NEAR(s.light.x, 1.0, 1e-6);
   scene = with("/placements/0/shadow/plane", "x-z");

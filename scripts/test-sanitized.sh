@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# The unit and golden tests built with AddressSanitizer + UndefinedBehaviorSanitizer (issue 9), in
+# build-asan/ (RelWithDebInfo, no benchmarks). Any sanitizer report fails its test. Leak checking is
+# off: Mesa's llvmpipe and OpenImageIO keep allocations until exit by design.
+# Usage: scripts/test-sanitized.sh [ctest options]   (after scripts/setup.sh has installed the packages)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYVIEW_SANITIZE=ON -DPOLYVIEW_BUILD_BENCHMARKS=OFF
+cmake --build build-asan -j"$(nproc)"
+export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+ctest --test-dir build-asan --output-on-failure -j"$(nproc)" "$@"
