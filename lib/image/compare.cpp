@@ -4,6 +4,8 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
+#include <utility>
+
 namespace pv::oiio_module {
 namespace {
 
@@ -30,8 +32,16 @@ CompareVerdict decide(const CompareResult& r, const CompareThresholds& t) {
 CompareResult oiio_compare_images(const std::string& a, const std::string& b, const CompareThresholds& t,
                                   const std::string& diff_path, float diff_scale) {
   OIIO::ImageBuf A(a), B(b);
-  if (!A.read(0, 0, true, OIIO::TypeDesc::FLOAT)) return failure(a + ": cannot read image: " + A.geterror());
-  if (!B.read(0, 0, true, OIIO::TypeDesc::FLOAT)) return failure(b + ": cannot read image: " + B.geterror());
+  // Headers first: a claimed size is checked before the pixels are allocated.
+  for (auto [buf, name] : {std::pair{&A, &a}, std::pair{&B, &b}}) {
+    if (!buf->init_spec(*name, 0, 0)) return failure(*name + ": header: cannot read image: " + buf->geterror());
+    const std::string why = image_size_problem(buf->spec().width, buf->spec().height);
+    if (!why.empty()) return failure(*name + ": header: " + why);
+  }
+  if (!A.read(0, 0, true, OIIO::TypeDesc::FLOAT))
+    return failure(a + ": pixel data: cannot read image: " + A.geterror());
+  if (!B.read(0, 0, true, OIIO::TypeDesc::FLOAT))
+    return failure(b + ": pixel data: cannot read image: " + B.geterror());
   const OIIO::ImageSpec &sa = A.spec(), &sb = B.spec();
   if (sa.width != sb.width || sa.height != sb.height)
     return failure("images differ in size: " + a + " is " + std::to_string(sa.width) + "x" + std::to_string(sa.height) +

@@ -49,8 +49,10 @@ ChannelMap map_channels(const OIIO::ImageSpec& spec) {
 
 ImageHeader oiio_read_image_header(const std::filesystem::path& path) {
   auto in = OIIO::ImageInput::open(path.string());
-  if (!in) throw InputError(path.string(), "", "cannot read the image: " + OIIO::geterror());
+  if (!in) throw InputError(path.string(), "header", "cannot read the image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
+  if (const std::string why = image_size_problem(spec.width, spec.height); !why.empty())
+    throw InputError(path.string(), "header", why);
   ImageHeader header{spec.width, spec.height, spec.nchannels, spec.alpha_channel >= 0 || map_channels(spec).alpha >= 0,
                      in->format_name()};
   in->close();
@@ -64,12 +66,14 @@ Image oiio_read_image(const std::filesystem::path& path) {
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
   auto in = OIIO::ImageInput::open(path.string(), &config);
-  if (!in) throw InputError(path.string(), "", "cannot read the image: " + OIIO::geterror());
+  if (!in) throw InputError(path.string(), "header", "cannot read the image: " + OIIO::geterror());
   const OIIO::ImageSpec spec = in->spec();
+  // The claimed size is checked before the pixels are allocated (a 66-byte PNG can claim 10^10).
+  if (const std::string why = image_size_problem(spec.width, spec.height); !why.empty())
+    throw InputError(path.string(), "header", why);
   std::vector<float> pixels(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
-  if (spec.width <= 0 || spec.height <= 0 ||
-      !in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data()))
-    throw InputError(path.string(), "", "cannot read the image: " + in->geterror());
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data()))
+    throw InputError(path.string(), "pixel data", "cannot read the image: " + in->geterror());
   const bool encoded = !spec.format.is_floating_point();  // 8/16-bit: sRGB codes, straight alpha
   const ChannelMap m = map_channels(spec);
   Image image;
