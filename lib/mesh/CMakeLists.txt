@@ -6,6 +6,8 @@ add_library(pv_mesh STATIC
   load_ply.cpp
   ply_header.cpp
   load_assimp.cpp
+  binary_mesh_sizes.cpp
+  text_mesh_lines.cpp
   mesh_build.cpp
   mesh_normals.cpp
   procedural.cpp

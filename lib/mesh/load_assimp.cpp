@@ -41,8 +41,10 @@ void check_off_counts(const std::vector<unsigned char>& bytes, const std::string
     }
   }
   if (counts.size() == 2 && (counts[0] > bytes.size() / 6 || counts[1] > bytes.size() / 4))
-    fail(file, "OFF header declares " + std::to_string(counts[0]) + " vertices and " + std::to_string(counts[1]) +
-                   " faces, more than the file's " + std::to_string(bytes.size()) + " bytes can hold");
+    throw InputError(file, "header",
+                     "cannot read mesh: OFF header declares " + std::to_string(counts[0]) + " vertices and " +
+                         std::to_string(counts[1]) + " faces, more than the file's " + std::to_string(bytes.size()) +
+                         " bytes can hold");
 }
 
 // Checks what Assimp's loaders hand back before any post-processing touches it: on bad input
@@ -107,10 +109,9 @@ void collect(const aiScene& scene, const aiNode& node, const glm::dmat4& parent,
   }
 }
 
-}  // namespace
-
-Mesh load_assimp_bytes(const std::vector<unsigned char>& bytes, const std::string& extension, const std::string& file) {
+Mesh import_assimp(const std::vector<unsigned char>& bytes, const std::string& extension, const std::string& file) {
   if (extension == "off") check_off_counts(bytes, file);
+  if (extension == "stl") check_stl_sizes(bytes, file);
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, extension.c_str());
   if (!scene) fail(file, importer.GetErrorString());
@@ -129,6 +130,19 @@ Mesh load_assimp_bytes(const std::vector<unsigned char>& bytes, const std::strin
   collect(*scene, *scene->mRootNode, glm::dmat4(1.0), mesh, file);
   finish_loaded_mesh(mesh, file);
   return mesh;
+}
+
+}  // namespace
+
+Mesh load_assimp_bytes(const std::vector<unsigned char>& bytes, const std::string& extension, const std::string& file) {
+  try {
+    return import_assimp(bytes, extension, file);
+  } catch (const InputError& e) {
+    // Assimp's messages do not say where: name the first line that cannot be right, if any.
+    const std::string where = e.where().empty() ? locate_text_mesh_problem(bytes, extension) : "";
+    if (where.empty()) throw;
+    throw InputError(file, where, e.message());
+  }
 }
 
 }  // namespace pv::mesh_detail

@@ -5,6 +5,8 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <tiny_gltf.h>
 
+#include <regex>
+
 #include "core/error.h"
 #include "mesh/gltf_accessors.h"
 #include "mesh/mesh_build.h"
@@ -26,8 +28,16 @@ std::string one_line(std::string s) {
   return s.empty() ? "tinygltf could not parse the file" : s;
 }
 
+// tinygltf's JSON syntax errors say "at line N, column M": that is the place.
+std::string json_error_place(const std::string& err) {
+  static const std::regex at(R"(line \d+, column \d+)");
+  std::smatch m;
+  return std::regex_search(err, m, at) ? m.str(0) : "";
+}
+
 tinygltf::Model parse_model(const std::vector<unsigned char>& bytes, bool binary, const std::filesystem::path& base_dir,
                             const std::string& file) {
+  if (binary) check_glb_sizes(bytes, file);  // tinygltf says only "Invalid glTF binary."
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&skip_image, nullptr);
   tinygltf::Model model;
@@ -36,7 +46,7 @@ tinygltf::Model parse_model(const std::vector<unsigned char>& bytes, bool binary
   const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), size, base_dir.string())
                          : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
                                                       size, base_dir.string());
-  if (!ok) throw InputError(file, "", "cannot read mesh: " + one_line(err));
+  if (!ok) throw InputError(file, json_error_place(err), "cannot read mesh: " + one_line(err));
   return model;
 }
 

@@ -44,7 +44,7 @@ Mesh load_mesh_file(const std::filesystem::path& path) {
 
   std::vector<unsigned char> bytes = mesh_detail::read_file_bytes(path, file);
   if (gzipped) bytes = mesh_detail::gunzip_bytes(bytes, file);
-  if (bytes.empty()) throw InputError(file, "", "cannot read mesh: file is empty");
+  if (bytes.empty()) throw InputError(file, "byte 0", "cannot read mesh: file is empty");
   if (gltf) return mesh_detail::load_gltf_bytes(bytes, ext == ".glb", path.parent_path(), file);
   if (ply) return mesh_detail::load_ply_bytes(bytes, file);
   return mesh_detail::load_assimp_bytes(bytes, ext.substr(1), file);

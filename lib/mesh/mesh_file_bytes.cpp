@@ -73,7 +73,8 @@ std::vector<unsigned char> gunzip_bytes(const std::vector<unsigned char>& gz, co
       zs.avail_in = static_cast<uInt>(std::min<std::size_t>(gz.size() - fed, 1u << 30));
       fed += zs.avail_in;
     }
-    if (zs.avail_in == 0) throw InputError(file, "", "cannot read mesh: truncated gzip data");
+    if (zs.avail_in == 0)
+      throw InputError(file, "byte " + std::to_string(gz.size()), "cannot read mesh: truncated gzip data");
     make_room(out, zs, file);
     const int rc = inflate(&zs, Z_NO_FLUSH);
     if (rc == Z_STREAM_END) {
@@ -81,7 +82,7 @@ std::vector<unsigned char> gunzip_bytes(const std::vector<unsigned char>& gz, co
       if (zs.avail_in > 0 && !another_member(zs)) break;
       inflateReset(&zs);  // concatenated .gz files: the next member follows
     } else if (rc != Z_OK && rc != Z_BUF_ERROR) {
-      throw InputError(file, "",
+      throw InputError(file, "byte " + std::to_string(fed - zs.avail_in),
                        std::string("cannot read mesh: corrupt gzip data (") +
                            (zs.msg ? zs.msg : "zlib error " + std::to_string(rc)) + ")");
     }

@@ -31,4 +31,12 @@ Mesh load_ply_bytes(const std::vector<unsigned char>& bytes, const std::string& 
 // OBJ, OFF, STL through Assimp; `extension` is the format hint without the dot ("obj").
 Mesh load_assimp_bytes(const std::vector<unsigned char>& bytes, const std::string& extension, const std::string& file);
 
+// GLB and binary STL: the sizes the header claims fit the file, else InputError at "byte N".
+void check_glb_sizes(const std::vector<unsigned char>& bytes, const std::string& file);
+void check_stl_sizes(const std::vector<unsigned char>& bytes, const std::string& file);
+
+// The "line N" of the first OBJ or ASCII STL line that cannot be right (a vertex without three
+// numbers, an OBJ face index out of range); "" when none is found.
+std::string locate_text_mesh_problem(const std::vector<unsigned char>& bytes, const std::string& extension);
+
 }  // namespace pv::mesh_detail
