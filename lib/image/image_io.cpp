@@ -2,8 +2,6 @@
 #include "image/oiio_module.h"
 #include "image/srgb.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -11,8 +9,10 @@
 #include <cmath>
 #include <system_error>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/version.h"
 
@@ -143,21 +143,16 @@ void oiio_write_image(const Image& image, const std::filesystem::path& path, Ima
   std::error_code ec;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
   if (ec) throw RuntimeFailure(path.string() + ": cannot create the output folder: " + ec.message());
-  // ".NAME.tmpPID" beside the target (appended piecewise: GCC 12 warns falsely on "." + string).
-  std::string tmp_name = ".";
-  tmp_name += path.filename().string();
-  tmp_name += ".tmp" + std::to_string(::getpid());
-  const std::filesystem::path tmp = path.parent_path() / tmp_name;
+  // Encoded in memory, then written with every write checked: OIIO's PNG writer does not report
+  // a failed write (a full disk), which would leave a cut file in place of the image.
+  std::vector<unsigned char> encoded;
+  OIIO::Filesystem::IOVecOutput memory(encoded);
   auto out = OIIO::ImageOutput::create(format == ImageFormat::Exr ? "openexr" : "png");
   if (!out) throw RuntimeFailure(path.string() + ": no OpenImageIO writer: " + OIIO::geterror());
-  bool ok = out->open(tmp.string(), spec) && out->write_image(pixel_type, pixels);
+  bool ok = out->set_ioproxy(&memory) && out->open(path.string(), spec) && out->write_image(pixel_type, pixels);
   ok = out->close() && ok;
-  if (ok) std::filesystem::rename(tmp, path, ec);
-  if (!ok || ec) {
-    const std::string reason = ok ? ec.message() : out->geterror();
-    std::filesystem::remove(tmp, ec);
-    throw RuntimeFailure(path.string() + ": cannot write the image: " + reason);
-  }
+  if (!ok) throw RuntimeFailure(path.string() + ": cannot encode the image: " + out->geterror());
+  write_bytes_atomically(path, {reinterpret_cast<const char*>(encoded.data()), encoded.size()}, "the image");
 }
 
 }  // namespace pv::oiio_module
