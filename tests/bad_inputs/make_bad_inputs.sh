@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# Writes the bad inputs that are binary or made from polyview's own output into OUT_DIR (the
+# build folder): a PNG claiming 100000x100000, truncated PNG/EXR/PLY/GLB/gzip files, manifests.
+# Usage: make_bad_inputs.sh POLYVIEW SOURCE_DIR OUT_DIR
+set -euo pipefail
+polyview="$1" src="$2" out="$3"
+rm -rf "$out" && mkdir -p "$out"
+
+# Bytes from hex text ("89 50 4e 47").
+bytes() { for h in $*; do printf "\\x$h"; done; }
+be32() { printf '%08x' "$1" | sed 's/../& /g'; }
+# A PNG chunk: length, type, data, CRC-32 of type + data (gzip's trailer holds the CRC, little-endian).
+chunk() {
+  local type="$1" data_hex="$2" crc
+  crc=$( { printf '%s' "$type"; bytes $data_hex; } | gzip -c | tail -c 8 | head -c 4 | od -An -tx1)
+  bytes $(be32 $(( $(wc -w <<<"$data_hex") ))); printf '%s' "$type"; bytes $data_hex
+  bytes $(echo $crc | awk '{print $4, $3, $2, $1}')
+}
+# A PNG whose IHDR claims WIDTH x HEIGHT RGBA 8-bit, with one tiny IDAT.
+png_claiming() {
+  bytes 89 50 4e 47 0d 0a 1a 0a
+  chunk IHDR "$(be32 "$1") $(be32 "$2") 08 06 00 00 00"
+  chunk IDAT "78 9c 63 00 00 00 01 00 01"
+  chunk IEND ""
+}
+png_claiming 100000 100000 > "$out/huge.png"
+png_claiming 0 48 > "$out/zero_width.png"
+
+# Real images from polyview, then cut short.
+"$polyview" render "$src/scenes/good.json" -o "$out/good.png" > /dev/null
+"$polyview" render "$src/scenes/good.json" -o "$out/good.exr" > /dev/null
+"$polyview" render "$src/scenes/good.json" -D /output/width=96 -o "$out/good_96.png" > /dev/null
+"$polyview" render "$src/scenes/good.json" -D /output/width=128 -D /output/height=64 -o "$out/pano.png" > /dev/null
+rm -f "$out"/*.record.json
+head -c 600 "$out/good.png" > "$out/truncated.png"
+head -c 2000 "$out/good.exr" > "$out/truncated.exr"
+head -c 400 "$out/good.exr" > "$out/truncated_header.exr"
+printf 'not an image at all\n' > "$out/text.png"
+
+# A binary PLY cut in the middle of its second vertex row (3 floats = 12 bytes a row).
+{ printf 'ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n'
+  printf 'property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n'
+  head -c 18 /dev/zero; } > "$out/ply_binary_truncated.ply"
+# A gzip PLY cut short, and a GLB cut inside its binary chunk.
+gzip -c "$src/meshes/ply_index_out_of_range.ply" | head -c 40 > "$out/truncated.ply.gz"
+# A binary STL whose 80-byte header and count claim 1000 triangles, with one only.
+{ head -c 80 /dev/zero; bytes e8 03 00 00; head -c 50 /dev/zero; } > "$out/stl_binary_truncated.stl"
+# A GLB cut inside its binary chunk: the JSON chunk of a real one, then only part of the data.
+glb="${POLYVIEW_DATA:-$HOME/.cache/polyview-data}/assimp/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb"
+if [ -f "$glb" ]; then
+  json_length=$(od -An -tu4 -j 12 -N 4 "$glb" | tr -d ' ')
+  head -c $((20 + json_length + 8 + 100)) "$glb" > "$out/glb_truncated.glb"
+fi
+
+# Object movies: each committed manifest with the views' images (64x48 RGBA, one 96x48, the huge
+# header) beside it.
+for dir in "$src"/manifests/*/; do
+  case_dir="$out/manifests/$(basename "$dir")"
+  mkdir -p "$case_dir" && cp "$dir/manifest.json" "$case_dir/"
+  cp "$out/good.png" "$case_dir/a.png" && cp "$out/good.png" "$case_dir/b.png"
+  cp "$out/good_96.png" "$case_dir/wide.png" && cp "$out/huge.png" "$case_dir/huge.png"
+done
