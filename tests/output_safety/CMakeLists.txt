@@ -1,0 +1,8 @@
+# Output safety (run_output_safety.sh): names stay in the output folder, files are replaced
+# atomically, a read-only folder or a full disk fails cleanly (these two skip without mount).
+foreach(part escape atomic read_only full_disk)
+  add_test(NAME output_safety_${part}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_output_safety.sh $<TARGET_FILE:polyview>
+                   ${PROJECT_SOURCE_DIR}/tests/bad_inputs/scenes/good.json ${CMAKE_CURRENT_BINARY_DIR}/${part} ${part})
+  set_tests_properties(output_safety_${part} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+endforeach()
