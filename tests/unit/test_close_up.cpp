@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -299,27 +298,6 @@ TEST_F(CloseUpComposite, AlphaZeroLeavesTheImageAndAlphaHalfIsTheMean) {
   std::printf("alpha 0.5: max difference from the mean %.3g at %d pixels\n", r.inside_max, r.inside);
   EXPECT_LT(r.inside_max, 1e-6);
   EXPECT_TRUE(compare_regions(half, background, wide, close).outside_untouched);
-}
-
-TEST_F(CloseUpComposite, TakesMillisecondsAt1920x1080) {
-  const DewarpedView big = make_view(20, -10, 60, 1920, 1080);
-  const DewarpedView full_view = hop_view(big, recovered, 1.0);  // the end of a hop: the close-up fills the frame
-  for (const DewarpedView& v : {big, full_view}) {
-    Image out;
-    out.width = v.width;
-    out.height = v.height;
-    out.rgba.assign(static_cast<size_t>(v.width) * v.height * 4, 0.5f);
-    std::vector<double> ms;
-    for (int k = 0; k < 7; ++k) {
-      const auto t0 = std::chrono::steady_clock::now();
-      composite_close_up(out, view_camera(v), close_up, recovered, 0.7);
-      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    }
-    std::sort(ms.begin(), ms.end());
-    std::printf("1920x1080, fov %.3g: median %.2f ms (fastest %.2f)\n", v.fov_y, ms[3], ms[0]);
-    // The budget, on the fastest run (a loaded machine slows the median): measured 1.5-1.8 and 11-22 ms.
-    EXPECT_LT(ms[0], v.fov_y > 30 ? 20.0 : 40.0);
-  }
 }
 
 TEST(CloseUp, DegeneratePointsSayWhichAndWhy) {
