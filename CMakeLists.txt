@@ -12,6 +12,7 @@ endif()
 
 option(POLYVIEW_BUILD_TESTS "Build unit and golden tests" ON)
 option(POLYVIEW_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(POLYVIEW_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only; instruments every library)" OFF)
 
 # Every dependency through find_package or pkg-config (all from Debian 12).
 find_package(PkgConfig REQUIRED)
@@ -33,6 +34,18 @@ find_package(Qhull REQUIRED CONFIG)     # libqhull-dev: the spherical triangulat
 # (calib3d) and, from libopencv-contrib-dev, the global smoother (ximgproc) for disparity (lib/ibr).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d ximgproc)
 
+# A fuzzing build is its own build tree (docs/FUZZING.md): every library, the image module
+# included, gets coverage instrumentation for libFuzzer and the ASan and UBSan checks; the
+# harnesses in tests/fuzz add libFuzzer's main. A UBSan report stops the run like a crash.
+if(POLYVIEW_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "POLYVIEW_FUZZ needs clang (CC=clang CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Warnings as an interface target, not global flags.
 add_library(polyview_warnings INTERFACE)
 target_compile_options(polyview_warnings INTERFACE -Wall -Wextra -Wshadow -Wno-missing-field-initializers)
@@ -48,6 +61,9 @@ if(POLYVIEW_BUILD_TESTS)
   add_subdirectory(tests/unit)
   add_subdirectory(tests/golden)
   add_subdirectory(tests/slurm)
+endif()
+if(POLYVIEW_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(POLYVIEW_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

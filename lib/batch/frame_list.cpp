@@ -17,8 +17,9 @@ long long parse_count(std::string_view text) {
   return value;
 }
 
-// The most frames one list may name: a typo like 0-9999999999 must not allocate gigabytes.
-constexpr long long kMaxFrames = 10'000'000;
+// The most frames one list may name (11.5 hours at 24 fps): a typo like 0-99999999 must neither
+// allocate gigabytes nor take seconds to check for repeats.
+constexpr long long kMaxFrames = 1'000'000;
 
 }  // namespace
 
@@ -55,7 +56,7 @@ std::vector<int> parse_frame_list(const std::string& text, const std::string& op
       if (first < 0) fail(item, "is not a whole number >= 0");
     }
     if (static_cast<long long>(frames.size()) + (last - first) / step + 1 > kMaxFrames)
-      fail(item, "makes more than 10000000 frames");
+      fail(item, "makes more than " + std::to_string(kMaxFrames) + " frames");
     for (long long f = first; f <= last; f += step) {
       if (!seen.insert(static_cast<int>(f)).second) fail(item, "repeats frame " + std::to_string(f));
       frames.push_back(static_cast<int>(f));

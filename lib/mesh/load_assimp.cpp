@@ -27,6 +27,12 @@ namespace {
 // minute. A vertex line takes at least 6 bytes ("0 0 0\n") and a face at least 4 ("1 0\n"),
 // so counts that the file cannot hold are refused first.
 void check_off_counts(const std::vector<unsigned char>& bytes, const std::string& file) {
+  // OFF is text. Assimp 5.2.5's OFF reader crashed (SEGV inside Importer::ReadFile) on a fuzzed
+  // cube with NUL bytes inside two face lines, and read the same file without them
+  // (tests/fuzz/crashers/fuzz_mesh/off-nul-bytes-in-faces.off).
+  if (const auto nul = std::find(bytes.begin(), bytes.end(), 0); nul != bytes.end())
+    throw InputError(file, "byte " + std::to_string(nul - bytes.begin()),
+                     "cannot read mesh: a NUL byte in an OFF file; expected text");
   std::string text(reinterpret_cast<const char*>(bytes.data()), std::min<std::size_t>(bytes.size(), 4096));
   std::istringstream header(text);
   std::string token;

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "scene/animation.h"
+#include "scene/json_fields.h"
 #include "scene/scene_source.h"
 
 namespace pv {
@@ -111,7 +112,7 @@ Json track_value(const Track& track, int frame) {
 
 void apply_orbit(const Orbit& orbit, int frame, Json& document, const std::string& file) {
   const Json::json_pointer at(orbit.camera);
-  if (!document.contains(at) || !document.at(at).is_object())
+  if (!json_contains(document, at) || !document.at(at).is_object())
     throw InputError(file, orbit.where + "/camera",
                      "\"" + orbit.camera + "\" is not a camera object at frame " + std::to_string(frame));
   Json& camera = document.at(at);
@@ -137,7 +138,7 @@ Json animate_document(const Json& document, const Animation& animation, int fram
   out.erase("animation");
   for (const Track& track : animation.tracks) {
     const Json::json_pointer at(track.target);
-    if (!out.contains(at.parent_pointer()))
+    if (!json_contains(out, at.parent_pointer()))
       throw InputError(file, track.where + "/target",
                        "\"" + track.target + "\" points to nothing at frame " + std::to_string(frame));
     out[at] = track_value(track, frame);

@@ -64,6 +64,14 @@ std::string nearest_name(std::string_view name, const std::vector<std::string>& 
   return best;
 }
 
+bool json_contains(const Json& document, const Json::json_pointer& pointer) {
+  try {
+    return document.contains(pointer);
+  } catch (const Json::exception&) {  // out_of_range.404 for an empty array token (nlohmann 3.11)
+    return false;
+  }
+}
+
 Json read_json_file(const std::filesystem::path& path, const std::string& what) {
   const std::string file = path.string();
   if (!std::filesystem::is_regular_file(path)) throw InputError(file, "", what + " not found");

@@ -44,10 +44,10 @@ nlohmann::json::json_pointer read_target(JsonFields& f, std::string_view key, co
   }
   if (pointer.empty()) f.fail(key, "is the whole scene; expected a pointer to one value");
   const auto parent = pointer.parent_pointer();
-  if (!document.contains(parent) || !(document.at(parent).is_object() || document.at(parent).is_array()))
+  if (!json_contains(document, parent) || !(document.at(parent).is_object() || document.at(parent).is_array()))
     f.fail(key, quoted(text) + " points to nothing: " + (parent.empty() ? "/" : parent.to_string()) +
                     " is not in the scene");
-  if (document.at(parent).is_array() && !document.contains(pointer))
+  if (document.at(parent).is_array() && !json_contains(document, pointer))
     f.fail(key, quoted(text) + " points past the end of the array " + parent.to_string());
   if (changes_what_is_loaded(pointer))
     f.fail(key, quoted(text) +
@@ -91,7 +91,7 @@ Orbit read_orbit(JsonFields& f, const Json& document, const Animation& animation
   orbit.where = f.pointer();
   if (!f.has("camera")) f.fail("camera", "is missing; expected the JSON pointer of a camera, such as \"/camera\"");
   const auto camera = read_target(f, "camera", document);
-  if (!document.contains(camera) || !document.at(camera).is_object() || !document.at(camera).contains("eye"))
+  if (!json_contains(document, camera) || !document.at(camera).is_object() || !document.at(camera).contains("eye"))
     f.fail("camera", quoted(camera.to_string()) + " is not a camera with an \"eye\"");
   orbit.camera = camera.to_string();
   orbit.center = f.vec3("center", orbit.center);

@@ -36,11 +36,11 @@ ValueOverride parse_override(const std::string& text, const std::string& option)
 void apply_override(Json& document, const ValueOverride& o, const std::string& file) {
   const Json::json_pointer at(o.pointer);
   const Json::json_pointer parent = at.parent_pointer();
-  const std::string why = !document.contains(parent)
+  const std::string why = !json_contains(document, parent)
                               ? (parent.empty() ? std::string("/") : parent.to_string()) + " is not in the scene"
                           : !(document.at(parent).is_object() || document.at(parent).is_array())
                               ? parent.to_string() + " is a value, not an object or array"
-                          : document.at(parent).is_array() && !document.contains(at)
+                          : document.at(parent).is_array() && !json_contains(document, at)
                               ? "the array " + parent.to_string() + " has no such index"
                               : "";
   if (!why.empty()) throw InputError(file, o.pointer, "points to nothing: " + why + " (set by " + o.origin + ")");

@@ -52,3 +52,13 @@ pv_unit_test(test_augment SOURCES test_augment.cpp LIBS pv_augment)
 pv_unit_test(test_pano_cli SOURCES test_pano_cli.cpp LIBS pv_pano nlohmann_json::nlohmann_json)
 target_compile_definitions(test_pano_cli PRIVATE POLYVIEW_BINARY="$<TARGET_FILE:polyview>")
 add_dependencies(test_pano_cli polyview)
+# The fuzzers' crashing inputs (tests/fuzz/crashers/) through the harnesses' entry points, in
+# the normal build (no libFuzzer: PV_FUZZ_NO_MAIN leaves their main out).
+set(fuzz_dir ${PROJECT_SOURCE_DIR}/tests/fuzz)
+pv_unit_test(test_fuzz_regressions SOURCES test_fuzz_regressions.cpp ${fuzz_dir}/fuzz_input_file.cpp
+             ${fuzz_dir}/fuzz_scene.cpp ${fuzz_dir}/fuzz_scene_source.cpp ${fuzz_dir}/fuzz_override.cpp
+             ${fuzz_dir}/fuzz_mesh.cpp ${fuzz_dir}/fuzz_object_movie.cpp ${fuzz_dir}/fuzz_image.cpp
+             ${fuzz_dir}/fuzz_frame_list.cpp
+             LIBS pv_scene pv_mesh pv_ibr pv_image pv_batch)
+target_compile_definitions(test_fuzz_regressions PRIVATE PV_FUZZ_NO_MAIN)
+target_include_directories(test_fuzz_regressions PRIVATE ${fuzz_dir})
