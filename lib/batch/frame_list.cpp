@@ -73,7 +73,7 @@ std::string describe_frames(const std::vector<int>& frames) {
     while (j < frames.size() && frames[j] == frames[j - 1] + 1) ++j;
     if (!out.empty()) out += ',';
     out += std::to_string(frames[i]);
-    if (j - i > 1) out += "-" + std::to_string(frames[j - 1]);
+    if (j - i > 1) out.append(1, '-').append(std::to_string(frames[j - 1]));  // not "-" + ...: GCC 12 -Wrestrict
     i = j;
   }
   return out;
