@@ -19,16 +19,6 @@ std::string source_key(const OmPlacement& p) {
   return p.object_movie + (p.views == OmViewChoice::Nearest ? "|nearest" : "|morph");
 }
 
-// The alpha channel alone: the shadow map (a quarter of the pixels to warp and blur).
-Image alpha_only(const Image& view) {
-  Image out;
-  out.width = view.width;
-  out.height = view.height;
-  out.rgba.assign(view.rgba.size(), 0.0f);
-  for (size_t i = 3; i < view.rgba.size(); i += 4) out.rgba[i] = view.rgba[i];
-  return out;
-}
-
 // Rethrows an object movie's error with the placement that asked for it.
 template <typename F>
 auto for_placement(const std::string& where, const std::string& scene_file, F f) -> decltype(f()) {
@@ -53,8 +43,6 @@ AugmentedRenderer::AugmentedRenderer(const Scene& scene, std::unique_ptr<GlConte
     if (sources_.count(key)) continue;
     for_placement(pointer(i), scene.file, [&] {
       ObjectMovie om = load_object_movie(p.object_movie);
-      if (!om.has_base_z && !estimated_base_z_.count(p.object_movie))
-        estimated_base_z_[p.object_movie] = object_base_z(om);
       sources_[key] = std::make_unique<OmViewSource>(
           std::move(om), p.views, [](const std::string& note) { std::fprintf(stderr, "note: %s\n", note.c_str()); });
       return 0;
@@ -77,6 +65,13 @@ AugmentedRenderer::~AugmentedRenderer() = default;
 
 std::string AugmentedRenderer::pointer(size_t placement) const {
   return "/augmented_panorama/placements/" + std::to_string(placement);
+}
+
+double AugmentedRenderer::base_z_of(size_t placement) {
+  const std::string& folder = scene_.augmented.placements[placement].object_movie;
+  const auto known = base_z_.find(folder);
+  if (known != base_z_.end()) return known->second;
+  return base_z_[folder] = object_base_z(source_of(placement).object_movie());  // may read views: once per OM
 }
 
 OmViewSource& AugmentedRenderer::source_of(size_t placement) {
@@ -108,8 +103,7 @@ void AugmentedRenderer::set_scene(const Scene& scene) {
   }
   for (size_t i = 0; i < a.placements.size(); ++i) {
     const OmPlacement& p = a.placements[i];
-    const ObjectMovie& om = source_of(i).object_movie();
-    const double base_z = p.has_base_z ? p.base_z : om.has_base_z ? om.base_z : estimated_base_z_.at(p.object_movie);
+    const double base_z = p.has_base_z ? p.base_z : base_z_of(i);
     info_.base_z.push_back(base_z);
     info_.objects.push_back(place_object(info_.srfs[size_t(p.srf)], p, base_z));
   }
@@ -149,8 +143,7 @@ void AugmentedRenderer::draw_shadows(Image& image, const PinholeCamera& camera) 
     });
     const glm::dmat3 h =
         view_homography(camera, shadow_points(object, map, light, shadow_plane(srf, s.plane), info_.base_z[i]));
-    const WarpedLayer layer =
-        warp_layer(alpha_only(map.image), h, image.width, image.height, s.softness * map.image.height);
+    const WarpedLayer layer = warp_layer(map.image, h, image.width, image.height, s.softness * map.image.height);
     darken(image, layer, s.opacity);
   }
 }

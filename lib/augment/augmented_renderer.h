@@ -45,10 +45,10 @@ class AugmentedRenderer : public FrameRenderer {
   const AugmentedFrameInfo& info() const { return info_; }
   // Novel views morphed so far, over every object movie.
   int morphs() const;
-  const ContextInfo& context_info() const { return context_->info(); }
 
  private:
   OmViewSource& source_of(size_t placement);
+  double base_z_of(size_t placement);  // the manifest's, else estimated from the masks
   void draw_shadows(Image& image, const PinholeCamera& camera);
   void draw_objects(Image& image, const PinholeCamera& camera);
   std::string pointer(size_t placement) const;
@@ -58,7 +58,7 @@ class AugmentedRenderer : public FrameRenderer {
   Panorama panorama_;
   std::unique_ptr<PanoramaDewarper> dewarper_;
   std::map<std::string, std::unique_ptr<OmViewSource>> sources_;  // by folder and view choice
-  std::map<std::string, double> estimated_base_z_;                // by folder
+  std::map<std::string, double> base_z_;                          // the OM's base_z, by folder
   std::vector<CloseUp> close_ups_;   // images at the scene's exposure (close_up_raw_ scaled)
   std::vector<Image> close_up_raw_;  // as read: linear, in the panorama's units
   double close_up_exposure_ = 0.0;

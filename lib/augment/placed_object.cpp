@@ -16,10 +16,6 @@ PlacedObject place_object(const SrfSolution& srf, const OmPlacement& placement, 
   return o;
 }
 
-glm::dvec3 orf_point(const PlacedObject& o, const glm::dvec3& p) {
-  return glm::transpose(o.orientation) * (p - o.center) / o.scale;
-}
-
 glm::dvec3 orf_direction(const PlacedObject& o, const glm::dvec3& d) {
   return glm::normalize(glm::transpose(o.orientation) * d);
 }

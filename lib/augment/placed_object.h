@@ -21,8 +21,7 @@ struct PlacedObject {
 // the object stands on it whatever its scale and rotation.
 PlacedObject place_object(const SrfSolution& srf, const OmPlacement& placement, double base_z);
 
-// A PRF point in the ORF, and a PRF direction in the ORF (unit).
-glm::dvec3 orf_point(const PlacedObject& object, const glm::dvec3& prf_point);
+// A PRF direction in the ORF (unit), and an ORF point in the PRF.
 glm::dvec3 orf_direction(const PlacedObject& object, const glm::dvec3& prf_direction);
 glm::dvec3 prf_point(const PlacedObject& object, const glm::dvec3& orf_point);
 

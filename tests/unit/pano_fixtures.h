@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "pano/dewarped_view.h"
 #include "pano/pano_mapping.h"
 #include "pano/panorama.h"
 
@@ -33,6 +34,11 @@ inline pv::Panorama smooth_panorama(int width, int height) {
       px[3] = 1.0f;
     }
   return p;
+}
+
+// A dewarped view with a vertical field of view (no focal length in pixels).
+inline pv::DewarpedView make_view(double pan, double tilt, double fov, int w, int h) {
+  return {pan, tilt, fov, 0.0, w, h};
 }
 
 inline const char* kInteriorExr = "/usr/share/blender/datafiles/studiolights/world/interior.exr";

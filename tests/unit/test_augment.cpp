@@ -50,7 +50,7 @@ pv::OmPlacement placement(const std::string& om, glm::dvec2 position, double sca
 }
 
 // The centroid of the pixels brighter than the background by more than `threshold`.
-glm::dvec2 bright_centroid(const pv::Image& image, float background, float threshold, double* mass = nullptr) {
+glm::dvec2 bright_centroid(const pv::Image& image, float background, float threshold) {
   glm::dvec2 sum(0.0);
   double total = 0.0;
   for (int y = 0; y < image.height; ++y)
@@ -58,7 +58,6 @@ glm::dvec2 bright_centroid(const pv::Image& image, float background, float thres
       const double w = image.rgba[(size_t(y) * image.width + x) * 4] - background;
       if (w > threshold) sum += w * glm::dvec2(x, y), total += w;
     }
-  if (mass) *mass = total;
   return total > 0.0 ? sum / total : glm::dvec2(-1.0);
 }
 

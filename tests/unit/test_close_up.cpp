@@ -18,15 +18,7 @@
 namespace pv {
 namespace {
 
-DewarpedView make_view(double pan, double tilt, double fov, int w, int h) {
-  DewarpedView v;
-  v.pan = pan;
-  v.tilt = tilt;
-  v.fov_y = fov;
-  v.width = w;
-  v.height = h;
-  return v;
-}
+using pv_test::make_view;
 
 // Where a close-up pixel is seen in the wide view, through its true ray.
 glm::dvec2 true_view_pixel(const DewarpedView& wide, const DewarpedView& close, const glm::dvec2& px) {

@@ -59,15 +59,7 @@ class DewarpGpu : public ::testing::Test {
 };
 GlContext* DewarpGpu::context_ = nullptr;
 
-DewarpedView make_view(double pan, double tilt, double fov, int w, int h) {
-  DewarpedView v;
-  v.pan = pan;
-  v.tilt = tilt;
-  v.fov_y = fov;
-  v.width = w;
-  v.height = h;
-  return v;
-}
+using pv_test::make_view;
 
 TEST_F(DewarpGpu, MatchesTheCpuReferenceWhereItMagnifies) {
   // 512x256: a texel is 0.70 degrees; these views have 0.16-0.21 degree pixels (mip level 0).
