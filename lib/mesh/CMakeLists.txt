@@ -5,6 +5,7 @@ add_library(pv_mesh STATIC
   gltf_accessors.cpp
   load_ply.cpp
   ply_header.cpp
+  assimp_single_file_io.cpp
   load_assimp.cpp
   binary_mesh_sizes.cpp
   text_mesh_lines.cpp

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "mesh/assimp_single_file_io.h"
 #include "mesh/mesh_build.h"
 #include "mesh/mesh_loaders.h"
 
@@ -119,7 +120,11 @@ Mesh import_assimp(const std::vector<unsigned char>& bytes, const std::string& e
   if (extension == "off") check_off_counts(bytes, file);
   if (extension == "stl") check_stl_sizes(bytes, file);
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, extension.c_str());
+  // Not ReadFileFromMemory: its IOSystem let an OBJ's mtllib reread the OBJ as a material file
+  // (an out-of-bounds write in Assimp) or open any path (assimp_single_file_io.h).
+  const std::string name = "mesh." + extension;
+  importer.SetIOHandler(new SingleFileIOSystem(bytes, name));  // the importer owns it
+  const aiScene* scene = importer.ReadFile(name, 0);
   if (!scene) fail(file, importer.GetErrorString());
   check_structure(*scene, file);
   // Assimp's OBJ and STL importers give every face corner its own vertex; joining identical ones

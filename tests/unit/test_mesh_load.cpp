@@ -654,6 +654,18 @@ TEST_F(MeshLoad, AssimpSamplesThatLoadByDesign) {
   EXPECT_EQ(off.indices.size() / 3, 2u);
 }
 
+TEST_F(MeshLoad, ObjMaterialLibrariesAreNeverOpened) {
+  // polyview uses no materials. Through ReadFileFromMemory, an mtllib that could not be found made
+  // Assimp reparse the OBJ itself as the material file, and a `disp` line at its end then
+  // crashed Assimp's MTL parser (fuzz_mesh); one that could be found was opened from anywhere.
+  const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  write_bytes(scratch("reread.obj"), "mtllib none.mtl\n" + triangle + "disp");
+  EXPECT_EQ(pv::load_mesh_file(scratch("reread.obj")).indices.size(), 3u);
+  write_bytes(scratch("bad.mtl"), "newmtl a\ndisp");
+  write_bytes(scratch("named.obj"), "mtllib " + scratch("bad.mtl").string() + "\n" + triangle);
+  EXPECT_EQ(pv::load_mesh_file(scratch("named.obj")).indices.size(), 3u);
+}
+
 // ---------------------------------------------------------------- paths
 
 TEST_F(MeshLoad, PathProblems) {
