@@ -2,10 +2,13 @@
 // one-line messages and exit codes (0 ok, 1 retryable failure, 2 bad input).
 #include <cstdio>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/malloc_tuning.h"
+#include "core/resource_limits.h"
 #include "core/version.h"
 
 int main(int argc, char** argv) {
@@ -14,6 +17,12 @@ int main(int argc, char** argv) {
   CLI::App app{"polyview: headless batch renderer for non-linear perspectives and augmented panoramas"};
   app.set_version_flag("--version", std::string("polyview ") + pv::kPolyviewVersion);
   app.require_subcommand(1);
+  // --limit is the main app's, given anywhere: subcommands pass what they do not know up to it.
+  app.fallthrough();
+  std::vector<std::string> limits;
+  app.add_option("--limit", limits,
+                 "NAME=N: change a resource limit (repeatable; after POLYVIEW_LIMITS): image_pixels, mesh_bytes, "
+                 "mesh_vertices, mesh_triangles, job_items, job_pixel_samples (docs/LIMITS.md)");
   std::map<const CLI::App*, Runner> runners;
   for (auto add : {add_render_command, add_validate_command, add_project_command, add_compare_command, add_info_command,
                    add_plan_command, add_verify_command, add_check_command, add_contact_command, add_om_command,
@@ -28,6 +37,8 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitBadInput;
   }
   try {
+    pv::set_resource_limits_from_environment();
+    for (const std::string& assignment : limits) pv::set_resource_limit(assignment, "--limit");
     return runners.at(app.get_subcommands().front())();
   } catch (const pv::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

@@ -3,6 +3,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "batch/job_work.h"
+#include "batch/task_selection.h"
 #include "cli/commands.h"
 #include "cli/job_options.h"
 
@@ -17,6 +19,10 @@ struct PlanParams {
 int run_plan(const PlanParams& p) {
   const JobPlan plan = plan_from_params(p.job);
   const int tasks = task_count(plan.items.size(), p.job.chunk_size);
+  TaskSelection chunks;  // each task's share, as `render --task-index t` will check it
+  chunks.chunk_size = p.job.chunk_size;
+  for (chunks.task_index = 0; chunks.task_index < tasks; ++chunks.task_index)
+    check_job_work(plan, select_items(plan.items.size(), chunks), "task " + std::to_string(chunks.task_index));
   if (p.json)
     std::printf("%s\n", nlohmann::json{{"items", plan.items.size()},
                                        {"chunk_size", p.job.chunk_size},

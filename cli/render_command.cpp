@@ -2,6 +2,7 @@
 // (or this task's share of them) and prints each file written.
 #include <cstdio>
 
+#include "batch/job_work.h"
 #include "batch/run_job.h"
 #include "cli/backend_option.h"
 #include "cli/commands.h"
@@ -22,6 +23,7 @@ int run_render(const RenderParams& p) {
   const JobPlan plan = plan_from_params(p.job);
   const TaskSelection selection = selection_from_params(p.job);
   const std::vector<size_t> items = select_items(plan.items.size(), selection);
+  check_job_work(plan, items, "this run");
   ProgressLog log(p.log == "json" ? LogStyle::Json : p.log == "quiet" ? LogStyle::Quiet : LogStyle::Auto, stderr);
   RunOptions options;
   options.backend = backend_from_option(p.backend);

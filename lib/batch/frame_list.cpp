@@ -4,6 +4,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/resource_limits.h"
 
 namespace pv {
 namespace {
@@ -16,10 +17,6 @@ long long parse_count(std::string_view text) {
   if (ec != std::errc() || end != text.data() + text.size()) return -1;
   return value;
 }
-
-// The most frames one list may name (11.5 hours at 24 fps): a typo like 0-99999999 must neither
-// allocate gigabytes nor take seconds to check for repeats.
-constexpr long long kMaxFrames = 1'000'000;
 
 }  // namespace
 
@@ -55,8 +52,11 @@ std::vector<int> parse_frame_list(const std::string& text, const std::string& op
       first = last = parse_count(range);
       if (first < 0) fail(item, "is not a whole number >= 0");
     }
-    if (static_cast<long long>(frames.size()) + (last - first) / step + 1 > kMaxFrames)
-      fail(item, "makes more than " + std::to_string(kMaxFrames) + " frames");
+    // The job_items limit (a million frames by default, 11.5 hours at 24 fps): a typo like
+    // 0-99999999 must neither allocate gigabytes nor take seconds to check for repeats.
+    const long long limit = resource_limits().job_items;
+    if (static_cast<long long>(frames.size()) + (last - first) / step + 1 > limit)
+      fail(item, "makes more frames than " + limit_text("job_items", limit));
     for (long long f = first; f <= last; f += step) {
       if (!seen.insert(static_cast<int>(f)).second) fail(item, "repeats frame " + std::to_string(f));
       frames.push_back(static_cast<int>(f));

@@ -6,13 +6,11 @@
 #include "batch/frame_list.h"
 #include "batch/output_pattern.h"
 #include "core/error.h"
+#include "core/resource_limits.h"
 #include "render/scene_structure.h"
 
 namespace pv {
 namespace {
-
-// The most items one job may have: sweeps multiply, and a typo must not plan for hours.
-constexpr size_t kMaxItems = 1'000'000;
 
 std::string value_text(const nlohmann::json& value) {
   return value.is_string() ? value.get<std::string>() : value.dump();
@@ -57,10 +55,12 @@ JobPlan plan_job(const JobOptions& options) {
     sweeps.push_back(parse_sweep(text));
     combinations *= static_cast<double>(sweeps.back().values.size());
   }
-  if (combinations > static_cast<double>(kMaxItems))
+  // The job_items limit: sweeps multiply, and a typo must not plan for hours.
+  const long long max_items = resource_limits().job_items;
+  if (combinations > static_cast<double>(max_items))
     throw InputError("", "--sweep",
-                     "makes " + std::to_string(static_cast<long long>(combinations)) +
-                         " combinations; the limit is 1000000 items per job (split the sweep)");
+                     "makes " + std::to_string(static_cast<long long>(combinations)) + " combinations, more than " +
+                         limit_text("job_items", max_items) + "; or split the sweep");
   const SceneSource base = load_scene_source(options.scene, overrides);
   const std::string scene_name = std::filesystem::path(options.scene).stem().string();
   std::map<std::string, size_t> writers;  // output -> item, to find collisions
@@ -76,8 +76,10 @@ JobPlan plan_job(const JobOptions& options) {
     const size_t c = plan.combos.size() - 1;
     const std::vector<int> frames = job_frames(options, plan.combos[c].animation);
     if (c == 0) plan.frames = frames;
-    if (plan.combos.size() * frames.size() > kMaxItems)
-      throw InputError("", "--frames", "with the sweeps makes more than 1000000 items per job; split the job");
+    if (static_cast<double>(plan.combos.size()) * static_cast<double>(frames.size()) > static_cast<double>(max_items))
+      throw InputError("", "--frames",
+                       "with the sweeps makes " + std::to_string(plan.combos.size() * frames.size()) +
+                           " items, more than " + limit_text("job_items", max_items) + "; or split the job");
     const std::string structure = scene_structure(combo_base_scene(plan, c));
     for (int frame : frames) {
       JobItem item{c, frame, "", ""};

@@ -30,12 +30,12 @@ CompareVerdict decide(const CompareResult& r, const CompareThresholds& t) {
 }  // namespace
 
 CompareResult oiio_compare_images(const std::string& a, const std::string& b, const CompareThresholds& t,
-                                  const std::string& diff_path, float diff_scale) {
+                                  const std::string& diff_path, float diff_scale, long long max_pixels) {
   OIIO::ImageBuf A(a), B(b);
   // Headers first: a claimed size is checked before the pixels are allocated.
   for (auto [buf, name] : {std::pair{&A, &a}, std::pair{&B, &b}}) {
     if (!buf->init_spec(*name, 0, 0)) return failure(*name + ": header: cannot read image: " + buf->geterror());
-    const std::string why = image_size_problem(buf->spec().width, buf->spec().height);
+    const std::string why = image_size_problem(buf->spec().width, buf->spec().height, max_pixels);
     if (!why.empty()) return failure(*name + ": header: " + why);
   }
   if (!A.read(0, 0, true, OIIO::TypeDesc::FLOAT))

@@ -47,11 +47,11 @@ ChannelMap map_channels(const OIIO::ImageSpec& spec) {
 
 }  // namespace
 
-ImageHeader oiio_read_image_header(const std::filesystem::path& path) {
+ImageHeader oiio_read_image_header(const std::filesystem::path& path, long long max_pixels) {
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) throw InputError(path.string(), "header", "cannot read the image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
-  if (const std::string why = image_size_problem(spec.width, spec.height); !why.empty())
+  if (const std::string why = image_size_problem(spec.width, spec.height, max_pixels); !why.empty())
     throw InputError(path.string(), "header", why);
   ImageHeader header{spec.width, spec.height, spec.nchannels, spec.alpha_channel >= 0 || map_channels(spec).alpha >= 0,
                      in->format_name()};
@@ -59,7 +59,7 @@ ImageHeader oiio_read_image_header(const std::filesystem::path& path) {
   return header;
 }
 
-Image oiio_read_image(const std::filesystem::path& path) {
+Image oiio_read_image(const std::filesystem::path& path, long long max_pixels) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path.string(), "", "no such image file");
   // Straight alpha as stored: polyview decodes sRGB before premultiplying, in linear light.
@@ -69,7 +69,7 @@ Image oiio_read_image(const std::filesystem::path& path) {
   if (!in) throw InputError(path.string(), "header", "cannot read the image: " + OIIO::geterror());
   const OIIO::ImageSpec spec = in->spec();
   // The claimed size is checked before the pixels are allocated (a 66-byte PNG can claim 10^10).
-  if (const std::string why = image_size_problem(spec.width, spec.height); !why.empty())
+  if (const std::string why = image_size_problem(spec.width, spec.height, max_pixels); !why.empty())
     throw InputError(path.string(), "header", why);
   std::vector<float> pixels(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data()))

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/resource_limits.h"
 #include "image/image_io.h"
 
 namespace pv {
@@ -18,22 +19,20 @@ struct ImageHeader {
   std::string format;  // OIIO's format name: "png", "openexr", ...
 };
 
-// The most pixels an image file may claim (a 16384 x 16384 image; its float RGBA is 4 GiB): a
-// header claiming more is refused before anything is allocated.
-inline constexpr long long kMaxImagePixels = 16384LL * 16384LL;
-
-// Why a header's claimed size cannot be read ("" when it can): not positive, or over kMaxImagePixels.
-inline std::string image_size_problem(int width, int height) {
+// Why a header's claimed size cannot be read ("" when it can): not positive, or more pixels than
+// max_pixels (the image_pixels limit, core/resource_limits.h), so that a header claiming more
+// is refused before anything is allocated.
+inline std::string image_size_problem(int width, int height, long long max_pixels) {
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   if (width <= 0 || height <= 0) return "claims a size of " + size + "; expected at least 1x1";
-  if (static_cast<long long>(width) * height > kMaxImagePixels)
-    return "claims a size of " + size + ", more than the limit of " + std::to_string(kMaxImagePixels) +
-           " pixels (16384x16384)";
+  if (static_cast<long long>(width) * height > max_pixels)
+    return "claims a size of " + size + ", " + std::to_string(static_cast<long long>(width) * height) + " pixels, more than " +
+           limit_text("image_pixels", max_pixels);
   return "";
 }
 
 // The header of an image file. Throws InputError (file, "header", why) when it cannot be opened
-// or claims a size image_size_problem refuses.
+// or claims a size image_size_problem refuses under the image_pixels limit.
 ImageHeader read_image_header(const std::filesystem::path& path);
 
 }  // namespace pv

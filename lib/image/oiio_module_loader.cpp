@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/resource_limits.h"
 #include "image/oiio_module.h"
 
 namespace pv {
@@ -83,11 +84,15 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageFor
 
 CompareResult compare_images(const std::string& a, const std::string& b, const CompareThresholds& t,
                              const std::string& diff_path, float diff_scale) {
-  return image_module().compare_images(a, b, t, diff_path, diff_scale);
+  return image_module().compare_images(a, b, t, diff_path, diff_scale, resource_limits().image_pixels);
 }
 
-ImageHeader read_image_header(const std::filesystem::path& path) { return image_module().read_image_header(path); }
+ImageHeader read_image_header(const std::filesystem::path& path) {
+  return image_module().read_image_header(path, resource_limits().image_pixels);
+}
 
-Image read_image(const std::filesystem::path& path) { return image_module().read_image(path); }
+Image read_image(const std::filesystem::path& path) {
+  return image_module().read_image(path, resource_limits().image_pixels);
+}
 
 }  // namespace pv

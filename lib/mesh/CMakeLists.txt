@@ -7,6 +7,7 @@ add_library(pv_mesh STATIC
   ply_header.cpp
   assimp_single_file_io.cpp
   load_assimp.cpp
+  off_check.cpp
   binary_mesh_sizes.cpp
   text_mesh_lines.cpp
   mesh_build.cpp

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "mesh/mesh_build.h"
 #include "mesh/mesh_loaders.h"
 
 namespace pv::mesh_detail {
@@ -45,7 +46,10 @@ void check_stl_sizes(const std::vector<unsigned char>& bytes, const std::string&
   // Assimp's rule: a file of exactly 84 + 50 n bytes is binary, else one starting "solid" is ASCII.
   const std::size_t size = bytes.size();
   const std::string start(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(size, 5)));
-  if (size >= 84 && 84 + 50 * std::size_t{le32(bytes, 80)} == size) return;
+  if (size >= 84 && 84 + 50 * std::size_t{le32(bytes, 80)} == size) {
+    check_mesh_size(0, le32(bytes, 80), file, "byte 80");
+    return;
+  }
   if (start == "solid") return;
   if (size < 84) fail(file, 0, "neither ASCII STL ('solid') nor a binary STL's 84-byte header");
   const uint32_t count = le32(bytes, 80);

@@ -23,37 +23,6 @@ namespace {
   throw InputError(file, "", "cannot read mesh: " + why);
 }
 
-// Assimp's OFF loader allocates the vertex count of the header before reading a vertex:
-// invalid/OutOfMemory.off (309 bytes, 353,535,235,358 vertices) made it take 16 GB and a
-// minute. A vertex line takes at least 6 bytes ("0 0 0\n") and a face at least 4 ("1 0\n"),
-// so counts that the file cannot hold are refused first.
-void check_off_counts(const std::vector<unsigned char>& bytes, const std::string& file) {
-  // OFF is text. Assimp 5.2.5's OFF reader crashed (SEGV inside Importer::ReadFile) on a fuzzed
-  // cube with NUL bytes inside two face lines, and read the same file without them
-  // (tests/fuzz/crashers/fuzz_mesh/off-nul-bytes-in-faces.off).
-  if (const auto nul = std::find(bytes.begin(), bytes.end(), 0); nul != bytes.end())
-    throw InputError(file, "byte " + std::to_string(nul - bytes.begin()),
-                     "cannot read mesh: a NUL byte in an OFF file; expected text");
-  std::string text(reinterpret_cast<const char*>(bytes.data()), std::min<std::size_t>(bytes.size(), 4096));
-  std::istringstream header(text);
-  std::string token;
-  std::vector<unsigned long long> counts;
-  while (counts.size() < 2 && header >> token) {
-    if (token[0] == '#') {  // comment to the end of the line
-      std::getline(header, token);
-    } else if (token.find("OFF") == std::string::npos) {  // the OFF, COFF, NOFF... keyword
-      char* end = nullptr;
-      counts.push_back(std::strtoull(token.c_str(), &end, 10));
-      if (*end != '\0') return;  // not a count: leave the diagnosis to Assimp
-    }
-  }
-  if (counts.size() == 2 && (counts[0] > bytes.size() / 6 || counts[1] > bytes.size() / 4))
-    throw InputError(file, "header",
-                     "cannot read mesh: OFF header declares " + std::to_string(counts[0]) + " vertices and " +
-                         std::to_string(counts[1]) + " faces, more than the file's " + std::to_string(bytes.size()) +
-                         " bytes can hold");
-}
-
 // Checks what Assimp's loaders hand back before any post-processing touches it: on bad input
 // some leave null arrays or empty faces (invalid/OutOfMemory.off), on which Triangulate aborts
 // the process through an assertion. Unlike ValidateDataStructure this accepts meshes without
@@ -107,7 +76,10 @@ void collect(const aiScene& scene, const aiNode& node, const glm::dmat4& parent,
   for (unsigned i = 0; i < node.mNumMeshes; ++i) {
     const unsigned m = node.mMeshes[i];
     if (m >= scene.mNumMeshes) fail(file, "node refers to missing mesh " + std::to_string(m));
-    append_transformed(out, convert_mesh(*scene.mMeshes[m]), world);
+    const aiMesh& part = *scene.mMeshes[m];
+    check_mesh_size(out.positions.size() + part.mNumVertices, out.indices.size() / 3 + part.mNumFaces, file,
+                    "mesh " + std::to_string(m));
+    append_transformed(out, convert_mesh(part), world);
   }
   if (node.mNumChildren > 0 && !node.mChildren) fail(file, "node without child list");
   for (unsigned c = 0; c < node.mNumChildren; ++c) {
@@ -117,7 +89,7 @@ void collect(const aiScene& scene, const aiNode& node, const glm::dmat4& parent,
 }
 
 Mesh import_assimp(const std::vector<unsigned char>& bytes, const std::string& extension, const std::string& file) {
-  if (extension == "off") check_off_counts(bytes, file);
+  if (extension == "off") check_off_text(bytes, file);
   if (extension == "stl") check_stl_sizes(bytes, file);
   Assimp::Importer importer;
   // Not ReadFileFromMemory: its IOSystem let an OBJ's mtllib reread the OBJ as a material file

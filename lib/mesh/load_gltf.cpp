@@ -140,6 +140,9 @@ void append_gltf_mesh(const tinygltf::Model& model, int mesh, const glm::dmat4& 
       throw InputError(file, where + "/mode", "cannot read mesh: invalid primitive mode " + std::to_string(mode));
     const Mesh part = read_primitive(model, prims[p], where, file);
     check_same_scalars(out, part, file, where);  // merged primitives must agree: no values are invented
+    // Before appending: nodes can instance one large mesh many times over.
+    check_mesh_size(out.positions.size() + part.positions.size(), (out.indices.size() + part.indices.size()) / 3, file,
+                    where);
     append_transformed(out, part, world);
   }
 }

@@ -253,6 +253,9 @@ Mesh read_body(const PlyHeader& header, Values in, const std::string& file) {
   Mesh mesh;
   for (const PlyElement& e : header.elements) {
     check_row_count(e, in, file);
+    // Then the limits, before anything is allocated; each face row is at least one triangle.
+    if (e.name == "vertex") check_mesh_size(e.count, 0, file, "element vertex");
+    if (e.name == "face") check_mesh_size(0, e.count, file, "element face");
     if (e.name == "vertex") {
       read_vertices(e, in, mesh, file);
     } else if (e.name == "face") {

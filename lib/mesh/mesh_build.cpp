@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/resource_limits.h"
 #include "mesh/mesh_build.h"
 
 namespace pv::mesh_detail {
@@ -103,7 +104,20 @@ void check_geometry(const Mesh& mesh, const std::string& file) {
 
 }  // namespace
 
+void check_mesh_size(std::size_t vertices, std::size_t triangles, const std::string& file, const std::string& where) {
+  const ResourceLimits& limits = resource_limits();
+  if (vertices > static_cast<std::size_t>(limits.mesh_vertices))
+    throw InputError(file, where,
+                     "cannot read mesh: " + std::to_string(vertices) + " vertices, more than " +
+                         limit_text("mesh_vertices", limits.mesh_vertices));
+  if (triangles > static_cast<std::size_t>(limits.mesh_triangles))
+    throw InputError(file, where,
+                     "cannot read mesh: " + std::to_string(triangles) + " triangles, more than " +
+                         limit_text("mesh_triangles", limits.mesh_triangles));
+}
+
 void finish_loaded_mesh(Mesh& mesh, const std::string& file) {
+  check_mesh_size(mesh.positions.size(), mesh.indices.size() / 3, file, "");
   check_geometry(mesh, file);
   // Files may lack normals, or carry zero or broken ones (the glTF sample BoxBadNormals):
   // keep every usable file normal, normalised, and compute the rest.

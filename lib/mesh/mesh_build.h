@@ -21,6 +21,12 @@ void append_transformed(Mesh& out, const Mesh& part, const glm::dmat4& transform
 // lacks; a part merged into an empty `out` always passes. Values are never invented for a gap.
 void check_same_scalars(const Mesh& out, const Mesh& part, const std::string& file, const std::string& where);
 
+// Throws InputError at `where` when a mesh of this many vertices or triangles is more than the
+// mesh_vertices or mesh_triangles limit (core/resource_limits.h). Loaders call it with the counts
+// a header claims before they allocate, and with out + part before appending a part: a small
+// glTF can instance one large mesh from thousands of nodes.
+void check_mesh_size(std::size_t vertices, std::size_t triangles, const std::string& file, const std::string& where);
+
 // Appends `part` unchanged (indices offset past out's vertices).
 void append_mesh(Mesh& out, const Mesh& part);
 

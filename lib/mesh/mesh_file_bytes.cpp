@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "core/error.h"
+#include "core/resource_limits.h"
 #include "mesh/mesh_loaders.h"
 
 namespace pv::mesh_detail {
@@ -17,7 +18,11 @@ std::vector<unsigned char> read_file_bytes(const std::filesystem::path& path, co
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) throw InputError(file, "", "cannot read mesh: " + ec.message());
-  if (size > kMaxMeshBytes) throw InputError(file, "", "cannot read mesh: file larger than 4 GiB");
+  const auto limit = static_cast<std::uintmax_t>(resource_limits().mesh_bytes);
+  if (size > limit)
+    throw InputError(file, "",
+                     "cannot read mesh: " + std::to_string(size) + " bytes, more than " +
+                         limit_text("mesh_bytes", resource_limits().mesh_bytes));
   // fopen rather than ifstream: errno gives the reason (permission denied, ...).
   std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) throw InputError(file, "", std::string("cannot read mesh: ") + std::strerror(errno));
@@ -39,8 +44,10 @@ void make_room(std::vector<unsigned char>& out, z_stream& zs, const std::string&
   if (zs.avail_out != 0) return;
   const std::size_t used = filled(out, zs);
   if (used == out.size()) {
-    if (used >= kMaxMeshBytes) throw InputError(file, "", "cannot read mesh: decompressed data exceeds 4 GiB");
-    out.resize(std::min(kMaxMeshBytes, std::max<std::size_t>(used * 2, 1 << 20)));
+    const auto limit = static_cast<std::size_t>(resource_limits().mesh_bytes);
+    if (used >= limit)
+      throw InputError(file, "", "cannot read mesh: decompressed data of more than " + limit_text("mesh_bytes", resource_limits().mesh_bytes));
+    out.resize(std::min(limit, std::max<std::size_t>(used * 2, 1 << 20)));
   }
   zs.next_out = out.data() + used;
   // zlib counts in uInt; room above 1 GiB is handed over in several slices.

@@ -11,14 +11,11 @@
 
 namespace pv::mesh_detail {
 
-// The largest file or decompressed stream we accept: a bound against gzip bombs and against
-// lengths that tinygltf's 32-bit size arguments cannot hold.
-inline constexpr std::size_t kMaxMeshBytes = (std::size_t{4} << 30) - 1;
-
 // Reads a whole regular file; `file` is the name used in diagnostics.
 std::vector<unsigned char> read_file_bytes(const std::filesystem::path& path, const std::string& file);
 
-// Decompresses gzip data (one or more members) up to kMaxMeshBytes.
+// Decompresses gzip data (one or more members) up to the mesh_bytes limit (core/resource_limits.h:
+// a bound against gzip bombs, at most what tinygltf's 32-bit size arguments can hold).
 std::vector<unsigned char> gunzip_bytes(const std::vector<unsigned char>& gz, const std::string& file);
 
 // glTF 2.0, JSON (.gltf, external buffers resolved against base_dir) or binary (.glb).
@@ -34,6 +31,11 @@ Mesh load_assimp_bytes(const std::vector<unsigned char>& bytes, const std::strin
 // GLB and binary STL: the sizes the header claims fit the file, else InputError at "byte N".
 void check_glb_sizes(const std::vector<unsigned char>& bytes, const std::string& file);
 void check_stl_sizes(const std::vector<unsigned char>& bytes, const std::string& file);
+
+// An OFF file is what the format says, line by line (keyword, counts within the file's size and
+// the mesh limits, vertex lines of numbers, faces of 1 to 9 corners with indices in range), else
+// InputError at "line N" or "byte N": Assimp's OFF reader trusts what it reads (off_check.cpp).
+void check_off_text(const std::vector<unsigned char>& bytes, const std::string& file);
 
 // The "line N" of the first OBJ or ASCII STL line that cannot be right (a vertex without three
 // numbers, an OBJ face index out of range); "" when none is found.

@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "core/error.h"
+#include "core/resource_limits.h"
 #include "image/image_io.h"
 #include "render/painted_weights.h"
 #include "render/singh_setup.h"
@@ -14,17 +15,17 @@ namespace pv {
 
 namespace {
 
-// The most triangles a mesh may have after subdivision: 4^levels grows fast, and a typo must not
-// exhaust memory (64M triangles take about 2.3 GB as positions, normals and indices).
-constexpr double kMaxSubdividedTriangles = 64.0 * 1024 * 1024;
-
+// A mesh after subdivision is held to the mesh_triangles limit: 4^levels grows fast, and a typo
+// must not exhaust memory (the default 64M triangles take about 2.3 GB as positions, normals and
+// indices).
 void subdivide_as_asked(Mesh& mesh, const MeshItem& item, size_t index, const std::string& scene_file) {
   if (item.subdivide == 0) return;
   const double triangles = static_cast<double>(mesh.indices.size() / 3) * std::pow(4.0, item.subdivide);
-  if (triangles > kMaxSubdividedTriangles)
+  const long long limit = resource_limits().mesh_triangles;
+  if (triangles > static_cast<double>(limit))
     throw InputError(scene_file, "/meshes/" + std::to_string(index) + "/subdivide",
-                     "would make " + std::to_string(static_cast<long long>(triangles)) +
-                         " triangles; the limit is 67108864 (lower the level)");
+                     "would make " + std::to_string(static_cast<long long>(triangles)) + " triangles, more than " +
+                         limit_text("mesh_triangles", limit) + "; or lower the level");
   mesh = subdivide_uniform(mesh, item.subdivide);
 }
 
@@ -69,7 +70,7 @@ std::vector<Mesh> load_scene_meshes(const Scene& scene) {
     subdivide_as_asked(meshes[i], item, i, scene.file);
     if (item.adaptive_tolerance > 0.0f)
       meshes[i] = subdivide_adaptive(meshes[i], pixel_projection(scene, item.transform), item.adaptive_tolerance,
-                                     item.adaptive_max_levels, static_cast<size_t>(kMaxSubdividedTriangles));
+                                     item.adaptive_max_levels, static_cast<size_t>(resource_limits().mesh_triangles));
   }
   check_painted_values(scene, meshes);
   return meshes;

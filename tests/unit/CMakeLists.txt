@@ -34,6 +34,7 @@ pv_unit_test(test_keyframe_panorama SOURCES test_keyframe_panorama.cpp LIBS pv_c
 pv_unit_test(test_panorama_gpu SOURCES test_panorama_gpu.cpp LIBS pv_render)
 pv_unit_test(test_report SOURCES test_report.cpp LIBS pv_report pv_contact_sheet)
 pv_unit_test(test_batch SOURCES test_batch.cpp LIBS pv_batch)
+pv_unit_test(test_resource_limits SOURCES test_resource_limits.cpp LIBS pv_batch)
 pv_unit_test(test_animation SOURCES test_animation.cpp LIBS pv_scene)
 pv_unit_test(test_batch_cli SOURCES test_batch_cli.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_batch_cli PRIVATE POLYVIEW_BINARY="$<TARGET_FILE:polyview>")

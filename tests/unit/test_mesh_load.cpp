@@ -632,6 +632,8 @@ TEST_F(MeshLoad, AssimpInvalidSamplesThrow) {
       {"invalid/malformed.obj", "Invalid face index"},
       // 353,535,235,358 vertices in 309 bytes: refused before Assimp allocates (16 GB) for them.
       {"invalid/OutOfMemory.off", "more than the file"},
+      // "3 4" without an edge count, then face lines "0", "220", "4": Assimp kept two triangles.
+      {"OFF/invalid.off", "line 2: cannot read mesh: expected the counts"},
       {"invalid/empty.3ds", "unknown extension"},
       {"OBJ/testpoints.obj", "no triangles"},
       {"OBJ/testline.obj", "no triangles"},
@@ -647,11 +649,36 @@ TEST_F(MeshLoad, AssimpSamplesThatLoadByDesign) {
   const pv::Mesh obj = pv::load_mesh_file(data_file("assimp/invalid/malformed2.obj"));
   EXPECT_EQ(obj.positions.size(), 8u);  // 10 triangles over 8 shared corners
   EXPECT_EQ(obj.indices.size() / 3, 10u);
-  // OFF/invalid.off declares 4 faces of which Assimp keeps what it can parse.
-  const pv::Mesh off = pv::load_mesh_file(data_file("assimp/OFF/invalid.off"));
-  expect_valid(off);
-  EXPECT_EQ(off.positions.size(), 3u);
-  EXPECT_EQ(off.indices.size() / 3, 2u);
+}
+
+TEST_F(MeshLoad, OffFilesAreCheckedLineByLineBeforeAssimp) {
+  // Variants the format allows load: a keyword with the counts on its line, colours, comments.
+  const std::string square = "0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
+  for (const std::string& text : {"OFF 4 1 0\n" + square + "4 0 1 2 3\n",
+                                  std::string("COFF\n# a comment\n4 1 0\n0 0 0 1 0 0 1\n1 0 0 1 0 0 1\n1 1 0 1 0 0 1\n0 1 0 1 0 0 1\n4 0 1 2 3 0.5 0.5 0.5\n"),
+                                  "OFF\n4 1 0\n" + square + "4 0 1 2 3 # trailing comment\n"}) {
+    SCOPED_TRACE(text);
+    write_bytes(scratch("ok.off"), text);
+    EXPECT_EQ(pv::load_mesh_file(scratch("ok.off")).indices.size(), 6u);
+  }
+  const std::pair<std::string, std::string> bad[] = {
+      // fuzz_mesh: a face line with fewer indices than it declares made Assimp read out of bounds
+      {"OFF\n4 2 0\n" + square + "4 0 1 2 3\n4 10\n", "line 8: cannot read mesh: face 1: 4 corners declared, 1 given"},
+      {"OFF\n4 1 0\n" + square + "4 0 1 2 4\n", "line 7: cannot read mesh: face 0: \"4\" is not a vertex index from 0 to 3"},
+      {"OFF\n4 1 0\n" + square + "4 0 1 2 3*\n", "line 7: cannot read mesh: face 0: \"3*\" is not a vertex index"},
+      {"OFF\n4 1 0\n0 0 0\n1 x 0\n1 1 0\n0 1 0\n4 0 1 2 3\n", "line 4: cannot read mesh: vertex 1: expected 3 or more numbers"},
+      {"OFF\n4 1 0\n" + square + "12 0 1 2 3 0 1 2 3 0 1 2 3\n", "line 7: cannot read mesh: face 0: \"12\" corners; expected 1 to 9"},
+      {"OFF\n4 2 0\n" + square + "4 0 1 2 3\n", "line 7: cannot read mesh: the file ends after 5 of its 4 vertex and 2 face lines"},
+      {"OFF\n4 one 0\n" + square, "line 2: cannot read mesh: expected the counts"},
+      {"OFF\n4 1\n" + square + "4 0 1 2 3\n", "line 2: cannot read mesh: expected the counts \"VERTICES FACES EDGES\""},
+      {"COFF\n4 1 0\n" + square + "4 0 1 2 3\n", "line 3: cannot read mesh: vertex 0: expected 7 or more numbers"},
+      {"4 1 0\n" + square + "4 0 1 2 3\n", "line 1: cannot read mesh: \"4\" is not an OFF keyword Assimp reads"},
+      {"nOFF\n3\n4 1 0\n" + square + "4 0 1 2 3\n", "line 1: cannot read mesh: \"nOFF\" is not an OFF keyword"}};
+  for (const auto& [text, message] : bad) {
+    SCOPED_TRACE(text);
+    write_bytes(scratch("bad.off"), text);
+    expect_throws_input_error(scratch("bad.off"), message);
+  }
 }
 
 TEST_F(MeshLoad, ObjMaterialLibrariesAreNeverOpened) {
