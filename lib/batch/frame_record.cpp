@@ -8,12 +8,14 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <memory>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json_depth.h"
 #include "core/file_hash.h"
 #include "core/version.h"
 
@@ -48,7 +50,9 @@ void write_frame_record(const FrameRecord& r, const std::string& output) {
 std::optional<FrameRecord> read_frame_record(const std::string& output) {
   std::ifstream in(record_path(output), std::ios::binary);
   if (!in) return std::nullopt;
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (json_too_deep_at(text) != std::string::npos) return std::nullopt;  // not one we wrote
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return std::nullopt;
   try {
     FrameRecord r;

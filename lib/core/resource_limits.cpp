@@ -23,6 +23,8 @@ struct Entry {
 
 // mesh_bytes cannot go past 4 GiB - 1: tinygltf takes sizes as 32-bit values.
 const Entry kEntries[] = {
+    {"json_bytes", "bytes of a scene file or object-movie manifest (parsed, JSON takes ~10x that in memory)",
+     &ResourceLimits::json_bytes, 1LL << 31},
     {"image_pixels", "width x height an image file may claim (panoramas, object-movie views, close-ups, golden references)",
      &ResourceLimits::image_pixels, 1LL << 40},
     {"mesh_bytes", "bytes of a mesh file, or of a .gz mesh's decompressed stream", &ResourceLimits::mesh_bytes,

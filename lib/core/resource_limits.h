@@ -11,6 +11,7 @@
 namespace pv {
 
 struct ResourceLimits {
+  long long json_bytes = 64LL << 20;           // a scene file or object-movie manifest
   long long image_pixels = 16384LL * 16384LL;  // width x height an image file may claim (RGBA float: 4 GiB)
   long long mesh_bytes = (4LL << 30) - 1;      // a mesh file, or a .gz's decompressed stream
   long long mesh_vertices = 64LL << 20;        // vertices of one mesh as loaded

@@ -7,11 +7,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json_depth.h"
 #include "core/file_hash.h"
 #include "image/image_io.h"
 
@@ -102,7 +104,9 @@ CacheState read_entry(const ObjectMovie& om, int triangle, const nlohmann::json&
   nlohmann::json record;
   try {
     std::ifstream in(record_path, std::ios::binary);
-    record = nlohmann::json::parse(in);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (json_too_deep_at(text) != std::string::npos) throw std::runtime_error("too deep");
+    record = nlohmann::json::parse(text);
   } catch (const std::exception&) {
     why = record_path.string() + " is not JSON";
     return CacheState::Damaged;

@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/json_depth.h"
+#include "core/resource_limits.h"
 #include "scene/scene_hash.h"
 
 namespace pv {
@@ -75,10 +77,19 @@ bool json_contains(const Json& document, const Json::json_pointer& pointer) {
 Json read_json_file(const std::filesystem::path& path, const std::string& what) {
   const std::string file = path.string();
   if (!std::filesystem::is_regular_file(path)) throw InputError(file, "", what + " not found");
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  const long long limit = resource_limits().json_bytes;
+  if (!ec && size > static_cast<std::uintmax_t>(limit))
+    throw InputError(file, "", "the " + what + " has " + std::to_string(size) + " bytes, more than " +
+                                   limit_text("json_bytes", limit));
   std::ifstream in(path, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
   if (!in.good() && !in.eof()) throw InputError(file, "", "cannot read the " + what);
+  if (const std::size_t at = json_too_deep_at(text.str()); at != std::string::npos)
+    throw InputError(file, json_error_location(text.str(), at + 1),
+                     "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
   try {
     return Json::parse(text.str());
   } catch (const Json::parse_error& e) {

@@ -1,6 +1,7 @@
 #include "scene/scene_source.h"
 
 #include "core/error.h"
+#include "core/json_depth.h"
 #include "scene/json_fields.h"
 #include "scene/scene_hash.h"
 
@@ -28,6 +29,8 @@ ValueOverride parse_override(const std::string& text, const std::string& option)
     throw InputError("", option, "\"" + o.pointer + "\" is not a JSON pointer; expected one such as /camera/fov_y");
   }
   const std::string value = text.substr(eq + 1);
+  if (json_too_deep_at(value) != std::string::npos)
+    throw InputError("", option, "\"" + o.pointer + "\": the value nests deeper than " + std::to_string(kMaxJsonDepth) + " levels");
   o.value = Json::parse(value, nullptr, false);  // no exceptions: not JSON means a string
   if (o.value.is_discarded()) o.value = value;
   return o;

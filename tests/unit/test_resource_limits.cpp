@@ -13,8 +13,11 @@
 #include "batch/job_plan.h"
 #include "batch/job_work.h"
 #include "core/error.h"
+#include "core/json_depth.h"
 #include "core/resource_limits.h"
 #include "mesh/mesh.h"
+#include "scene/json_fields.h"
+#include "scene/scene_source.h"
 
 namespace fs = std::filesystem;
 
@@ -69,6 +72,7 @@ std::string binary_stl(uint32_t triangles) {
 
 TEST_F(Limits, DefaultsAreTheDocumentedOnes) {
   const pv::ResourceLimits& l = pv::resource_limits();
+  EXPECT_EQ(l.json_bytes, 64LL << 20);
   EXPECT_EQ(l.image_pixels, 16384LL * 16384LL);
   EXPECT_EQ(l.mesh_bytes, (4LL << 30) - 1);
   EXPECT_EQ(l.mesh_vertices, 67108864);
@@ -76,9 +80,9 @@ TEST_F(Limits, DefaultsAreTheDocumentedOnes) {
   EXPECT_EQ(l.job_items, 1000000);
   EXPECT_EQ(l.job_pixel_samples, 1LL << 40);
   const auto infos = pv::resource_limit_infos();
-  ASSERT_EQ(infos.size(), 6u);
-  EXPECT_EQ(infos[0].name, "image_pixels");
-  EXPECT_EQ(infos[0].default_value, l.image_pixels);
+  ASSERT_EQ(infos.size(), 7u);
+  EXPECT_EQ(infos[1].name, "image_pixels");
+  EXPECT_EQ(infos[1].default_value, l.image_pixels);
 }
 
 TEST_F(Limits, SetByNameAndFromTheEnvironmentLastWins) {
@@ -175,4 +179,31 @@ TEST_F(Limits, JobWorkIsWidthHeightSamplesFrames) {
   EXPECT_NE(e.message().find("this run renders 3 frames"), std::string::npos) << e.what();
   expect_names_limit(e, "job_pixel_samples");
   pv::check_job_work(plan, {0, 1}, "task 0");  // a shard of it fits
+}
+
+TEST(JsonDepth, CountsBracketsOutsideStrings) {
+  EXPECT_EQ(pv::json_too_deep_at("[[1]]", 2), std::string_view::npos);
+  EXPECT_EQ(pv::json_too_deep_at("[[1]]", 1), 1u);
+  EXPECT_EQ(pv::json_too_deep_at(R"({"a": "[[[[", "b": {"c": "\"{{{{"}})", 2), std::string_view::npos);
+  EXPECT_EQ(pv::json_too_deep_at(R"({"a": [], "b": [{}]})", 2), 16u);
+}
+
+TEST_F(Limits, DeeplyNestedJsonIsRefusedBeforeParsing) {
+  // 200,000 nested arrays in a scene overflowed the stack (copying the parsed value recursed).
+  const std::string deep = std::string(200000, '[') + std::string(200000, ']');
+  const fs::path scene = write("deep.json", R"({"output": {"width": 8, "height": 8}, "x": )" + deep + "}");
+  const pv::InputError e = error_of([&] { pv::read_json_file(scene, "scene file"); });
+  EXPECT_EQ(e.where(), "line 1, column 143");  // 43 bytes, then the 100th "[" opens level 101
+  EXPECT_NE(e.message().find("nested deeper than 100 levels"), std::string::npos) << e.what();
+  const pv::InputError d = error_of([&] { pv::parse_override("/x=" + deep); });
+  EXPECT_EQ(d.where(), "-D");
+}
+
+TEST_F(Limits, JsonBytesBoundsSceneFiles) {
+  const std::string text = R"({"output": {"width": 8, "height": 8}})";
+  const fs::path scene = write("s.json", text);
+  pv::set_resource_limit("json_bytes=" + std::to_string(text.size()), "--limit");
+  EXPECT_TRUE(pv::read_json_file(scene, "scene file").is_object());
+  pv::set_resource_limit("json_bytes=" + std::to_string(text.size() - 1), "--limit");
+  expect_names_limit(error_of([&] { pv::read_json_file(scene, "scene file"); }), "json_bytes");
 }
