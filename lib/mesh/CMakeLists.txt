@@ -3,6 +3,7 @@ add_library(pv_mesh STATIC
   mesh_file_bytes.cpp
   load_gltf.cpp
   gltf_accessors.cpp
+  gltf_files.cpp
   load_ply.cpp
   ply_header.cpp
   assimp_single_file_io.cpp
@@ -19,6 +20,6 @@ add_library(pv_mesh STATIC
   edge_midpoint.cpp
   weights_file.cpp
   procedural_mug.cpp)
-target_link_libraries(pv_mesh PUBLIC pv_core PRIVATE TinyGLTF::TinyGLTF assimp::assimp ZLIB::ZLIB polyview_warnings)
+target_link_libraries(pv_mesh PUBLIC pv_core PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json assimp::assimp ZLIB::ZLIB polyview_warnings)
 target_sources(pv_mesh PRIVATE ray_caster.cpp)
 target_link_libraries(pv_mesh PRIVATE embree)

@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "mesh/gltf_accessors.h"
+#include "mesh/gltf_files.h"
 #include "mesh/mesh_build.h"
 #include "mesh/mesh_loaders.h"
 
@@ -40,13 +41,24 @@ tinygltf::Model parse_model(const std::vector<unsigned char>& bytes, bool binary
   if (binary) check_glb_sizes(bytes, file);  // tinygltf says only "Invalid glTF binary."
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&skip_image, nullptr);
+  const std::string folder = base_dir.empty() ? "." : base_dir.string();
+  GltfFileAccess access{folder, "", ""};
+  loader.SetFsCallbacks(gltf_file_callbacks(access));
   tinygltf::Model model;
   std::string err, warn;
   const auto size = static_cast<unsigned>(bytes.size());  // < 4 GiB, checked when reading
   const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), size, base_dir.string())
                          : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
-                                                      size, base_dir.string());
-  if (!ok) throw InputError(file, json_error_place(err), "cannot read mesh: " + one_line(err));
+                                                      size, folder);
+  if (!ok) {
+    // A buffer file that is missing or cannot be read: name the buffer that names it.
+    static const std::string not_found = "File not found : ";
+    std::string uri;
+    if (err.rfind(not_found, 0) == 0) uri = err.substr(not_found.size(), err.find('\n') - not_found.size());
+    if (!access.failed.empty() && access.failed.size() > folder.size()) uri = access.failed.substr(folder.size() + 1);
+    const std::string place = uri.empty() ? "" : gltf_uri_place(bytes, binary, uri);
+    throw InputError(file, place.empty() ? json_error_place(err) : place, "cannot read mesh: " + one_line(err));
+  }
   return model;
 }
 

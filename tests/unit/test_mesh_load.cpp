@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -649,6 +651,44 @@ TEST_F(MeshLoad, AssimpSamplesThatLoadByDesign) {
   const pv::Mesh obj = pv::load_mesh_file(data_file("assimp/invalid/malformed2.obj"));
   EXPECT_EQ(obj.positions.size(), 8u);  // 10 triangles over 8 shared corners
   EXPECT_EQ(obj.indices.size() / 3, 10u);
+}
+
+// A one-triangle glTF whose buffer is the external file `uri`.
+std::string gltf_with_buffer(const std::string& uri) {
+  return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36}],
+    "buffers": [{"byteLength": 36, "uri": ")" + uri + R"("}]})";
+}
+
+std::string triangle_buffer() {
+  const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  return std::string(reinterpret_cast<const char*>(xyz), sizeof xyz);
+}
+
+TEST_F(MeshLoad, GltfExternalBuffersComeOnlyFromItsFolderAndAreNamed) {
+  fs::create_directories(scratch("sub"));
+  write_bytes(scratch("sub/m.gltf"), gltf_with_buffer("tri.bin"));
+  write_bytes(scratch("sub/tri.bin"), triangle_buffer());
+  EXPECT_EQ(pv::load_mesh_file(scratch("sub/m.gltf")).indices.size(), 3u);
+  // Missing: the message names the buffer. tinygltf also looked in the working directory.
+  write_bytes(scratch("sub/gone.gltf"), gltf_with_buffer("here.bin"));
+  write_bytes(scratch("here.bin"), triangle_buffer());
+  const fs::path before = fs::current_path();
+  fs::current_path(scratch(""));
+  try {
+    pv::load_mesh_file(scratch("sub/gone.gltf"));
+    ADD_FAILURE() << "a buffer from the working directory was read";
+  } catch (const pv::InputError& e) {
+    EXPECT_EQ(e.where(), "/buffers/0/uri");
+    EXPECT_NE(e.message().find("File not found : here.bin"), std::string::npos) << e.what();
+  }
+  fs::current_path(before);
+  // A FIFO made the load block for ever; now it is refused as not a regular file.
+  ASSERT_EQ(::mkfifo(scratch("sub/fifo.bin").c_str(), 0600), 0);
+  write_bytes(scratch("sub/fifo.gltf"), gltf_with_buffer("fifo.bin"));
+  expect_throws_input_error(scratch("sub/fifo.gltf"), "not a regular file");
 }
 
 TEST_F(MeshLoad, OffFilesAreCheckedLineByLineBeforeAssimp) {
