@@ -32,6 +32,19 @@ std::vector<int> job_frames(const JobOptions& options, const Animation& animatio
   return frames;
 }
 
+// A scene's own output path (no -o) comes from whoever wrote the scene, who may not be whoever
+// runs it (a farm submission): it must stay under the working directory. -o, the operator's
+// choice, may name any folder.
+void check_scene_output_path(const std::string& path, const std::string& scene_file) {
+  const std::filesystem::path p(path);
+  bool up = false;
+  for (const auto& part : p) up = up || part == "..";
+  if (p.is_absolute() || up)
+    throw InputError(scene_file, "/output/path",
+                     "\"" + path + "\" leaves the working directory; a scene's own output path must be relative, "
+                     "without \"..\" (give -o to write elsewhere)");
+}
+
 }  // namespace
 
 Scene item_scene(const JobPlan& plan, const JobItem& item) {
@@ -91,6 +104,7 @@ JobPlan plan_job(const JobOptions& options) {
                              "a sequence cannot, a --sweep can");
       names.frame = frame;
       const std::string pattern = options.output.empty() ? scene.output.path : options.output;
+      if (options.output.empty()) check_scene_output_path(pattern, options.scene);
       item.output =
           expand_output_pattern(pattern, names, options.output.empty() ? options.scene + ": /output/path" : "-o");
       item.scene_hash = scene.hash;
