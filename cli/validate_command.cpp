@@ -1,9 +1,11 @@
-// polyview validate SCENE: checks a scene (and that its mesh files load, or for an augmented panorama
-// that its object movies load and its SRFs solve) without rendering.
+// polyview validate SCENE: checks a scene, every frame of its animation included (and that its
+// mesh files load, or for an augmented panorama that its object movies load and its SRFs solve)
+// without rendering.
 #include <cmath>
 #include <cstdio>
 
 #include "augment/scene_view.h"
+#include "batch/job_plan.h"
 #include "cli/commands.h"
 #include "core/error.h"
 #include "ibr/captured_range.h"
@@ -52,6 +54,12 @@ int validate_augmented(const ValidateParams& p, const Scene& scene) {
 
 int run_validate(const ValidateParams& p) {
   const Scene scene = load_scene(p.scene);
+  // Every frame of an animation too, as plan and render check them: a track can make a late
+  // frame bad. The -o stand-in gives each frame a name; nothing is written.
+  JobOptions every_frame;
+  every_frame.scene = p.scene;
+  every_frame.output = "validate_####.png";
+  plan_job(every_frame);
   if (scene.has_augmented) return validate_augmented(p, scene);
   // Meshes first: "ok" is printed only when everything loaded.
   const std::vector<Mesh> meshes = p.skip_meshes ? std::vector<Mesh>{} : load_scene_meshes(scene);
