@@ -1,5 +1,8 @@
 // Object movie manifest: JSON -> validated ObjectMovie, then every image's header checked.
+#include <array>
 #include <cmath>
+#include <map>
+#include <vector>
 #include <string>
 
 #include "core/error.h"
@@ -12,6 +15,7 @@ namespace pv {
 namespace {
 
 constexpr int kMaxImageSide = 16384;
+constexpr size_t kMaxViews = 100000;  // as capture_plan.cpp
 // Two views closer than this (degrees between their directions) are the same direction.
 constexpr double kSameDirectionDegrees = 1e-4;
 
@@ -90,17 +94,29 @@ CaptureRecord read_capture(JsonFields& f) {
   return c;
 }
 
-// Views must not repeat a direction (at the poles, pan does not matter).
+// Views must not repeat a direction (at the poles, pan does not matter). The directions are
+// hashed into cells wider than the tolerance, so that each view is compared with those in its
+// own and the neighbouring cells only: comparing all pairs took minutes for 100,000 views.
 void check_distinct_directions(const ObjectMovie& om) {
   const double limit = std::cos(glm::radians(kSameDirectionDegrees));
-  for (size_t j = 1; j < om.views.size(); ++j) {
+  const double cell = 2.0 * glm::radians(kSameDirectionDegrees);  // > the chord between same directions
+  std::map<std::array<long long, 3>, std::vector<size_t>> cells;
+  for (size_t j = 0; j < om.views.size(); ++j) {
     const glm::dvec3 dj = view_direction(om.views[j].pan, om.views[j].tilt);
-    for (size_t i = 0; i < j; ++i)
-      if (glm::dot(dj, view_direction(om.views[i].pan, om.views[i].tilt)) > limit)
-        throw InputError(om.manifest, "/views/" + std::to_string(j),
-                         "has the same direction as /views/" + std::to_string(i) + " (pan " +
-                             std::to_string(om.views[i].pan) + ", tilt " + std::to_string(om.views[i].tilt) +
-                             "); expected one view per direction");
+    const std::array<long long, 3> c{std::llround(dj.x / cell), std::llround(dj.y / cell), std::llround(dj.z / cell)};
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy)
+        for (long long dz = -1; dz <= 1; ++dz) {
+          const auto near = cells.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (near == cells.end()) continue;
+          for (size_t i : near->second)
+            if (glm::dot(dj, view_direction(om.views[i].pan, om.views[i].tilt)) > limit)
+              throw InputError(om.manifest, "/views/" + std::to_string(j),
+                               "has the same direction as /views/" + std::to_string(i) + " (pan " +
+                                   std::to_string(om.views[i].pan) + ", tilt " + std::to_string(om.views[i].tilt) +
+                                   "); expected one view per direction");
+        }
+    cells[c].push_back(j);
   }
 }
 
@@ -157,6 +173,9 @@ ObjectMovie parse_object_movie(const Json& document, const std::string& manifest
   root.optional_object("capture", [&](JsonFields& f) { om.capture = read_capture(f); });
   const Json* views = root.get("views");
   if (!views || !views->is_array() || views->empty()) root.fail("views", "expected an array of at least one view");
+  if (views->size() > kMaxViews)
+    root.fail("views", "has " + std::to_string(views->size()) + " views; expected at most " +
+                           std::to_string(kMaxViews) + ", as om capture makes");
   for (size_t i = 0; i < views->size(); ++i) {
     JsonFields vf((*views)[i], "/views/" + std::to_string(i), manifest);
     om.views.push_back(read_view(vf));

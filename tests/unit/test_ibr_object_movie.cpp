@@ -124,6 +124,25 @@ TEST_F(ObjectMovieTest, DuplicateDirectionsAreRejected) {
   m["views"][6]["pan"] = m["views"][2]["pan"].get<double>() - 360.0;
   m["views"][6]["tilt"] = m["views"][2]["tilt"];
   expect_json_error(m, "/views/6", "same direction as /views/2");
+  // Within the 1e-4 degree tolerance but not equal, at many places: the directions are compared
+  // through a grid of cells, and a pair straddling a cell boundary must still be found.
+  for (int k = 0; k < 200; ++k) {
+    SCOPED_TRACE(k);
+    m = manifest_json();
+    m["views"][3]["pan"] = 0.37 * k;
+    m["views"][3]["tilt"] = 0.11 * k - 11.0;
+    m["views"][6]["pan"] = 0.37 * k + 6e-5;
+    m["views"][6]["tilt"] = 0.11 * k - 11.0 + 6e-5;
+    expect_json_error(m, "/views/6", "same direction as /views/3");
+  }
+}
+
+TEST_F(ObjectMovieTest, AtMostOneHundredThousandViews) {
+  Json m = manifest_json();
+  const Json first = m["views"][0];
+  m["views"] = Json::array();
+  for (int i = 0; i <= 100000; ++i) m["views"].push_back(first);
+  expect_json_error(m, "/views", "has 100001 views; expected at most 100000");
 }
 
 TEST_F(ObjectMovieTest, BadNumbersAreLocated) {
