@@ -234,7 +234,7 @@ TEST_F(PanoCli, RenderAugmentedDegenerateSrfExitsTwo) {
   // O, X and Y on one line: the face OXY is seen edge-on.
   const fs::path scene =
       write("collinear.json", augmented_scene(pano, "100,100,150,100,200,100,120,40", "[]", out("a.png")));
-  const RunResult r = run("render " + scene.string());
+  const RunResult r = run("render " + scene.string() + " -o " + out("a.png"));
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find(scene.string() + ": /augmented_panorama/srfs/0/points: collinear points: O, X and Y"),
             std::string::npos)
@@ -242,7 +242,7 @@ TEST_F(PanoCli, RenderAugmentedDegenerateSrfExitsTwo) {
   EXPECT_FALSE(fs::exists(dir_ / "a.png"));
   // The clicks of a real box render.
   const fs::path good = write("box.json", augmented_scene(pano, box_clicks().points, "[]", out("b.png")));
-  const RunResult ok = run("render " + good.string());
+  const RunResult ok = run("render " + good.string() + " -o " + out("b.png"));
   EXPECT_EQ(ok.code, 0) << ok.output;
   EXPECT_TRUE(fs::exists(dir_ / "b.png"));
 }
@@ -253,7 +253,7 @@ TEST_F(PanoCli, RenderAugmentedObjectMovieWithoutManifestExitsTwo) {
   const fs::path scene =
       write("no_manifest.json",
             augmented_scene(pano, box_clicks().points, R"([{"object_movie": "om", "srf": "box"}])", out("a.png")));
-  const RunResult r = run("render " + scene.string());
+  const RunResult r = run("render " + scene.string() + " -o " + out("a.png"));
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find((dir_ / "om" / "manifest.json").string() + ": object movie manifest not found"),
             std::string::npos)
