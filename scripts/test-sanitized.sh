@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # The unit and golden tests built with AddressSanitizer + UndefinedBehaviorSanitizer (issue 9), in
-# build-asan/ (RelWithDebInfo, no benchmarks). Any sanitizer report fails its test. Leak checking is
+# build-asan/ (-O1 -g1, no benchmarks). Any sanitizer report fails its test. Leak checking is
 # off: Mesa's llvmpipe and OpenImageIO keep allocations until exit by design.
 # Usage: scripts/test-sanitized.sh [ctest options]   (after scripts/setup.sh has installed the packages)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# -O1 with line tables only: a third faster to build than RelWithDebInfo's -O2 -g, and the
-# reports still name file and line.
+# -O1 (what the ASan documentation advises for speed with usable stacks) and line tables only
+# (-g1): the reports name file and line, and the objects stay small.
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DPOLYVIEW_SANITIZE=ON -DPOLYVIEW_BUILD_BENCHMARKS=OFF
 cmake --build build-asan -j"$(nproc)"
