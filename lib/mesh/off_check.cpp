@@ -3,8 +3,10 @@
 // claims 353,535,235,358), crashed on NUL bytes in face lines, and read out of bounds on a face
 // line with fewer indices than it declares (both found by fuzz_mesh, tests/fuzz/crashers/). So a
 // file reaches it only when every line is what the format says, and a bad one is named by line.
-#include <cstdlib>
+#include <charconv>
+#include <cstring>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/error.h"
@@ -14,59 +16,71 @@
 namespace pv::mesh_detail {
 namespace {
 
-struct Line {
-  int number = 0;
-  std::vector<std::string> tokens;
+// The lines that hold tokens, one at a time, comments (# to the end of the line) removed. Tokens
+// are views into the bytes: the check runs over every line of files of millions of lines, so it
+// allocates nothing per line.
+class TokenLines {
+ public:
+  explicit TokenLines(const std::vector<unsigned char>& bytes)
+      : at_(reinterpret_cast<const char*>(bytes.data())), end_(at_ + bytes.size()) {}
+
+  // The next line with tokens; false at the end of the file.
+  bool next() {
+    tokens.clear();
+    while (tokens.empty() && at_ < end_) {
+      ++number;
+      const char* line_end = static_cast<const char*>(std::memchr(at_, '\n', static_cast<std::size_t>(end_ - at_)));
+      if (!line_end) line_end = end_;
+      const char* comment = static_cast<const char*>(std::memchr(at_, '#', static_cast<std::size_t>(line_end - at_)));
+      const char* stop = comment ? comment : line_end;
+      for (const char* p = at_; p < stop;) {
+        while (p < stop && is_space(*p)) ++p;
+        const char* q = p;
+        while (q < stop && !is_space(*q)) ++q;
+        if (q > p) tokens.emplace_back(p, static_cast<std::size_t>(q - p));
+        p = q;
+      }
+      at_ = line_end + (line_end < end_ ? 1 : 0);
+    }
+    return !tokens.empty();
+  }
+
+  int number = 0;  // of the line just read, from 1
+  std::vector<std::string_view> tokens;
+
+ private:
+  static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+  const char* at_;
+  const char* end_;
 };
 
-// The lines that hold tokens, comments (# to the end of the line) removed.
-std::vector<Line> token_lines(const std::vector<unsigned char>& bytes) {
-  std::vector<Line> lines;
-  Line line{1, {}};
-  std::string token;
-  bool comment = false;
-  auto end_token = [&] {
-    if (!token.empty()) line.tokens.push_back(std::move(token));
-    token.clear();
-  };
-  for (unsigned char c : bytes) {
-    if (c == '\n') {
-      end_token();
-      if (!line.tokens.empty()) lines.push_back(std::move(line));
-      line = Line{line.number + 1, {}};
-      comment = false;
-    } else if (comment) {
-    } else if (c == '#') {
-      end_token();
-      comment = true;
-    } else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
-      end_token();
-    } else {
-      token.push_back(static_cast<char>(c));
-    }
-  }
-  end_token();
-  if (!line.tokens.empty()) lines.push_back(std::move(line));
-  return lines;
+bool is_number(std::string_view t) {
+  if (!t.empty() && t[0] == '+') t.remove_prefix(1);
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  return !t.empty() && ec == std::errc() && end == t.data() + t.size();
 }
 
-bool is_number(const std::string& t) {
-  char* end = nullptr;
-  std::strtod(t.c_str(), &end);
-  return end == t.c_str() + t.size();
+// "token", built by appending (GCC 12 warns falsely on "x" + std::string(view) + ...).
+std::string quoted(std::string_view t) {
+  std::string q = "\"";
+  q.append(t);
+  q += '"';
+  return q;
 }
 
 // A whole number in [0, bound), else -1.
-long long whole_number(const std::string& t, long long bound) {
-  if (t.empty() || t.size() > 18 || t.find_first_not_of("0123456789") != std::string::npos) return -1;
-  const long long v = std::stoll(t);
-  return v < bound ? v : -1;
+long long whole_number(std::string_view t, long long bound) {
+  long long v = -1;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (t.empty() || ec != std::errc() || end != t.data() + t.size() || v < 0 || v >= bound) return -1;
+  return v;
 }
 
 // The keyword: [ST][C][N][4]OFF (Geomview's OFF spec), and the numbers each vertex line then
 // holds: x y z (w with 4) [nx ny nz with N] [r g b a with C] [s t with ST]. nOFF, the
 // n-dimensional form, is not something Assimp reads.
-bool off_keyword(const std::string& t, int& numbers_per_vertex) {
+bool off_keyword(std::string_view t, int& numbers_per_vertex) {
   std::size_t at = 0;
   int numbers = 3;
   if (t.compare(at, 2, "ST") == 0) at += 2, numbers += 2;
@@ -86,23 +100,19 @@ void check_off_text(const std::vector<unsigned char>& bytes, const std::string& 
   };
   for (std::size_t i = 0; i < bytes.size(); ++i)
     if (bytes[i] == 0) fail("byte " + std::to_string(i), "a NUL byte in an OFF file; expected text");
-  const std::vector<Line> lines = token_lines(bytes);
-  if (lines.empty()) return;  // Assimp's own message ("file is empty") says it
-  std::size_t next = 0;
-  std::vector<std::string> counts = lines[0].tokens;
+  TokenLines lines(bytes);
+  if (!lines.next()) return;  // Assimp's own message ("file is empty") says it
+  auto at = [&] { return "line " + std::to_string(lines.number); };
   int numbers_per_vertex = 3;
   // The spec lets the keyword be left out, but Assimp then reads the first vertex as the counts.
-  if (!off_keyword(counts[0], numbers_per_vertex))
-    fail("line " + std::to_string(lines[0].number),
-         "\"" + counts[0] + "\" is not an OFF keyword Assimp reads; expected [ST][C][N][4]OFF first");
-  counts.erase(counts.begin());  // the counts may follow the keyword on its line
-  if (counts.empty()) ++next;
+  if (!off_keyword(lines.tokens[0], numbers_per_vertex))
+    fail(at(), quoted(lines.tokens[0]) + " is not an OFF keyword Assimp reads; expected [ST][C][N][4]OFF first");
+  std::vector<std::string_view> counts(lines.tokens.begin() + 1, lines.tokens.end());  // may follow on its line
   if (counts.empty()) {
-    if (next >= lines.size()) fail("line " + std::to_string(lines[0].number), "no vertex and face counts after the keyword");
-    counts = lines[next].tokens;
+    if (!lines.next()) fail(at(), "no vertex and face counts after the keyword");
+    counts = lines.tokens;
   }
-  const std::string counts_at = "line " + std::to_string(lines[next].number);
-  ++next;
+  const std::string counts_at = at();
   const long long huge = 1LL << 60;
   // All three: Assimp reads past the line for a missing edge count.
   const bool three = counts.size() == 3;
@@ -115,38 +125,37 @@ void check_off_text(const std::vector<unsigned char>& bytes, const std::string& 
     fail("header", "OFF header declares " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
                        " faces, more than the file's " + std::to_string(bytes.size()) + " bytes can hold");
   check_mesh_size(static_cast<std::size_t>(vertices), static_cast<std::size_t>(faces), file, "header");
-  const std::size_t first = next;
-  auto next_line = [&]() -> const Line& {
-    if (next >= lines.size())
-      fail("line " + std::to_string(lines.back().number),
-           "the file ends after " + std::to_string(next - first) + " of its " + std::to_string(vertices) +
-               " vertex and " + std::to_string(faces) + " face lines");
-    return lines[next++];
+  long long read = 0;
+  auto next_line = [&] {
+    if (!lines.next())
+      fail("line " + std::to_string(lines.number),
+           "the file ends after " + std::to_string(read) + " of its " + std::to_string(vertices) + " vertex and " +
+               std::to_string(faces) + " face lines");
+    ++read;
   };
   for (long long v = 0; v < vertices; ++v) {
-    const Line& l = next_line();
-    bool ok = l.tokens.size() >= static_cast<std::size_t>(numbers_per_vertex);
-    for (const std::string& t : l.tokens) ok = ok && is_number(t);
+    next_line();
+    bool ok = lines.tokens.size() >= static_cast<std::size_t>(numbers_per_vertex);
+    for (std::string_view t : lines.tokens) ok = ok && is_number(t);
     if (!ok)
-      fail("line " + std::to_string(l.number),
-           "vertex " + std::to_string(v) + ": expected " + std::to_string(numbers_per_vertex) + " or more numbers");
+      fail(at(), "vertex " + std::to_string(v) + ": expected " + std::to_string(numbers_per_vertex) + " or more numbers");
   }
   for (long long f = 0; f < faces; ++f) {
-    const Line& l = next_line();
-    const std::string where = "line " + std::to_string(l.number);
+    next_line();
+    const std::vector<std::string_view>& t = lines.tokens;
     // Assimp 5.2.5 drops faces of more than 9 corners (and mis-counts after them).
-    const long long corners = whole_number(l.tokens[0], 10);
+    const long long corners = whole_number(t[0], 10);
     if (corners < 1)
-      fail(where, "face " + std::to_string(f) + ": \"" + l.tokens[0] + "\" corners; expected 1 to 9 (Assimp's limit)");
-    if (l.tokens.size() < static_cast<std::size_t>(corners) + 1)
-      fail(where, "face " + std::to_string(f) + ": " + std::to_string(corners) + " corners declared, " +
-                      std::to_string(l.tokens.size() - 1) + " given");
+      fail(at(), "face " + std::to_string(f) + ": " + quoted(t[0]) + " corners; expected 1 to 9 (Assimp's limit)");
+    if (t.size() < static_cast<std::size_t>(corners) + 1)
+      fail(at(), "face " + std::to_string(f) + ": " + std::to_string(corners) + " corners declared, " +
+                     std::to_string(t.size() - 1) + " given");
     for (long long c = 1; c <= corners; ++c)
-      if (whole_number(l.tokens[c], vertices) < 0)
-        fail(where, "face " + std::to_string(f) + ": \"" + l.tokens[c] + "\" is not a vertex index from 0 to " +
-                        std::to_string(vertices - 1));
-    for (std::size_t c = corners + 1; c < l.tokens.size(); ++c)  // a colour may follow
-      if (!is_number(l.tokens[c])) fail(where, "face " + std::to_string(f) + ": \"" + l.tokens[c] + "\" is not a number");
+      if (whole_number(t[c], vertices) < 0)
+        fail(at(), "face " + std::to_string(f) + ": " + quoted(t[c]) + " is not a vertex index from 0 to " +
+                       std::to_string(vertices - 1));
+    for (std::size_t c = corners + 1; c < t.size(); ++c)  // a colour may follow
+      if (!is_number(t[c])) fail(at(), "face " + std::to_string(f) + ": " + quoted(t[c]) + " is not a number");
   }
 }
 
