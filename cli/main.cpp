@@ -20,9 +20,12 @@ int main(int argc, char** argv) {
   // --limit is the main app's, given anywhere: subcommands pass what they do not know up to it.
   app.fallthrough();
   std::vector<std::string> limits;
+  std::string limit_names;
+  for (const pv::ResourceLimitInfo& info : pv::resource_limit_infos())
+    limit_names += (limit_names.empty() ? "" : ", ") + info.name;
   app.add_option("--limit", limits,
-                 "NAME=N: change a resource limit (repeatable; after POLYVIEW_LIMITS): image_pixels, mesh_bytes, "
-                 "mesh_vertices, mesh_triangles, job_items, job_pixel_samples (docs/LIMITS.md)");
+                 "NAME=N: change a resource limit (repeatable; after POLYVIEW_LIMITS): " + limit_names +
+                     " (docs/LIMITS.md)");
   std::map<const CLI::App*, Runner> runners;
   for (auto add : {add_render_command, add_validate_command, add_project_command, add_compare_command, add_info_command,
                    add_plan_command, add_verify_command, add_check_command, add_contact_command, add_om_command,

@@ -1,6 +1,6 @@
 // polyview core: a bound on how deeply a JSON text nests, checked before it is parsed. The parser
-// copes, but destroying, hashing or dumping a value recurses once per level: 200,000 nested
-// arrays in a scene file overflowed the stack (exit 139). No file polyview reads nests past a
+// copes, but copying, dumping or destroying a value recurses once per level: 200,000 nested
+// arrays in a scene file overflowed the stack in the copy (exit 139). No file polyview reads nests past a
 // dozen levels.
 #pragma once
 

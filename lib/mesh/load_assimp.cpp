@@ -6,9 +6,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include <algorithm>
-#include <cstdlib>
-#include <sstream>
+#include <string>
 
 #include "core/error.h"
 #include "mesh/assimp_single_file_io.h"
