@@ -19,5 +19,8 @@ mkdir -p "$crashers"
 # The OIIO module links its own copy of pv_core: the same globals twice are by design there.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_odr_violation=0:detect_leaks=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
+# Limits under which everything they allow fits -rss_limit_mb=2048 (docs/LIMITS.md): 32M pixels
+# (512 MB of float RGBA), 4M vertices and triangles (a glTF can instance a mesh many times).
+export POLYVIEW_LIMITS=${POLYVIEW_LIMITS:-image_pixels=33554432,mesh_vertices=4194304,mesh_triangles=4194304}
 exec "$binary" -rss_limit_mb=2048 -timeout=10 -max_total_time="$seconds" -print_final_stats=1 \
   -artifact_prefix="$crashers/" "$@" "$corpus"

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <string>
 
+#include "core/resource_limits.h"
+
 namespace pv::fuzz {
 
 // Writes the bytes to NAME in this process's own temporary folder (created once, removed at
@@ -29,11 +31,18 @@ void feed_override(const std::uint8_t* data, std::size_t size);      // fuzz_ove
 }  // namespace pv::fuzz
 
 // libFuzzer's entry, defined by each harness unless PV_FUZZ_NO_MAIN (the regression test links
-// every harness and calls the feed_* functions itself).
+// every harness and calls the feed_* functions itself). The resource limits come from
+// POLYVIEW_LIMITS, as in polyview: scripts/fuzz.sh lowers them so that whatever they allow fits
+// the 2 GiB RSS limit (the default image_pixels allows 4 GiB of float RGBA, so an image claiming
+// 12000 x 12000 would be a libFuzzer out-of-memory report, not a bug).
 #ifdef PV_FUZZ_NO_MAIN
 #define PV_FUZZ_TARGET(feed)
 #else
 #define PV_FUZZ_TARGET(feed)                                                         \
+  extern "C" int LLVMFuzzerInitialize(int*, char***) {                               \
+    pv::set_resource_limits_from_environment();                                      \
+    return 0;                                                                        \
+  }                                                                                  \
   extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) { \
     feed(data, size);                                                                \
     return 0;                                                                        \
