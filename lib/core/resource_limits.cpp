@@ -25,7 +25,8 @@ struct Entry {
 const Entry kEntries[] = {
     {"json_bytes", "bytes of a scene file or object-movie manifest (parsed, JSON takes ~10x that in memory)",
      &ResourceLimits::json_bytes, 1LL << 31},
-    {"image_pixels", "width x height an image file may claim (panoramas, object-movie views, close-ups, golden references)",
+    {"image_pixels",
+     "width x height an image file may claim (panoramas, object-movie views, close-ups, golden references)",
      &ResourceLimits::image_pixels, 1LL << 40},
     {"mesh_bytes", "bytes of a mesh file, or of a .gz mesh's decompressed stream", &ResourceLimits::mesh_bytes,
      (4LL << 30) - 1},
@@ -69,7 +70,10 @@ void set_resource_limit(const std::string& assignment, const std::string& source
   const auto equals = assignment.find('=');
   const std::string name = assignment.substr(0, equals);
   const Entry* e = find_entry(name);
-  if (!e) throw InputError(source, "", "\"" + assignment + "\": unknown limit \"" + name + "\"; expected NAME=N with NAME one of " + names());
+  if (!e)
+    throw InputError(
+        source, "",
+        "\"" + assignment + "\": unknown limit \"" + name + "\"; expected NAME=N with NAME one of " + names());
   const std::string value = equals == std::string::npos ? "" : assignment.substr(equals + 1);
   long long n = 0;
   const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), n);

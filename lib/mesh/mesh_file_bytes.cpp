@@ -46,7 +46,9 @@ void make_room(std::vector<unsigned char>& out, z_stream& zs, const std::string&
   if (used == out.size()) {
     const auto limit = static_cast<std::size_t>(resource_limits().mesh_bytes);
     if (used >= limit)
-      throw InputError(file, "", "cannot read mesh: decompressed data of more than " + limit_text("mesh_bytes", resource_limits().mesh_bytes));
+      throw InputError(file, "",
+                       "cannot read mesh: decompressed data of more than " +
+                           limit_text("mesh_bytes", resource_limits().mesh_bytes));
     out.resize(std::min(limit, std::max<std::size_t>(used * 2, 1 << 20)));
   }
   zs.next_out = out.data() + used;

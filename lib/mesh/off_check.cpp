@@ -121,16 +121,17 @@ void check_off_text(const std::vector<unsigned char>& bytes, const std::string& 
   if (vertices < 0 || faces < 0 || !three || whole_number(counts[2], huge) < 0)
     fail(counts_at, "expected the counts \"VERTICES FACES EDGES\" as whole numbers");
   // A vertex line takes at least 6 bytes ("0 0 0\n") and a face at least 4 ("1 0\n").
-  if (static_cast<unsigned long long>(vertices) > bytes.size() / 6 || static_cast<unsigned long long>(faces) > bytes.size() / 4)
+  if (static_cast<unsigned long long>(vertices) > bytes.size() / 6 ||
+      static_cast<unsigned long long>(faces) > bytes.size() / 4)
     fail("header", "OFF header declares " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
                        " faces, more than the file's " + std::to_string(bytes.size()) + " bytes can hold");
   check_mesh_size(static_cast<std::size_t>(vertices), static_cast<std::size_t>(faces), file, "header");
   long long read = 0;
   auto next_line = [&] {
     if (!lines.next())
-      fail("line " + std::to_string(lines.number),
-           "the file ends after " + std::to_string(read) + " of its " + std::to_string(vertices) + " vertex and " +
-               std::to_string(faces) + " face lines");
+      fail("line " + std::to_string(lines.number), "the file ends after " + std::to_string(read) + " of its " +
+                                                       std::to_string(vertices) + " vertex and " +
+                                                       std::to_string(faces) + " face lines");
     ++read;
   };
   for (long long v = 0; v < vertices; ++v) {
@@ -138,12 +139,13 @@ void check_off_text(const std::vector<unsigned char>& bytes, const std::string& 
     bool ok = lines.tokens.size() >= static_cast<std::size_t>(numbers_per_vertex);
     for (std::string_view t : lines.tokens) ok = ok && is_number(t);
     if (!ok)
-      fail(at(), "vertex " + std::to_string(v) + ": expected " + std::to_string(numbers_per_vertex) + " or more numbers");
+      fail(at(),
+           "vertex " + std::to_string(v) + ": expected " + std::to_string(numbers_per_vertex) + " or more numbers");
   }
   for (long long f = 0; f < faces; ++f) {
     next_line();
     const std::vector<std::string_view>& t = lines.tokens;
-    // Assimp 5.2.5 drops faces of more than 9 corners (and mis-counts after them).
+    // Assimp 5.2.5 silently drops faces of more than 9 corners (a decagon and a triangle load as one triangle).
     const long long corners = whole_number(t[0], 10);
     if (corners < 1)
       fail(at(), "face " + std::to_string(f) + ": " + quoted(t[0]) + " corners; expected 1 to 9 (Assimp's limit)");

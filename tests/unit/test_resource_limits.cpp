@@ -26,9 +26,8 @@ namespace {
 class Limits : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("polyview-limits-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("polyview-limits-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override {
@@ -104,7 +103,8 @@ TEST_F(Limits, BadAssignmentsNameTheSourceAndTheLimit) {
   EXPECT_NE(unknown.message().find("mesh_triangles"), std::string::npos);  // the names are listed
   for (const char* value : {"", "0", "-4", "12x", "1e6", "4294967297"}) {
     SCOPED_TRACE(value);
-    const pv::InputError e = error_of([&] { pv::set_resource_limit(std::string("mesh_vertices=") + value, "--limit"); });
+    const pv::InputError e =
+        error_of([&] { pv::set_resource_limit(std::string("mesh_vertices=") + value, "--limit"); });
     EXPECT_EQ(e.where(), "mesh_vertices");
     EXPECT_NE(e.message().find("from 1 to 4294967296"), std::string::npos) << e.what();
   }
@@ -135,9 +135,10 @@ TEST_F(Limits, MeshHeadersAreCheckedBeforeReading) {
   const pv::InputError stl = error_of([&] { pv::load_mesh_file(write("t.stl", binary_stl(3))); });
   EXPECT_EQ(stl.where(), "byte 80");
   expect_names_limit(stl, "mesh_triangles");
-  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                          "property float z\nelement face 3\nproperty list uchar int vertex_indices\nend_header\n"
-                          "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 2 1\n3 1 0 2\n";
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 3\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 2 1\n3 1 0 2\n";
   const pv::InputError p = error_of([&] { pv::load_mesh_file(write("t.ply", ply)); });
   EXPECT_EQ(p.where(), "element face");
   expect_names_limit(p, "mesh_triangles");
@@ -145,8 +146,8 @@ TEST_F(Limits, MeshHeadersAreCheckedBeforeReading) {
 
 TEST_F(Limits, AssimpMeshesAreCheckedAsTheyAreMerged) {
   pv::set_resource_limit("mesh_triangles=1", "--limit");
-  const pv::InputError obj = error_of(
-      [&] { pv::load_mesh_file(write("q.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n")); });
+  const pv::InputError obj =
+      error_of([&] { pv::load_mesh_file(write("q.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n")); });
   expect_names_limit(obj, "mesh_triangles");
 }
 
@@ -160,7 +161,8 @@ TEST_F(Limits, MeshBytesBoundsFilesAndDecompressedStreams) {
 
 TEST_F(Limits, JobWorkIsWidthHeightSamplesFrames) {
   // 3 frames of 10 x 10 at 4 samples: 1200 pixel samples.
-  const fs::path scene = write("s.json", R"({"output": {"width": 10, "height": 10, "samples": 4}, "camera": {"fov_y": 40},
+  const fs::path scene =
+      write("s.json", R"({"output": {"width": 10, "height": 10, "samples": 4}, "camera": {"fov_y": 40},
       "meshes": [{"procedural": "box"}],
       "animation": {"start": 0, "end": 2, "tracks": [{"target": "/camera/fov_y", "keys": [{"frame": 0, "value": 40}, {"frame": 2, "value": 50}]}]}})");
   pv::JobOptions options;
