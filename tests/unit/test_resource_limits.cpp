@@ -15,6 +15,8 @@
 #include "core/error.h"
 #include "core/json_depth.h"
 #include "core/resource_limits.h"
+#include "image/image_read.h"
+#include "image/oiio_module.h"
 #include "mesh/mesh.h"
 #include "scene/json_fields.h"
 #include "scene/scene_source.h"
@@ -208,4 +210,15 @@ TEST_F(Limits, JsonBytesBoundsSceneFiles) {
   EXPECT_TRUE(pv::read_json_file(scene, "scene file").is_object());
   pv::set_resource_limit("json_bytes=" + std::to_string(text.size() - 1), "--limit");
   expect_names_limit(error_of([&] { pv::read_json_file(scene, "scene file"); }), "json_bytes");
+}
+
+TEST_F(Limits, ImageHeadersStopAtImagePixels) {
+  const fs::path png = fs::path(POLYVIEW_SOURCE_DIR) / "tests/golden/bunny/reference.png";  // 320 x 240
+  pv::set_resource_limit("image_pixels=76800", "--limit");
+  EXPECT_EQ(pv::read_image_header(png).width, 320);  // at the limit: fine
+  pv::set_resource_limit("image_pixels=76799", "--limit");
+  const pv::InputError e = error_of([&] { pv::read_image_header(png); });
+  EXPECT_EQ(e.where(), "header");
+  expect_names_limit(e, "image_pixels");
+  expect_names_limit(error_of([&] { pv::read_image(png); }), "image_pixels");
 }
