@@ -8,10 +8,13 @@
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/malloc_tuning.h"
+#include "core/process_exit.h"
 #include "core/resource_limits.h"
 #include "core/version.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_polyview(int argc, char** argv) {
   pv::keep_large_allocations();  // before any GL work; see docs/BENCHMARKS.md
   using namespace pv::cli;
   CLI::App app{"polyview: headless batch renderer for non-linear perspectives and augmented panoramas"};
@@ -23,9 +26,9 @@ int main(int argc, char** argv) {
   std::string limit_names;
   for (const pv::ResourceLimitInfo& info : pv::resource_limit_infos())
     limit_names += (limit_names.empty() ? "" : ", ") + info.name;
-  app.add_option("--limit", limits,
-                 "NAME=N: change a resource limit (repeatable; after POLYVIEW_LIMITS): " + limit_names +
-                     " (docs/LIMITS.md)");
+  app.add_option(
+      "--limit", limits,
+      "NAME=N: change a resource limit (repeatable; after POLYVIEW_LIMITS): " + limit_names + " (docs/LIMITS.md)");
   std::map<const CLI::App*, Runner> runners;
   for (auto add : {add_render_command, add_validate_command, add_project_command, add_compare_command, add_info_command,
                    add_plan_command, add_verify_command, add_check_command, add_contact_command, add_om_command,
@@ -51,3 +54,9 @@ int main(int argc, char** argv) {
     return kExitFailure;
   }
 }
+
+}  // namespace
+
+// Every command's objects (files, GL contexts, writer threads) are gone when run_polyview returns;
+// what is left is library teardown, which is skipped (core/process_exit.h).
+int main(int argc, char** argv) { pv::exit_without_teardown(run_polyview(argc, argv)); }
