@@ -1,10 +1,14 @@
 include(GoogleTest)
 
+# GoogleTest's main, ended without library teardown (test_main.cpp); compiled once for every program.
+add_library(pv_test_main STATIC test_main.cpp)
+target_link_libraries(pv_test_main PUBLIC pv_core GTest::gtest PRIVATE polyview_warnings)
+
 # One test program per module; test data is fetched by the fixture in tests/golden (POLYVIEW_DATA).
 function(pv_unit_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${T_SOURCES} test_main.cpp)
-  target_link_libraries(${name} PRIVATE ${T_LIBS} pv_core GTest::gtest polyview_warnings)
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} pv_test_main polyview_warnings)
   target_compile_definitions(${name} PRIVATE POLYVIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED test_data
                        ENVIRONMENT "POLYVIEW_DATA=${POLYVIEW_DATA_DIR}")

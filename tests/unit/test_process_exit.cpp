@@ -59,8 +59,8 @@ TEST(ProcessExit, FlushesBufferedCAndCppOutputAndKeepsTheCode) {
 
 // The failure this guards against: the process ends while OpenImageIO (and OpenVDB's log4cplus
 // with its thread pool) is still loading on the preload thread, or just after, and library
-// teardown crashes (seen as exit 139 in CI). A plain exit() crashed in 37 of 480 such runs here at
-// delays near the load time; each delay below is one run, spread over the whole load.
+// teardown crashes (seen as exit 139 in CI). With std::exit in place of std::_Exit this test failed
+// in 3 of 4 runs; each delay below is one run, spread over the whole load.
 TEST(ProcessExit, EndsWithItsCodeWhileTheImageModuleLoads) {
   const ChildResult timing = run_in_child([] {
     const auto start = std::chrono::steady_clock::now();
