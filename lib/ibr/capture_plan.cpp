@@ -6,11 +6,11 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "ibr/object_movie.h"
 
 namespace pv {
 namespace {
 
-constexpr int kMaxViews = 100000;
 constexpr double kAngleEpsilon = 1e-9;
 
 double parse_number(const std::string& text, const std::string& option, const std::string& whole) {
@@ -25,7 +25,7 @@ std::vector<double> expand(const AngleSteps& s) {
   std::vector<double> out;
   for (int i = 0;; ++i) {
     const double v = s.first + i * s.step;
-    if (v > s.last + kAngleEpsilon || (i > 0 && s.step <= 0.0) || i >= kMaxViews) break;
+    if (v > s.last + kAngleEpsilon || (i > 0 && s.step <= 0.0) || i >= kMaxObjectMovieViews) break;
     out.push_back(v);
   }
   return out;
@@ -55,7 +55,8 @@ AngleSteps parse_angle_steps(const std::string& text, const std::string& option)
   s.step = parse_number(parts[2], option, text);
   if (!(s.step > 0.0)) throw InputError(option, "", "\"" + text + "\": STEP must be > 0");
   if (s.last < s.first) throw InputError(option, "", "\"" + text + "\": B must not be less than A");
-  if ((s.last - s.first) / s.step >= kMaxViews) throw InputError(option, "", "\"" + text + "\" makes too many angles");
+  if ((s.last - s.first) / s.step >= kMaxObjectMovieViews)
+    throw InputError(option, "", "\"" + text + "\" makes too many angles");
   return s;
 }
 
@@ -70,8 +71,8 @@ std::vector<PanTilt> plan_directions(const AngleSteps& pan, const AngleSteps& ti
   for (double t : tilts)
     if (t < -90.0 - kAngleEpsilon || t > 90.0 + kAngleEpsilon)
       throw InputError("--tilt", "", "has " + std::to_string(t) + "; expected tilts in [-90, 90]");
-  if (static_cast<double>(pans.size()) * tilts.size() > kMaxViews)
-    throw InputError("--pan", "", "with --tilt makes more than " + std::to_string(kMaxViews) + " views");
+  if (static_cast<double>(pans.size()) * tilts.size() > kMaxObjectMovieViews)
+    throw InputError("--pan", "", "with --tilt makes more than " + std::to_string(kMaxObjectMovieViews) + " views");
   if (!(jitter >= 0.0) || !std::isfinite(jitter)) throw InputError("--jitter", "", "expected degrees >= 0");
   for (const auto& [steps, option] : {std::pair{pan, "--pan"}, std::pair{tilt, "--tilt"}})
     if (steps.step > 0.0 && steps.last > steps.first && jitter >= 0.5 * steps.step)

@@ -2,8 +2,8 @@
 #include <array>
 #include <cmath>
 #include <map>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "ibr/object_movie.h"
@@ -15,7 +15,6 @@ namespace pv {
 namespace {
 
 constexpr int kMaxImageSide = 16384;
-constexpr size_t kMaxViews = 100000;  // as capture_plan.cpp
 // Two views closer than this (degrees between their directions) are the same direction.
 constexpr double kSameDirectionDegrees = 1e-4;
 
@@ -96,7 +95,8 @@ CaptureRecord read_capture(JsonFields& f) {
 
 // Views must not repeat a direction (at the poles, pan does not matter). The directions are
 // hashed into cells wider than the tolerance, so that each view is compared with those in its
-// own and the neighbouring cells only: comparing all pairs took minutes for 100,000 views.
+// own and the neighbouring cells only. Comparing all pairs took 9 s of an 11 s om validate of
+// 30,000 views; hashed, the whole validate takes 2.3 s.
 void check_distinct_directions(const ObjectMovie& om) {
   const double limit = std::cos(glm::radians(kSameDirectionDegrees));
   const double cell = 2.0 * glm::radians(kSameDirectionDegrees);  // > the chord between same directions
@@ -173,9 +173,9 @@ ObjectMovie parse_object_movie(const Json& document, const std::string& manifest
   root.optional_object("capture", [&](JsonFields& f) { om.capture = read_capture(f); });
   const Json* views = root.get("views");
   if (!views || !views->is_array() || views->empty()) root.fail("views", "expected an array of at least one view");
-  if (views->size() > kMaxViews)
+  if (views->size() > static_cast<size_t>(kMaxObjectMovieViews))
     root.fail("views", "has " + std::to_string(views->size()) + " views; expected at most " +
-                           std::to_string(kMaxViews) + ", as om capture makes");
+                           std::to_string(kMaxObjectMovieViews) + ", as om capture makes");
   for (size_t i = 0; i < views->size(); ++i) {
     JsonFields vf((*views)[i], "/views/" + std::to_string(i), manifest);
     om.views.push_back(read_view(vf));

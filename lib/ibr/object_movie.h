@@ -14,6 +14,8 @@ namespace pv {
 inline constexpr const char* kManifestName = "manifest.json";
 inline constexpr const char* kManifestFormat = "polyview-object-movie";
 inline constexpr int kManifestVersion = 1;
+// The most views one object movie has: om capture makes no more, a manifest may list no more.
+inline constexpr int kMaxObjectMovieViews = 100000;
 
 // A pinhole camera's intrinsics in pixels. Pixel (0, 0)'s center is at (0, 0), x right, y down
 // (OpenCV's convention): a centred principal point is ((width - 1) / 2, (height - 1) / 2).
