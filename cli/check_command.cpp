@@ -36,7 +36,7 @@ int run_check(const CheckParams& p) {
   std::vector<CompareThresholds> thresholds;
   for (const GoldenCase& c : cases) thresholds.push_back(read_tolerance_file(c.tolerance));
   if (!p.report.empty() && fs::path(p.report).extension() != ".html")
-    throw InputError("--report", "", "\"" + p.report + "\" is not an .html file");
+    throw InputError("--report", "", "\"" + p.report + "\" is not an .html file; expected one");
   preload_image_module();
   const fs::path report = p.report.empty() ? fs::path() : fs::path(p.report);
   const fs::path images = !report.empty()

@@ -5,6 +5,7 @@
 
 #include "cli/commands.h"
 #include "cli/compare_options.h"
+#include "core/error.h"
 #include "image/compare.h"
 
 namespace pv::cli {
@@ -53,6 +54,10 @@ void print_text(const CompareParams& p, const CompareResult& r) {
 
 int run_compare(const CompareParams& p) {
   const CompareResult r = compare_images(p.a, p.b, p.thresholds, p.diff, p.scale);
+  if (!p.json && r.pixels == 0 && !r.message.empty()) {  // not compared (a bad file): one line, as any bad input
+    std::fprintf(stderr, "%s\n", escape_control_characters(r.message).c_str());
+    return static_cast<int>(r.verdict);
+  }
   if (p.json)
     print_json(r);
   else

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace pv::cli {
 
@@ -16,6 +17,7 @@ void add_threshold_options(CLI::App& cmd, CompareThresholds& t) {
 }
 
 CompareThresholds read_tolerance_file(const std::filesystem::path& path) {
+  require_regular_file(path, "a tolerance file of compare options");  // a FIFO would block the open
   std::ifstream file(path);
   if (!file)
     throw InputError(path.string(), "", "cannot read the tolerance file; expected compare options such as --fail 0.1");

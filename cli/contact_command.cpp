@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "cli/commands.h"
+#include "core/input_file.h"
 #include "core/error.h"
 #include "image/image_io.h"
 #include "report/contact_sheet.h"
@@ -21,9 +22,10 @@ struct ContactParams {
 int run_contact(const ContactParams& p) {
   const std::filesystem::path out(p.output);
   const std::string ext = out.extension().string();
-  if (ext != ".png" && ext != ".exr") throw InputError("-o", "", "\"" + p.output + "\" is not a .png or .exr file");
+  if (ext != ".png" && ext != ".exr")
+    throw InputError("-o", "", "\"" + p.output + "\" is not a .png or .exr file; expected one of those");
   for (const std::string& frame : p.frames)  // every file first: a bad one writes nothing
-    if (!std::filesystem::is_regular_file(frame)) throw InputError(frame, "", "no such image file");
+    require_regular_file(frame, "a frame image");
   // One frame in memory at a time: the first sets the thumbnails' aspect.
   Image frame = read_image(p.frames.front());
   const ContactSheetLayout layout =

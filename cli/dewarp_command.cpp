@@ -33,10 +33,13 @@ int run_dewarp(const DewarpParams& p) {
   preload_image_module();  // OIIO loads while the options are checked and the context is made
   const std::filesystem::path out(p.output);
   const std::string ext = out.extension().string();
-  if (ext != ".png" && ext != ".exr") throw InputError("-o", "", p.output + " is not a .png or .exr file");
+  if (ext != ".png" && ext != ".exr")
+    throw InputError("-o", "", p.output + " is not a .png or .exr file; expected one of those");
   const bool exr = ext == ".exr";
   if (exr && p.view.exposure != 0.0)
-    throw InputError("--exposure", "", "applies to 8-bit output only; EXR output is the panorama's linear radiance");
+    throw InputError(
+        "--exposure", "",
+        "applies to 8-bit output only; expected a .png output (EXR output is the panorama's linear radiance)");
   const DewarpedView view = parse_view(p.view.view, p.view.size);
   const Panorama pano = load_options_panorama(p.view);
   const auto start = std::chrono::steady_clock::now();

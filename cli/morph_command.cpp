@@ -8,6 +8,7 @@
 
 #include "batch/output_pattern.h"
 #include "batch/task_selection.h"
+#include "cli/cache_option.h"
 #include "cli/commands.h"
 #include "core/error.h"
 #include "ibr/direction_path.h"
@@ -25,6 +26,7 @@ struct MorphParams {
   std::string rotation = "blended";
   bool no_anchors = false;
   std::string shard;  // --shard i/N: frames i, i+N, ... of the path
+  std::string cache;  // --cache DIR
 };
 
 ImageFormat format_of(const std::string& output) {
@@ -46,6 +48,7 @@ int run_morph(const MorphParams& p, bool has_path) {
   NovelViewOptions options;
   options.morph.rotation = p.rotation == "exact" ? MorphRotation::Exact : MorphRotation::Blended;
   options.prepare.depth.matching.anchors = !p.no_anchors;
+  options.prepare.cache_root = p.cache;
   NovelViews views(load_object_movie(p.folder), options,
                    [](const std::string& warning) { std::fprintf(stderr, "%s\n", warning.c_str()); });
   // Every direction is checked before the first frame is written.
@@ -95,6 +98,7 @@ Runner add_morph_command(CLI::App& app) {
       ->check(CLI::IsMember({"blended", "exact"}))
       ->default_val("blended");
   m->add_flag("--no-anchors", p->no_anchors, "Use (and prepare) depth maps matched without the anchor-point term");
+  add_cache_option(*m, p->cache);
   pan->needs(tilt);
   tilt->needs(pan);
   path->excludes(pan)->excludes(tilt);

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "cli/backend_option.h"
+#include "cli/cache_option.h"
 #include "cli/commands.h"
 #include "ibr/capture_object_movie.h"
 #include "ibr/prepare_cache.h"
@@ -31,6 +32,7 @@ struct PrepareParams {
   std::string folder;
   PrepareOptions options;
   bool no_anchors = false;
+  std::string cache;  // --cache DIR
 };
 
 struct RectifyParams {
@@ -87,6 +89,7 @@ int run_prepare(const PrepareParams& p) {
   const ViewTriangulation t = triangulate_views(om);
   PrepareOptions options = p.options;
   options.depth.matching.anchors = !p.no_anchors;
+  options.cache_root = p.cache;
   const PrepareSummary s = prepare_object_movie(
       om, t, options,
       [](int done, int count) {
@@ -97,7 +100,7 @@ int run_prepare(const PrepareParams& p) {
   std::printf("%s: %d triangles: %d computed (%d repaired), %d up to date", om.manifest.c_str(), s.triangles,
               s.computed, s.repaired, s.reused);
   if (s.computed > 0) std::printf(", %.2f s per computed triangle", s.compute_seconds / s.computed);
-  std::printf("\n");
+  std::printf("; cache %s\n", s.cache.string().c_str());
   return kExitOk;
 }
 
@@ -168,6 +171,7 @@ Runner add_om_command(CLI::App& app) {
                  "Search range per pair at matching resolution, pixels (wider pairs are matched scaled down)")
       ->check(CLI::Range(16, 1024))
       ->default_val(256);
+  add_cache_option(*pr, prepare->cache);
 
   auto rectify = std::make_shared<RectifyParams>();
   CLI::App* r = om->add_subcommand("rectify", "Write the rectified views (eq. 3) of the triangle holding a direction");

@@ -80,7 +80,8 @@ DewarpedView parse_view(const std::string& view, const std::string& size) {
     v.focal_px = n[2] > 0.0 ? n[2] : -1.0;
   else
     v.fov_y = n[2];
-  if (focal && !(n[2] > 0.0)) throw InputError("--view", "focal", "the focal length must be > 0 pixels");
+  if (focal && !(n[2] > 0.0))
+    throw InputError("--view", "focal", "is not positive; expected a focal length > 0 pixels");
   int w = 0, h = 0;
   char x = 0, extra = 0;
   if (std::sscanf(size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))

@@ -1,8 +1,9 @@
 // polyview project SCENE -o FILE.{csv,ply,svg}: the projected vertices (canonical screen space) by the CPU twin.
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 
 #include "cli/commands.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "render/project_vertices.h"
 #include "render/scene_renderer.h"
@@ -26,23 +27,17 @@ int run_project(const ProjectParams& p) {
   const std::filesystem::path out(p.output);
   const std::string ext = out.extension().string();
   if (ext != ".csv" && ext != ".ply" && ext != ".svg")
-    throw InputError("-o", "", "\"" + p.output + "\" is not a .csv, .ply or .svg file");
-  const std::filesystem::path tmp = out.string() + ".tmp";
-  {
-    std::ofstream file(tmp, std::ios::binary);
-    if (ext == ".csv")
-      write_projected_vertices_csv(scene, meshes, file);
-    else if (ext == ".ply")
-      write_projected_ply(scene, meshes, file);
-    else
-      write_projected_svg(scene, meshes, file);
-    file.close();
-    if (!file) {
-      std::filesystem::remove(tmp);
-      throw RuntimeFailure(p.output + ": cannot write");
-    }
-  }
-  std::filesystem::rename(tmp, out);
+    throw InputError("-o", "", "\"" + p.output + "\" is not a .csv, .ply or .svg file; expected one of those");
+  // Made in memory, then written like every file polyview writes (core/atomic_file.h): a new
+  // temporary, synced and renamed (it was "OUT.tmp", opened whatever was there).
+  std::ostringstream file;
+  if (ext == ".csv")
+    write_projected_vertices_csv(scene, meshes, file);
+  else if (ext == ".ply")
+    write_projected_ply(scene, meshes, file);
+  else
+    write_projected_svg(scene, meshes, file);
+  write_text_atomically(out, file.str(), "the projection");
   std::printf("%s\n", p.output.c_str());
   return kExitOk;
 }

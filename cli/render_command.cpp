@@ -5,8 +5,10 @@
 #include "batch/job_work.h"
 #include "batch/run_job.h"
 #include "cli/backend_option.h"
+#include "cli/cache_option.h"
 #include "cli/commands.h"
 #include "cli/job_options.h"
+#include "ibr/prepare_cache.h"
 
 namespace pv::cli {
 namespace {
@@ -17,9 +19,11 @@ struct RenderParams {
   bool skip_existing = false;
   std::string log = "auto";
   bool timings = false;
+  std::string cache;  // --cache DIR: object movies' t-DBVM caches
 };
 
 int run_render(const RenderParams& p) {
+  set_default_cache_root(p.cache);
   const JobPlan plan = plan_from_params(p.job);
   const TaskSelection selection = selection_from_params(p.job);
   const std::vector<size_t> items = select_items(plan.items.size(), selection);
@@ -50,6 +54,7 @@ Runner add_render_command(CLI::App& app) {
                   "auto: a progress bar when stderr is a terminal | json: one event per line on stderr | quiet")
       ->check(CLI::IsMember({"auto", "json", "quiet"}));
   cmd->add_flag("--timings", params->timings, "Print the time of each stage to stderr");
+  add_cache_option(*cmd, params->cache);
   return [params] { return run_render(*params); };
 }
 

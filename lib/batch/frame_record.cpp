@@ -98,11 +98,8 @@ void remove_stale_temporaries(const std::vector<std::string>& outputs) {
       const size_t tmp = file.rfind(".tmp");
       if (file.size() < 2 || file[0] != '.' || tmp == std::string::npos || !files.count(file.substr(1, tmp - 1)))
         continue;
-      const std::string pid_text = file.substr(tmp + 4);
-      if (pid_text.empty() || pid_text.size() > 9 || pid_text.find_first_not_of("0123456789") != std::string::npos)
-        continue;
-      const long pid = std::stol(pid_text);
-      if (pid == ::getpid()) continue;
+      const long pid = temporary_owner(file, file.substr(1, tmp - 1));
+      if (pid < 0 || pid == ::getpid()) continue;
       if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // still running (or not ours to judge)
       std::error_code remove_ec;
       fs::remove(it->path(), remove_ec);

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 
 #include "batch/frame_list.h"
 #include "batch/output_pattern.h"
@@ -41,8 +42,33 @@ void check_scene_output_path(const std::string& path, const std::string& scene_f
   for (const auto& part : p) up = up || part == "..";
   if (p.is_absolute() || up)
     throw InputError(scene_file, "/output/path",
-                     "\"" + path + "\" leaves the working directory; a scene's own output path must be relative, "
-                     "without \"..\" (give -o to write elsewhere)");
+                     "\"" + path +
+                         "\" leaves the working directory; expected a relative path without \"..\": "
+                         "a scene's own output path must stay under it (give -o to write elsewhere)");
+}
+
+// The text check above cannot see a symbolic link inside the working directory that leads out
+// of it ("out -> /etc"): the real location of the folder an output is written into (of its
+// deepest part that exists; the rest is made by polyview, without links) must be under the real
+// working directory too. Each folder is checked once.
+void check_scene_output_folder(const std::string& output, const std::string& scene_file,
+                               std::set<std::filesystem::path>& checked) {
+  namespace fs = std::filesystem;
+  fs::path existing = fs::path(output).parent_path();
+  if (!checked.insert(existing).second) return;
+  std::error_code ec;
+  while (!existing.empty() && fs::symlink_status(existing, ec).type() == fs::file_type::not_found)
+    existing = existing.parent_path();
+  const fs::path real = fs::canonical(existing.empty() ? fs::path(".") : existing, ec);
+  const fs::path cwd = fs::canonical(fs::current_path(), ec);
+  const fs::path inside = ec ? fs::path() : real.lexically_relative(cwd);
+  if (ec || inside.empty() || *inside.begin() == "..")
+    throw InputError(scene_file, "/output/path",
+                     "\"" + output + "\" leaves the working directory through " +
+                         (ec ? "a symbolic link to nothing (" + existing.string() + ")"
+                             : "a symbolic link: " + existing.string() + " is " + real.string()) +
+                         "; expected a folder under the working directory: a scene's own output path must stay "
+                         "under it (give -o to write elsewhere)");
 }
 
 }  // namespace
@@ -77,6 +103,7 @@ JobPlan plan_job(const JobOptions& options) {
   const SceneSource base = load_scene_source(options.scene, overrides);
   const std::string scene_name = std::filesystem::path(options.scene).stem().string();
   std::map<std::string, size_t> writers;  // output -> item, to find collisions
+  std::set<std::filesystem::path> checked_folders;  // by check_scene_output_folder
   for (const std::vector<ValueOverride>& combo : sweep_combinations(sweeps)) {
     plan.combos.push_back(with_overrides(base, combo));
     OutputNameValues names{0, scene_name, {}};
@@ -101,12 +128,13 @@ JobPlan plan_job(const JobOptions& options) {
         throw InputError(options.scene, "/animation",
                          "frame " + std::to_string(frame) +
                              " changes what is loaded (meshes, output size or format, camera or widget counts); "
-                             "a sequence cannot, a --sweep can");
+                             "expected the same at every frame (a --sweep can change them)");
       names.frame = frame;
       const std::string pattern = options.output.empty() ? scene.output.path : options.output;
       if (options.output.empty()) check_scene_output_path(pattern, options.scene);
       item.output =
           expand_output_pattern(pattern, names, options.output.empty() ? options.scene + ": /output/path" : "-o");
+      if (options.output.empty()) check_scene_output_folder(item.output, options.scene, checked_folders);
       item.scene_hash = scene.hash;
       if (const auto [at, fresh] = writers.emplace(item.output, plan.items.size()); !fresh) {
         const JobItem& other = plan.items[at->second];
@@ -115,7 +143,7 @@ JobPlan plan_job(const JobOptions& options) {
             "\"" + pattern + "\" names the same file \"" + item.output + "\" for frame " + std::to_string(other.frame) +
                 (sweeps.empty() ? "" : " of sweep " + plan.combo_sweep[other.combo].dump()) + " and frame " +
                 std::to_string(frame) + (sweeps.empty() ? "" : " of sweep " + sweep_json.dump()) +
-                "; add #### or {frame}" + (sweeps.empty() ? "" : " and {sweep}") + " to it");
+                "; expected a name per item: add #### or {frame}" + (sweeps.empty() ? "" : " and {sweep}") + " to it");
       }
       plan.items.push_back(std::move(item));
     }

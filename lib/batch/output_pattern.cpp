@@ -64,7 +64,8 @@ std::string expand_output_pattern(const std::string& pattern, const OutputNameVa
   for (size_t i = 0; i < pattern.size();) {
     if (pattern[i] == '{') {
       const size_t close = pattern.find('}', i);
-      if (close == std::string::npos) throw InputError("", option, "\"" + pattern + "\" has an unclosed '{'");
+      if (close == std::string::npos)
+        throw InputError("", option, "\"" + pattern + "\" has an unclosed '{'; expected {NAME}");
       out += placeholder_value(pattern.substr(i + 1, close - i - 1), v, pattern, option);
       i = close + 1;
     } else if (pattern[i] == '#' && !hashes_done) {  // the first run of '#': the zero-padded frame
@@ -76,6 +77,13 @@ std::string expand_output_pattern(const std::string& pattern, const OutputNameVa
       out += pattern[i++];
     }
   }
+  // A sweep value (any string a scene holds) becomes part of the name: a NUL would cut it short
+  // where the file is opened, a newline split the list of files written.
+  if (const size_t at = find_control_character(out); at != std::string::npos)
+    throw InputError("", option,
+                     "\"" + out + "\" (from \"" + pattern + "\") has the control character " +
+                         escape_control_characters(out.substr(at, 1)) +
+                         "; expected a name without control characters (U+0000-U+001F, U+007F)");
   // Step by step: ".." or an absolute value must not lead out of the folder the pattern names.
   const std::filesystem::path folder = std::filesystem::path(output_folder(pattern));
   const std::filesystem::path path = std::filesystem::path(out).lexically_normal();
@@ -83,7 +91,7 @@ std::string expand_output_pattern(const std::string& pattern, const OutputNameVa
   if (relative.empty() || *relative.begin() == ".." || relative.is_absolute() || relative == ".")
     throw InputError("", option,
                      "\"" + out + "\" (from \"" + pattern + "\") would be written outside the output folder \"" +
-                         folder.string() + "\"");
+                         folder.string() + "\"; expected names inside it");
   return path.string();
 }
 

@@ -13,10 +13,12 @@ std::vector<std::string> split_top_level(const std::string& text) {
   for (size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (in_string) {
-      if (c == '\\' && i + 1 < text.size())
-        parts.back() += text[i++];
-      else if (c == '"')
-        in_string = false;
+      if (c == '\\' && i + 1 < text.size()) {  // an escape: the backslash and the character it escapes
+        parts.back() += c;
+        parts.back() += text[++i];
+        continue;
+      }
+      if (c == '"') in_string = false;
     } else if (c == '"') {
       in_string = true;
     } else if (c == '[' || c == '{') {

@@ -46,7 +46,7 @@ int resolve_task_index(const std::string& text) {
   }
   throw InputError("", "--task-index",
                    "auto: none of SLURM_ARRAY_TASK_ID, JOB_COMPLETION_INDEX, AWS_BATCH_JOB_ARRAY_INDEX "
-                   "is set; run inside an array job or give the index");
+                   "is set; expected to run inside an array job, or the index given");
 }
 
 int task_count(size_t items, int chunk_size) {
@@ -61,9 +61,9 @@ int task_of_item(size_t item, const TaskSelection& s) {
 
 std::vector<size_t> select_items(size_t items, const TaskSelection& s) {
   if (s.chunk_size > 0 && s.shard_count > 0)
-    throw InputError("", "--shard", "cannot be combined with --chunk-size; use one way of splitting the job");
+    throw InputError("", "--shard", "cannot be combined with --chunk-size; expected one way of splitting the job");
   if (s.task_index >= 0 && s.chunk_size <= 0)
-    throw InputError("", "--task-index", "needs --chunk-size K (the items per task)");
+    throw InputError("", "--task-index", "needs --chunk-size K (the items per task); expected it given");
   std::vector<size_t> out;
   if (s.chunk_size > 0 && s.task_index >= 0) {
     const int tasks = task_count(items, s.chunk_size);
@@ -71,7 +71,8 @@ std::vector<size_t> select_items(size_t items, const TaskSelection& s) {
       throw InputError("", "--task-index",
                        std::to_string(s.task_index) + " is beyond the " + std::to_string(tasks) +
                            " tasks of this job (" + std::to_string(items) + " items, chunk size " +
-                           std::to_string(s.chunk_size) + "; indices 0-" + std::to_string(tasks - 1) + ")");
+                           std::to_string(s.chunk_size) + "); expected an index from 0 to " +
+                           std::to_string(tasks - 1));
     const size_t first = static_cast<size_t>(s.task_index) * static_cast<size_t>(s.chunk_size);
     for (size_t i = first; i < std::min(items, first + static_cast<size_t>(s.chunk_size)); ++i) out.push_back(i);
     return out;

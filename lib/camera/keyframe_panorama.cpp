@@ -44,12 +44,12 @@ std::vector<glm::vec3> roi_centers(std::span<const PvCamera> keyframes, const Ra
       throw InputError(o.file, keyframe_where(o, i),
                        "the ray from its eye " + format_point(glm::vec3(k.eye)) + " along its view direction " +
                            format_point(glm::vec3(k.forward)) +
-                           " misses the model, so it has no ROI center; aim it at the model");
+                           " misses the model, so it has no ROI center; expected a keyframe aimed at the model");
     for (size_t j = 0; j < i; ++j)
       if (glm::length(hit.point - centers[j]) <= 1e-6f * model_diagonal)
         throw InputError(o.file, keyframe_where(o, i),
                          "its ROI center " + format_point(hit.point) + " is that of keyframe " + std::to_string(j) +
-                             " (zero distance between centers); remove the duplicate keyframe");
+                             " (zero distance between centers); expected distinct keyframes (remove the duplicate)");
     centers.push_back(hit.point);
   }
   return centers;
@@ -147,7 +147,7 @@ std::vector<PanoramaPair> panorama_pairs(const PanoramaClusters& clusters, const
       throw InputError(options.file, options.pointer + (blame_in ? "/r_in" : "/r_out"),
                        "r_in (" + std::to_string(p.r_in) + ") is not less than r_out (" + std::to_string(p.r_out) +
                            ") for keyframes " + std::to_string(i) + " and " + std::to_string(i + 1) +
-                           " (their ROI centers are " + std::to_string(p.distance) + " apart)");
+                           " (their ROI centers are " + std::to_string(p.distance) + " apart); expected r_in < r_out");
     }
     pairs.push_back(p);
   }
@@ -225,7 +225,7 @@ PanoramaCameras panorama_cameras(std::span<const PvCamera> keyframes, const Pano
         throw InputError(options.file, keyframe_where(options, i),
                          "its ROI center " + format_point(clusters.centers[i]) +
                              " is not in front of the average camera (depth " + std::to_string(depth) +
-                             "), so it has no initial destination; give \"destinations\"");
+                             "), so it has no initial destination; expected \"destinations\" given");
       out.destinations.push_back(glm::vec2(project_point(out.average_camera, clusters.centers[i])));
     }
   }

@@ -120,9 +120,9 @@ void check_index(const std::vector<LayoutWidget>& widgets, int k, int index, con
   const int n = static_cast<int>(widgets.size());
   if (index < -1 || index >= n)
     throw InputError("", widget_pointer(k, key),
-                     "is " + std::to_string(index) + "; no widget has that index (0.." + std::to_string(n - 1) +
+                     "is " + std::to_string(index) + "; expected a widget's index (0.." + std::to_string(n - 1) +
                          ", or -1 for none)");
-  if (index == k) throw InputError("", widget_pointer(k, key), "refers to the widget itself");
+  if (index == k) throw InputError("", widget_pointer(k, key), "refers to the widget itself; expected another widget");
 }
 
 void check_no_cycle(const std::vector<LayoutWidget>& widgets, int k, bool parent) {
@@ -132,7 +132,7 @@ void check_no_cycle(const std::vector<LayoutWidget>& widgets, int k, bool parent
     if (at < 0) return;
   }
   throw InputError("", widget_pointer(k, parent ? "parent" : "chain"),
-                   std::string("is part of a cycle of ") + (parent ? "parents" : "chains"));
+                   std::string("is part of a cycle of ") + (parent ? "parents" : "chains") + "; expected none");
 }
 
 void check_relations(const std::vector<LayoutWidget>& widgets) {
@@ -140,16 +140,17 @@ void check_relations(const std::vector<LayoutWidget>& widgets) {
   for (int k = 0; k < static_cast<int>(widgets.size()); ++k) {
     const LayoutWidget& w = widgets[k];
     if (!(w.fixed_scale > 0.0f) || !std::isfinite(w.fixed_scale))
-      throw InputError("", widget_pointer(k, "fixed_scale"), "must be a finite number greater than 0");
+      throw InputError("", widget_pointer(k, "fixed_scale"), "is not a finite number > 0; expected one");
     check_index(widgets, k, w.parent, "parent");
     check_index(widgets, k, w.chain, "chain");
     if (w.chain < 0) continue;
     if (widgets[w.chain].parent != w.parent)
       throw InputError("", widget_pointer(k, "chain"),
-                       "widget " + std::to_string(w.chain) + " has another parent; a chain stays within one parent");
+                       "widget " + std::to_string(w.chain) + " has another parent; expected a chain within one parent");
     if (++followers[w.chain] > 1)
-      throw InputError("", widget_pointer(k, "chain"),
-                       "widget " + std::to_string(w.chain) + " already has a widget chained after it");
+      throw InputError(
+          "", widget_pointer(k, "chain"),
+          "widget " + std::to_string(w.chain) + " already has a widget chained after it; expected one after each");
   }
   for (int k = 0; k < static_cast<int>(widgets.size()); ++k) {
     check_no_cycle(widgets, k, true);
@@ -598,11 +599,12 @@ void place_dependents(Layout& L, const PvCamera& D0, const PvCamera& D1) {
 
 void check_options(const LayoutOptions& o) {
   if (!(o.margin >= 0.0f && o.margin < 0.5f))
-    throw InputError("", "layout options/margin", "must be in [0, 0.5) canonical units");
+    throw InputError("", "layout options/margin", "is outside [0, 0.5); expected canonical units in it");
   if (!(o.zoom_step > 0.0f && o.zoom_step < 1.0f))
-    throw InputError("", "layout options/zoom_step", "must be in (0, 1)");
-  if (o.max_steps < 0) throw InputError("", "layout options/max_steps", "must be >= 0");
-  if (!(o.clip_max_width > 0.0f)) throw InputError("", "layout options/clip_max_width", "must be > 0");
+    throw InputError("", "layout options/zoom_step", "is outside (0, 1); expected a factor in it");
+  if (o.max_steps < 0) throw InputError("", "layout options/max_steps", "is negative; expected >= 0");
+  if (!(o.clip_max_width > 0.0f))
+    throw InputError("", "layout options/clip_max_width", "is not positive; expected > 0");
 }
 
 // ---- The report: JSON text.

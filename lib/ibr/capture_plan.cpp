@@ -53,10 +53,12 @@ AngleSteps parse_angle_steps(const std::string& text, const std::string& option)
   s.first = parse_number(parts[0], option, text);
   s.last = parse_number(parts[1], option, text);
   s.step = parse_number(parts[2], option, text);
-  if (!(s.step > 0.0)) throw InputError(option, "", "\"" + text + "\": STEP must be > 0");
-  if (s.last < s.first) throw InputError(option, "", "\"" + text + "\": B must not be less than A");
+  if (!(s.step > 0.0)) throw InputError(option, "", "\"" + text + "\": STEP is not > 0; expected a step > 0");
+  if (s.last < s.first)
+    throw InputError(option, "", "\"" + text + "\": B is less than A; expected A:B:STEP with B >= A");
   if ((s.last - s.first) / s.step >= kMaxObjectMovieViews)
-    throw InputError(option, "", "\"" + text + "\" makes too many angles");
+    throw InputError(
+        option, "", "\"" + text + "\" makes too many angles; expected at most " + std::to_string(kMaxObjectMovieViews));
   return s;
 }
 
@@ -72,7 +74,9 @@ std::vector<PanTilt> plan_directions(const AngleSteps& pan, const AngleSteps& ti
     if (t < -90.0 - kAngleEpsilon || t > 90.0 + kAngleEpsilon)
       throw InputError("--tilt", "", "has " + std::to_string(t) + "; expected tilts in [-90, 90]");
   if (static_cast<double>(pans.size()) * tilts.size() > kMaxObjectMovieViews)
-    throw InputError("--pan", "", "with --tilt makes more than " + std::to_string(kMaxObjectMovieViews) + " views");
+    throw InputError(
+        "--pan", "",
+        "with --tilt makes more than " + std::to_string(kMaxObjectMovieViews) + " views; expected at most that many");
   if (!(jitter >= 0.0) || !std::isfinite(jitter)) throw InputError("--jitter", "", "expected degrees >= 0");
   for (const auto& [steps, option] : {std::pair{pan, "--pan"}, std::pair{tilt, "--tilt"}})
     if (steps.step > 0.0 && steps.last > steps.first && jitter >= 0.5 * steps.step)

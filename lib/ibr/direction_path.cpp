@@ -22,7 +22,7 @@ std::vector<PanTilt> parse_direction_path(const std::string& text, const std::st
                        "\"" + item + "\" is not PAN:TILT; expected degrees, e.g. 10:20,80:35");
     if (std::abs(d.tilt) > 90.0)
       throw InputError(option, "waypoint " + std::to_string(out.size()),
-                       "tilt " + item.substr(item.find(':') + 1) + " is outside [-90, 90]");
+                       "tilt " + item.substr(item.find(':') + 1) + " is outside [-90, 90]; expected degrees in it");
     out.push_back(d);
     start = comma + 1;
   }
@@ -32,7 +32,7 @@ std::vector<PanTilt> parse_direction_path(const std::string& text, const std::st
 std::vector<PanTilt> sample_direction_path(const std::vector<PanTilt>& waypoints, int frames,
                                            const std::string& option) {
   if (waypoints.empty()) throw InputError(option, "", "has no waypoints; expected PAN:TILT,...");
-  if (frames < 1) throw InputError(option, "", "needs at least 1 frame");
+  if (frames < 1) throw InputError(option, "", "has no frames; expected at least 1");
   std::vector<glm::dvec3> points;
   std::vector<double> arcs{0.0};  // cumulative arc length at each waypoint, radians
   for (const PanTilt& w : waypoints) points.push_back(view_direction(w.pan, w.tilt));

@@ -45,10 +45,11 @@ void check_inputs(const GrayImage& left, const GrayImage& right, const Disparity
   if (!right_mask.empty() && right_mask.size() != n)
     throw InputError("", "right mask",
                      "has " + std::to_string(right_mask.size()) + " values; expected " + std::to_string(n));
-  if (o.num_disparities <= 0) throw InputError("", "num_disparities", "must be positive");
-  if (o.block_size < 1 || o.block_size % 2 == 0) throw InputError("", "block_size", "must be odd and positive");
+  if (o.num_disparities <= 0) throw InputError("", "num_disparities", "is not positive; expected > 0");
+  if (o.block_size < 1 || o.block_size % 2 == 0)
+    throw InputError("", "block_size", "is even or not positive; expected an odd size > 0");
   if (o.anchor_window < 3 || o.anchor_window % 2 == 0)
-    throw InputError("", "anchor_window", "must be odd and at least 3");
+    throw InputError("", "anchor_window", "is even or less than 3; expected an odd size >= 3");
 }
 
 cv::Mat to_u8(const GrayImage& image) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "ibr/object_movie.h"
 #include "ibr/view_geometry.h"
 #include "image/image_read.h"
@@ -41,7 +42,7 @@ Intrinsics read_intrinsics(JsonFields& f) {
 
 OmView read_view(JsonFields& f) {
   OmView v;
-  v.image = f.string("image", "");
+  v.image = f.path("image", "");
   if (v.image.empty()) f.fail("image", "is missing or empty; expected the view's image file name");
   v.pan = ranged(f, "pan", -360.0, 360.0, "degrees in [-360, 360]");
   v.tilt = ranged(f, "tilt", -90.0, 90.0, "degrees in [-90, 90]");
@@ -86,7 +87,7 @@ ObjectFrame read_frame(JsonFields& f) {
 
 CaptureRecord read_capture(JsonFields& f) {
   CaptureRecord c;
-  c.source = f.string("source", "");
+  c.source = f.path("source", "");
   c.jitter = f.number("jitter", 0.0);
   c.seed = f.integer("seed", 0, 0, 2147483647);
   f.finish();
@@ -127,8 +128,8 @@ void check_images(const ObjectMovie& om) {
     const OmView& v = om.views[i];
     const std::string at = "/views/" + std::to_string(i) + "/image";
     const std::filesystem::path path = om.folder / v.image;
-    if (!std::filesystem::is_regular_file(path))
-      throw InputError(om.manifest, at, "\"" + path.string() + "\" does not exist; expected an image file");
+    if (const std::string why = regular_file_problem(path); !why.empty())
+      throw InputError(om.manifest, at, why + "; expected the view's image file (relative to the manifest)");
     ImageHeader h;
     try {
       h = read_image_header(path);
@@ -145,7 +146,8 @@ void check_images(const ObjectMovie& om) {
     if (h.width != v.intrinsics.width || h.height != v.intrinsics.height)
       throw InputError(om.manifest, at,
                        "\"" + v.image + "\" is " + size + " but /views/" + std::to_string(i) + "/intrinsics say " +
-                           std::to_string(v.intrinsics.width) + "x" + std::to_string(v.intrinsics.height));
+                           std::to_string(v.intrinsics.width) + "x" + std::to_string(v.intrinsics.height) +
+                           "; expected the size the intrinsics say");
     if (!h.has_alpha)
       throw InputError(om.manifest, at,
                        "\"" + v.image + "\" has " + std::to_string(h.channels) +

@@ -1,10 +1,13 @@
 // The t-DBVM cache of `om prepare` (see prepare_cache.h).
 #include "ibr/prepare_cache.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -24,10 +27,35 @@ namespace fs = std::filesystem;
 constexpr const char* kCacheFormat = "polyview-tdbvm-cache";
 constexpr const char* kDepthChannels[3] = {"tdbvm.s0", "tdbvm.s1", "tdbvm.s2"};
 
-fs::path entry_path(const ObjectMovie& om, int triangle, const char* extension) {
+fs::path entry_path(const fs::path& folder, int triangle, const char* extension) {
   char name[40];
   std::snprintf(name, sizeof(name), "triangle_%04d.%s", triangle, extension);
-  return om.folder / kPreparedFolder / name;
+  return folder / name;
+}
+
+fs::path& default_root() {  // set_default_cache_root
+  static fs::path root;
+  return root;
+}
+
+// Whether this process may make files in `folder` (or, when it does not exist yet, in the deepest
+// folder above it that does). access() also says EROFS for a read-only mount.
+bool can_write_in(fs::path folder) {
+  std::error_code ec;
+  while (!folder.empty() && !fs::exists(folder, ec)) folder = folder.parent_path();
+  return ::access(folder.empty() ? "." : folder.c_str(), W_OK | X_OK) == 0;
+}
+
+// $XDG_CACHE_HOME/polyview, else ~/.cache/polyview (the XDG base directory rules: a relative
+// XDG_CACHE_HOME is ignored).
+fs::path user_cache_root() {
+  const char* xdg = std::getenv("XDG_CACHE_HOME");
+  if (xdg && *xdg && fs::path(xdg).is_absolute()) return fs::path(xdg) / "polyview";
+  const char* home = std::getenv("HOME");
+  if (home && *home) return fs::path(home) / ".cache" / "polyview";
+  throw RuntimeFailure(
+      "the object movie's folder cannot be written and there is no per-user cache folder (neither XDG_CACHE_HOME nor "
+      "HOME is set); give --cache DIR");
 }
 
 // sha256 of the views' images, each read once per run.
@@ -96,9 +124,9 @@ nlohmann::json inputs_json(const ObjectMovie& om, const Rectification& r, const 
 enum class CacheState { Fresh, Missing, Stale, Damaged };
 
 // The cached entry's state; for a fresh one with `maps`, its depth maps.
-CacheState read_entry(const ObjectMovie& om, int triangle, const nlohmann::json& inputs, const Rectification& r,
+CacheState read_entry(const fs::path& folder, int triangle, const nlohmann::json& inputs, const Rectification& r,
                       std::array<std::vector<float>, 3>* maps, std::string& why) {
-  const fs::path record_path = entry_path(om, triangle, "json"), exr = entry_path(om, triangle, "exr");
+  const fs::path record_path = entry_path(folder, triangle, "json"), exr = entry_path(folder, triangle, "exr");
   std::error_code ec;
   if (!fs::exists(record_path, ec)) return CacheState::Missing;
   nlohmann::json record;
@@ -165,7 +193,7 @@ nlohmann::json stats_json(const TriangleDepthStats& s, double seconds) {
 
 // Writes the EXR (inverse depths as named float channels, RGB a viewable
 // preview), then the record.
-void write_entry(const ObjectMovie& om, int triangle, const nlohmann::json& inputs, const Rectification& r,
+void write_entry(const fs::path& folder, int triangle, const nlohmann::json& inputs, const Rectification& r,
                  const std::array<std::vector<float>, 3>& maps, const TriangleDepthStats& stats, double seconds) {
   Image image;
   image.width = r.width;
@@ -183,13 +211,13 @@ void write_entry(const ObjectMovie& om, int triangle, const nlohmann::json& inpu
         image.rgba[i * 4 + 3] = 1.0f;
       }
   for (int k = 0; k < 3; ++k) image.channels.push_back({kDepthChannels[k], maps[k]});
-  const fs::path exr = entry_path(om, triangle, "exr");
+  const fs::path exr = entry_path(folder, triangle, "exr");
   ImageMetadata metadata;
   metadata.extra = {{"tdbvm_triangle", std::to_string(triangle)}};
   write_image(image, exr, ImageFormat::Exr, 32, metadata);
   const nlohmann::json record = {
       {"inputs", inputs}, {"sha256", sha256_file(exr.string())}, {"stats", stats_json(stats, seconds)}};
-  write_text_atomically(entry_path(om, triangle, "json"), record.dump(2) + "\n", "the cache record");
+  write_text_atomically(entry_path(folder, triangle, "json"), record.dump(2) + "\n", "the cache record");
 }
 
 void check_triangle(const ViewTriangulation& t, int triangle) {
@@ -212,44 +240,86 @@ void read_views(const ObjectMovie& om, PreparedTriangle& p) {
 // is given or when the maps had to be computed. Returns whether they were
 // computed; `repaired` when damaged.
 bool ensure_entry(const ObjectMovie& om, const ViewTriangulation& t, int triangle, const PrepareOptions& o,
-                  const PrepareWarning& warn, ImageHashes& hashes, PreparedTriangle* p, bool& repaired,
-                  double& seconds) {
+                  const CacheFolders& folders, const PrepareWarning& warn, ImageHashes& hashes, PreparedTriangle* p,
+                  bool& repaired, double& seconds) {
   check_triangle(t, triangle);
   PreparedTriangle local;
   PreparedTriangle& out = p ? *p : local;
   out.triangle = triangle;
   out.rectification = rectify_triangle(om, t.triangles[size_t(triangle)]);
   const nlohmann::json inputs = inputs_json(om, out.rectification, o.depth, hashes);
-  std::string why;
-  const CacheState state =
-      o.force ? CacheState::Stale
-              : read_entry(om, triangle, inputs, out.rectification, p ? &out.inverse_depth : nullptr, why);
-  repaired = state == CacheState::Damaged;
-  if (repaired && warn) warn("warning: " + why + "; recomputing triangle " + std::to_string(triangle));
-  if (state == CacheState::Fresh) {
-    if (p) read_views(om, out);
-    return false;
+  // The first folder holding a fresh entry wins; a damaged one is reported only when none does.
+  std::string damage;
+  for (const fs::path& folder : o.force ? std::vector<fs::path>{} : folders.read) {
+    std::string why;
+    const CacheState state =
+        read_entry(folder, triangle, inputs, out.rectification, p ? &out.inverse_depth : nullptr, why);
+    if (state == CacheState::Fresh) {
+      if (p) read_views(om, out);
+      return false;
+    }
+    if (state == CacheState::Damaged && damage.empty()) damage = why;
   }
+  repaired = !damage.empty();
+  if (repaired && warn) warn("warning: " + damage + "; recomputing triangle " + std::to_string(triangle));
   const auto start = std::chrono::steady_clock::now();
   read_views(om, out);
   TriangleDepthStats stats;
   out.inverse_depth = triangle_inverse_depth(out.rectification, out.rectified, o.depth, &stats);
   seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_entry(om, triangle, inputs, out.rectification, out.inverse_depth, stats, seconds);
+  write_entry(folders.write, triangle, inputs, out.rectification, out.inverse_depth, stats, seconds);
   return true;
 }
 
 }  // namespace
 
+void set_default_cache_root(const std::filesystem::path& root) { default_root() = root; }
+const std::filesystem::path& default_cache_root() { return default_root(); }
+
+std::string object_movie_key(const ObjectMovie& om) {
+  std::ifstream in(om.manifest, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const OmView& v : om.views) {
+    std::error_code ec;
+    const fs::path image = om.folder / v.image;
+    const auto size = fs::file_size(image, ec);
+    const auto time = fs::last_write_time(image, ec).time_since_epoch().count();
+    text.append(1, '\0').append(v.image).append(1, '\0');
+    text.append(std::to_string(size)).append(1, ' ').append(std::to_string(time));
+  }
+  fs::path folder = fs::absolute(om.folder).lexically_normal();
+  if (!folder.has_filename()) folder = folder.parent_path();  // "om/"
+  std::string name = folder.filename().string();
+  if (name.empty() || find_control_character(name) != std::string::npos) name = "object_movie";
+  return name + "-" + sha256_text(text).substr(0, 16);
+}
+
+CacheFolders prepare_cache_folders(const ObjectMovie& om, const std::filesystem::path& cache_root) {
+  const fs::path own = om.folder / kPreparedFolder;
+  std::error_code ec;
+  CacheFolders folders;
+  if (!cache_root.empty())
+    folders.write = cache_root / object_movie_key(om);
+  else if (can_write_in(fs::exists(own, ec) ? own : om.folder))
+    folders.write = own;
+  else
+    folders.write = user_cache_root() / object_movie_key(om);
+  if (folders.write != own && fs::is_directory(own, ec)) folders.read.push_back(own);
+  folders.read.push_back(folders.write);
+  return folders;
+}
+
 PrepareSummary prepare_object_movie(const ObjectMovie& om, const ViewTriangulation& t, const PrepareOptions& o,
                                     const std::function<void(int, int)>& on_triangle, const PrepareWarning& warn) {
   PrepareSummary summary;
   summary.triangles = int(t.triangles.size());
+  const CacheFolders folders = prepare_cache_folders(om, o.cache_root);
+  summary.cache = folders.write;
   ImageHashes hashes(om);
   for (int i = 0; i < summary.triangles; ++i) {
     bool repaired = false;
     double seconds = 0.0;
-    if (ensure_entry(om, t, i, o, warn, hashes, nullptr, repaired, seconds)) {
+    if (ensure_entry(om, t, i, o, folders, warn, hashes, nullptr, repaired, seconds)) {
       ++summary.computed;
       summary.compute_seconds += seconds;
     } else {
@@ -267,7 +337,8 @@ PreparedTriangle load_prepared_triangle(const ObjectMovie& om, const ViewTriangu
   PreparedTriangle p;
   bool repaired = false;
   double seconds = 0.0;
-  const bool made = ensure_entry(om, t, triangle, o, warn, hashes, &p, repaired, seconds);
+  const bool made =
+      ensure_entry(om, t, triangle, o, prepare_cache_folders(om, o.cache_root), warn, hashes, &p, repaired, seconds);
   if (computed) *computed = made;
   return p;
 }

@@ -153,7 +153,7 @@ std::array<std::vector<float>, 3> triangle_inverse_depth(const Rectification& r,
                        "is " + std::to_string(rectified[k].width) + "x" + std::to_string(rectified[k].height) +
                            "; expected the rectification's " + std::to_string(r.width) + "x" +
                            std::to_string(r.height));
-  if (o.max_disparities < 16) throw InputError("", "max_disparities", "must be at least 16");
+  if (o.max_disparities < 16) throw InputError("", "max_disparities", "is less than 16; expected at least 16");
   TriangleDepthStats stats;
   stats.object_radius = o.radius_margin * estimate_object_radius(r, rectified);
   const double z_center = r.depth(glm::dvec3(0.0));

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "image/image_io.h"
 #include "image/oiio_module.h"
 #include "mesh/mesh.h"
@@ -41,6 +42,7 @@ Scene capture_scene(const CaptureSettings& s) {
   } else {
     MeshItem item;
     if (std::filesystem::exists(s.source)) {
+      require_regular_file(s.source, "a scene (.json) or a mesh file");
       item.file = s.source;
     } else {
       const auto& names = procedural_mesh_names();

@@ -90,7 +90,7 @@ std::vector<HullFace> convex_hull(const std::vector<glm::dvec3>& points, const s
     const std::string first_line = message.substr(0, message.find('\n'));
     throw InputError(source, "/views",
                      "the view directions span no solid angle (all on one circle, e.g. a "
-                     "single-tilt object movie); t-DBVM needs views at two or more tilts [qhull: " +
+                     "single-tilt object movie); expected views at two or more tilts for t-DBVM [qhull: " +
                          first_line + "]");
   }
   return faces;
@@ -110,7 +110,7 @@ ViewTriangulation triangulate_directions(const std::vector<PanTilt>& directions,
   if (directions.size() < 3)
     throw InputError(source, "/views",
                      "has " + std::to_string(directions.size()) +
-                         " views; t-DBVM needs at least 3 directions, not all on one circle");
+                         " views; expected at least 3 directions, not all on one circle, for t-DBVM");
   for (const PanTilt& d : directions) t.directions.push_back(view_direction(d.pan, d.tilt));
   t.range = captured_range(directions);
   for (HullFace& face : convex_hull(t.directions, source)) {

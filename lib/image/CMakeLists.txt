@@ -1,6 +1,6 @@
 # Everything that uses OpenImageIO is a module opened at run time (oiio_module.h says why);
 # pv_image is the small static part every program links.
-add_library(polyview_oiio MODULE image_io.cpp image_read.cpp compare.cpp oiio_module_entry.cpp)
+add_library(polyview_oiio MODULE image_io.cpp image_read.cpp compare.cpp oiio_module_entry.cpp oiio_module_stderr.cpp)
 target_include_directories(polyview_oiio PRIVATE ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(polyview_oiio PRIVATE pv_core glm::glm OpenImageIO::OpenImageIO polyview_warnings)
 # Beside the polyview executable, where the loader looks first; only the entry symbol is exported.

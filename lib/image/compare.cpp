@@ -1,15 +1,25 @@
 #include "image/compare.h"
 #include "image/oiio_module.h"
+#include "image/oiio_module_stderr.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
 #include <utility>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/input_file.h"
 
 namespace pv::oiio_module {
 namespace {
 
-CompareResult failure(std::string message) {
+constexpr const char* kExpectedImage = "; expected a whole PNG, EXR or other image file";
+
+CompareResult failure(LibraryStderr& quiet, std::string message) {
+  quiet.read_failed();
   CompareResult r;
   r.verdict = CompareVerdict::Fail;
   r.message = std::move(message);
@@ -27,28 +37,52 @@ CompareVerdict decide(const CompareResult& r, const CompareThresholds& t) {
   return CompareVerdict::Pass;
 }
 
+// The diff image encoded in memory, then written atomically like every output
+// (core/atomic_file.h); "" or why it could not be.
+std::string write_diff(const OIIO::ImageBuf& diff, const std::string& path) {
+  std::vector<unsigned char> encoded;
+  OIIO::Filesystem::IOVecOutput memory(encoded);
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) return "no OpenImageIO writer for it: " + one_line(OIIO::geterror());
+  if (!out->supports("ioproxy")) return "its format cannot be written to memory; expected .png or .exr";
+  bool ok = out->set_ioproxy(&memory) && out->open(path, diff.spec()) && diff.write(out.get());
+  ok = out->close() && ok;
+  if (!ok) return one_line(out->geterror());
+  try {
+    write_bytes_atomically(path, {reinterpret_cast<const char*>(encoded.data()), encoded.size()}, "the diff image");
+  } catch (const RuntimeFailure& e) {
+    return e.what();
+  }
+  return "";
+}
+
 }  // namespace
 
 CompareResult oiio_compare_images(const std::string& a, const std::string& b, const CompareThresholds& t,
                                   const std::string& diff_path, float diff_scale, long long max_pixels) {
+  LibraryStderr quiet;  // libpng's own "libpng error:" lines: the message has their reason
   OIIO::ImageBuf A(a), B(b);
   // Headers first: a claimed size is checked before the pixels are allocated.
   for (auto [buf, name] : {std::pair{&A, &a}, std::pair{&B, &b}}) {
-    if (!buf->init_spec(*name, 0, 0)) return failure(*name + ": header: cannot read image: " + buf->geterror());
+    if (const std::string why = not_a_regular_file(*name); !why.empty())
+      return failure(quiet, *name + ": " + why + "; expected a regular file (an image)");
+    if (!buf->init_spec(*name, 0, 0))
+      return failure(quiet, *name + ": header: cannot read image: " + one_line(buf->geterror()) + kExpectedImage);
     const std::string why = image_size_problem(buf->spec().width, buf->spec().height, max_pixels);
-    if (!why.empty()) return failure(*name + ": header: " + why);
+    if (!why.empty()) return failure(quiet, *name + ": header: " + why);
   }
   if (!A.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-    return failure(a + ": pixel data: cannot read image: " + A.geterror());
+    return failure(quiet, a + ": pixel data: cannot read image: " + one_line(A.geterror()) + kExpectedImage);
   if (!B.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-    return failure(b + ": pixel data: cannot read image: " + B.geterror());
+    return failure(quiet, b + ": pixel data: cannot read image: " + one_line(B.geterror()) + kExpectedImage);
   const OIIO::ImageSpec &sa = A.spec(), &sb = B.spec();
   if (sa.width != sb.width || sa.height != sb.height)
-    return failure("images differ in size: " + a + " is " + std::to_string(sa.width) + "x" + std::to_string(sa.height) +
-                   ", " + b + " is " + std::to_string(sb.width) + "x" + std::to_string(sb.height));
+    return failure(quiet, "images differ in size: " + a + " is " + std::to_string(sa.width) + "x" +
+                              std::to_string(sa.height) + ", " + b + " is " + std::to_string(sb.width) + "x" +
+                              std::to_string(sb.height) + "; expected the same size");
   if (sa.nchannels != sb.nchannels)
-    return failure("images differ in channel count: " + std::to_string(sa.nchannels) + " vs " +
-                   std::to_string(sb.nchannels));
+    return failure(quiet, "images differ in channel count: " + std::to_string(sa.nchannels) + " vs " +
+                              std::to_string(sb.nchannels) + "; expected the same channels");
   const auto cr = OIIO::ImageBufAlgo::compare(A, B, static_cast<float>(t.fail), static_cast<float>(t.warn));
   // cr.error is not an error report: OIIO 2.4 sets it whenever some pixel exceeds `fail`.
   CompareResult r;
@@ -74,7 +108,8 @@ CompareResult oiio_compare_images(const std::string& a, const std::string& b, co
     if (sa.alpha_channel >= 0)
       OIIO::ImageBufAlgo::fill(diff, {1.0f},
                                OIIO::ROI(0, sa.width, 0, sa.height, 0, 1, sa.alpha_channel, sa.alpha_channel + 1));
-    if (!diff.write(diff_path)) r.message = diff_path + ": cannot write the diff image: " + diff.geterror();
+    if (const std::string why = write_diff(diff, diff_path); !why.empty())
+      r.message = diff_path + ": cannot write the diff image: " + why;
   }
   return r;
 }

@@ -148,10 +148,10 @@ void oiio_write_image(const Image& image, const std::filesystem::path& path, Ima
   std::vector<unsigned char> encoded;
   OIIO::Filesystem::IOVecOutput memory(encoded);
   auto out = OIIO::ImageOutput::create(format == ImageFormat::Exr ? "openexr" : "png");
-  if (!out) throw RuntimeFailure(path.string() + ": no OpenImageIO writer: " + OIIO::geterror());
+  if (!out) throw RuntimeFailure(path.string() + ": no OpenImageIO writer: " + one_line(OIIO::geterror()));
   bool ok = out->set_ioproxy(&memory) && out->open(path.string(), spec) && out->write_image(pixel_type, pixels);
   ok = out->close() && ok;
-  if (!ok) throw RuntimeFailure(path.string() + ": cannot encode the image: " + out->geterror());
+  if (!ok) throw RuntimeFailure(path.string() + ": cannot encode the image: " + one_line(out->geterror()));
   write_bytes_atomically(path, {reinterpret_cast<const char*>(encoded.data()), encoded.size()}, "the image");
 }
 

@@ -4,6 +4,7 @@
 #include "image/image_io.h"
 #include "image/image_read.h"
 #include "image/oiio_module.h"
+#include "image/oiio_module_stderr.h"
 #include "image/srgb.h"
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace pv::oiio_module {
 namespace {
@@ -45,11 +47,18 @@ ChannelMap map_channels(const OIIO::ImageSpec& spec) {
   return m;
 }
 
+// OpenImageIO's reason (libpng's and OpenEXR's own messages, often several lines) on one line.
+std::string cannot_read(const std::string& reason) {
+  return "cannot read the image: " + one_line(reason) + "; expected a whole PNG, EXR or other image file";
+}
+
 }  // namespace
 
 ImageHeader oiio_read_image_header(const std::filesystem::path& path, long long max_pixels) {
+  require_regular_file(path, "an image file");
+  const LibraryStderr quiet;  // libpng's own "libpng error:" lines: the message has their reason
   auto in = OIIO::ImageInput::open(path.string());
-  if (!in) throw InputError(path.string(), "header", "cannot read the image: " + OIIO::geterror());
+  if (!in) throw InputError(path.string(), "header", cannot_read(OIIO::geterror()));
   const OIIO::ImageSpec& spec = in->spec();
   if (const std::string why = image_size_problem(spec.width, spec.height, max_pixels); !why.empty())
     throw InputError(path.string(), "header", why);
@@ -60,20 +69,20 @@ ImageHeader oiio_read_image_header(const std::filesystem::path& path, long long 
 }
 
 Image oiio_read_image(const std::filesystem::path& path, long long max_pixels) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path.string(), "", "no such image file");
+  require_regular_file(path, "an image file");
+  const LibraryStderr quiet;
   // Straight alpha as stored: polyview decodes sRGB before premultiplying, in linear light.
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
   auto in = OIIO::ImageInput::open(path.string(), &config);
-  if (!in) throw InputError(path.string(), "header", "cannot read the image: " + OIIO::geterror());
+  if (!in) throw InputError(path.string(), "header", cannot_read(OIIO::geterror()));
   const OIIO::ImageSpec spec = in->spec();
   // The claimed size is checked before the pixels are allocated (a 66-byte PNG can claim 10^10).
   if (const std::string why = image_size_problem(spec.width, spec.height, max_pixels); !why.empty())
     throw InputError(path.string(), "header", why);
   std::vector<float> pixels(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data()))
-    throw InputError(path.string(), "pixel data", "cannot read the image: " + in->geterror());
+    throw InputError(path.string(), "pixel data", cannot_read(in->geterror()));
   const bool encoded = !spec.format.is_floating_point();  // 8/16-bit: sRGB codes, straight alpha
   const ChannelMap m = map_channels(spec);
   Image image;

@@ -17,8 +17,9 @@ namespace pv::mesh_detail {
 
 namespace {
 
+// Assimp's own reasons (some of several lines) folded into one, with what was expected.
 [[noreturn]] void fail(const std::string& file, const std::string& why) {
-  throw InputError(file, "", "cannot read mesh: " + why);
+  throw InputError(file, "", "cannot read mesh: " + one_line(why) + "; expected a mesh Assimp reads whole");
 }
 
 // Checks what Assimp's loaders hand back before any post-processing touches it: on bad input

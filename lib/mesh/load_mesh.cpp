@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "mesh/mesh_loaders.h"
 
 namespace pv {
@@ -15,21 +16,11 @@ std::string lower(std::string s) {
   return s;
 }
 
-// A regular file, or a clear error: reading a directory or a FIFO would fail obscurely or block.
-void check_regular_file(const std::filesystem::path& path, const std::string& file) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (status.type() == std::filesystem::file_type::not_found) throw InputError(file, "", "file not found");
-  if (ec) throw InputError(file, "", "cannot read mesh: " + ec.message());
-  if (status.type() != std::filesystem::file_type::regular)
-    throw InputError(file, "", "cannot read mesh: not a regular file");
-}
-
 }  // namespace
 
 Mesh load_mesh_file(const std::filesystem::path& path) {
   const std::string file = path.string();
-  check_regular_file(path, file);
+  require_regular_file(path, "a mesh file");  // a directory or a FIFO would fail obscurely or block
   std::string ext = lower(path.extension().string());
   const bool gzipped = ext == ".gz";
   if (gzipped) ext = lower(path.stem().extension().string());  // dragon.ply.gz -> .ply
@@ -44,7 +35,7 @@ Mesh load_mesh_file(const std::filesystem::path& path) {
 
   std::vector<unsigned char> bytes = mesh_detail::read_file_bytes(path, file);
   if (gzipped) bytes = mesh_detail::gunzip_bytes(bytes, file);
-  if (bytes.empty()) throw InputError(file, "byte 0", "cannot read mesh: file is empty");
+  if (bytes.empty()) throw InputError(file, "byte 0", "cannot read mesh: file is empty; expected a mesh");
   if (gltf) return mesh_detail::load_gltf_bytes(bytes, ext == ".glb", path.parent_path(), file);
   if (ply) return mesh_detail::load_ply_bytes(bytes, file);
   return mesh_detail::load_assimp_bytes(bytes, ext.substr(1), file);

@@ -146,7 +146,9 @@ void read_rows(const PlyElement& e, Values& in, const std::string& file, OnScala
   std::vector<double> items;
   for (std::size_t row = 0; row < e.count; ++row) {
     auto fail = [&](const std::string& why) {
-      throw InputError(file, where_base + std::to_string(row), "cannot read mesh: " + why);
+      throw InputError(file, where_base + std::to_string(row),
+                       "cannot read mesh: " + why + "; expected the " + std::to_string(e.count) +
+                           " rows of numbers the header declares");
     };
     try {
       for (std::size_t k = 0; k < e.properties.size(); ++k) {
@@ -181,7 +183,7 @@ std::vector<int> add_vertex_scalars(const PlyElement& e, Mesh& mesh, const std::
     for (const VertexScalar& s : mesh.scalars)
       if (s.name == p.name)  // two values under one name: which would a painted weight mean?
         throw InputError(file, "element vertex",
-                         "cannot read mesh: PLY vertex property '" + p.name + "' declared twice");
+                         "cannot read mesh: PLY vertex property '" + p.name + "' declared twice; expected each once");
     slot[k] = static_cast<int>(mesh.scalars.size());
     mesh.scalars.push_back({p.name, std::vector<float>(e.count, 0.0f)});
   }
@@ -194,7 +196,8 @@ void read_vertices(const PlyElement& e, Values& in, Mesh& mesh, const std::strin
   const int normal[3] = {find_property(e, {"nx"}, false), find_property(e, {"ny"}, false),
                          find_property(e, {"nz"}, false)};
   if (axis[0] < 0 || axis[1] < 0 || axis[2] < 0)
-    throw InputError(file, "element vertex", "cannot read mesh: PLY vertices without x, y and z");
+    throw InputError(file, "element vertex",
+                     "cannot read mesh: PLY vertices without x, y and z; expected those properties");
   const bool has_normals = normal[0] >= 0 && normal[1] >= 0 && normal[2] >= 0;
   mesh.positions.resize(e.count);
   if (has_normals) mesh.normals.resize(e.count);
@@ -227,7 +230,7 @@ void read_faces(const PlyElement& e, Values& in, std::size_t vertex_count, Mesh&
           if (!(v >= 0.0 && v < static_cast<double>(vertex_count) && v == std::floor(v)))
             throw InputError(file, "element face row " + std::to_string(row),
                              "cannot read mesh: vertex index " + std::to_string(v) + " out of range (" +
-                                 std::to_string(vertex_count) + " vertices)");
+                                 std::to_string(vertex_count) + " vertices); expected an index below that");
         // Polygons as fans from their first corner (exact for the convex faces scanners write);
         // faces of one or two corners are points and lines, which we skip.
         for (std::size_t c = 1; c + 1 < items.size(); ++c)
@@ -242,7 +245,8 @@ template <class Values>
 void check_row_count(const PlyElement& e, const Values& in, const std::string& file) {
   if (!e.properties.empty() && e.count > in.remaining() / e.properties.size())
     throw InputError(file, "element " + e.name,
-                     "cannot read mesh: PLY body truncated (" + std::to_string(e.count) + " rows declared)");
+                     "cannot read mesh: PLY body truncated (" + std::to_string(e.count) +
+                         " rows declared); expected the rows the header declares");
 }
 
 template <class Values>

@@ -44,14 +44,16 @@ void check_same_scalars(const Mesh& out, const Mesh& part, const std::string& fi
   if (out.positions.empty() || part.positions.empty()) return;
   for (const VertexScalar& s : out.scalars)
     if (!find_scalar(part, s.name))
-      throw InputError(file, where,
-                       "cannot read mesh: no vertex attribute " + s.name +
-                           " here, which earlier primitives have (merged primitives must carry the same attributes)");
+      throw InputError(
+          file, where,
+          "cannot read mesh: no vertex attribute " + s.name +
+              " here, which earlier primitives have; expected the same attributes in every merged primitive");
   for (const VertexScalar& s : part.scalars)
     if (!find_scalar(out, s.name))
-      throw InputError(file, where,
-                       "cannot read mesh: vertex attribute " + s.name +
-                           " here, which earlier primitives lack (merged primitives must carry the same attributes)");
+      throw InputError(
+          file, where,
+          "cannot read mesh: vertex attribute " + s.name +
+              " here, which earlier primitives lack; expected the same attributes in every merged primitive");
 }
 
 void append_mesh(Mesh& out, const Mesh& part) { append_transformed(out, part, glm::dmat4(1.0)); }
@@ -85,21 +87,23 @@ namespace {
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 void check_geometry(const Mesh& mesh, const std::string& file) {
-  if (mesh.indices.empty()) throw InputError(file, "", "cannot read mesh: no triangles");
-  if (mesh.indices.size() % 3 != 0) throw InputError(file, "", "cannot read mesh: index count not a multiple of 3");
+  if (mesh.indices.empty()) throw InputError(file, "", "cannot read mesh: no triangles; expected at least one");
+  if (mesh.indices.size() % 3 != 0)
+    throw InputError(file, "", "cannot read mesh: index count not a multiple of 3; expected triangles");
   for (std::size_t v = 0; v < mesh.positions.size(); ++v)
     if (!finite(mesh.positions[v]))
-      throw InputError(file, "vertex " + std::to_string(v), "cannot read mesh: position is not finite");
+      throw InputError(file, "vertex " + std::to_string(v),
+                       "cannot read mesh: position is not finite; expected finite coordinates");
   for (std::size_t i = 0; i < mesh.indices.size(); ++i)
     if (mesh.indices[i] >= mesh.positions.size())
       throw InputError(file, "triangle " + std::to_string(i / 3),
                        "cannot read mesh: vertex index " + std::to_string(mesh.indices[i]) + " out of range (" +
-                           std::to_string(mesh.positions.size()) + " vertices)");
+                           std::to_string(mesh.positions.size()) + " vertices); expected an index below that");
   for (const VertexScalar& s : mesh.scalars)  // an internal invariant, checked as cheaply as the indices
     if (s.values.size() != mesh.positions.size())
       throw InputError(file, "vertex attribute " + s.name,
                        "cannot read mesh: " + std::to_string(s.values.size()) + " values for " +
-                           std::to_string(mesh.positions.size()) + " vertices");
+                           std::to_string(mesh.positions.size()) + " vertices; expected one per vertex");
 }
 
 }  // namespace

@@ -109,7 +109,7 @@ void check_off_text(const std::vector<unsigned char>& bytes, const std::string& 
     fail(at(), quoted(lines.tokens[0]) + " is not an OFF keyword Assimp reads; expected [ST][C][N][4]OFF first");
   std::vector<std::string_view> counts(lines.tokens.begin() + 1, lines.tokens.end());  // may follow on its line
   if (counts.empty()) {
-    if (!lines.next()) fail(at(), "no vertex and face counts after the keyword");
+    if (!lines.next()) fail(at(), "no vertex and face counts after the keyword; expected \"VERTICES FACES EDGES\"");
     counts = lines.tokens;
   }
   const std::string counts_at = at();
@@ -124,14 +124,15 @@ void check_off_text(const std::vector<unsigned char>& bytes, const std::string& 
   if (static_cast<unsigned long long>(vertices) > bytes.size() / 6 ||
       static_cast<unsigned long long>(faces) > bytes.size() / 4)
     fail("header", "OFF header declares " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
-                       " faces, more than the file's " + std::to_string(bytes.size()) + " bytes can hold");
+                       " faces, more than the file's " + std::to_string(bytes.size()) +
+                       " bytes can hold; expected the counts of the lines that follow");
   check_mesh_size(static_cast<std::size_t>(vertices), static_cast<std::size_t>(faces), file, "header");
   long long read = 0;
   auto next_line = [&] {
     if (!lines.next())
       fail("line " + std::to_string(lines.number), "the file ends after " + std::to_string(read) + " of its " +
                                                        std::to_string(vertices) + " vertex and " +
-                                                       std::to_string(faces) + " face lines");
+                                                       std::to_string(faces) + " face lines; expected all of them");
     ++read;
   };
   for (long long v = 0; v < vertices; ++v) {
@@ -151,13 +152,14 @@ void check_off_text(const std::vector<unsigned char>& bytes, const std::string& 
       fail(at(), "face " + std::to_string(f) + ": " + quoted(t[0]) + " corners; expected 1 to 9 (Assimp's limit)");
     if (t.size() < static_cast<std::size_t>(corners) + 1)
       fail(at(), "face " + std::to_string(f) + ": " + std::to_string(corners) + " corners declared, " +
-                     std::to_string(t.size() - 1) + " given");
+                     std::to_string(t.size() - 1) + " given; expected as many indices as corners");
     for (long long c = 1; c <= corners; ++c)
       if (whole_number(t[c], vertices) < 0)
         fail(at(), "face " + std::to_string(f) + ": " + quoted(t[c]) + " is not a vertex index from 0 to " +
-                       std::to_string(vertices - 1));
+                       std::to_string(vertices - 1) + "; expected one");
     for (std::size_t c = corners + 1; c < t.size(); ++c)  // a colour may follow
-      if (!is_number(t[c])) fail(at(), "face " + std::to_string(f) + ": " + quoted(t[c]) + " is not a number");
+      if (!is_number(t[c]))
+        fail(at(), "face " + std::to_string(f) + ": " + quoted(t[c]) + " is not a number; expected a colour value");
   }
 }
 

@@ -60,6 +60,8 @@ bool next_line(const unsigned char* data, std::size_t size, std::size_t& pos, He
   return true;
 }
 
+constexpr const char* kExpectedEnd = "; expected a header ending in end_header";
+
 PlyProperty parse_property(std::istringstream& words, const std::string& file, const std::string& where) {
   PlyProperty p;
   std::string type;
@@ -69,22 +71,30 @@ PlyProperty parse_property(std::istringstream& words, const std::string& file, c
     words >> count_type >> item_type;
     p.is_list = true;
     if (!parse_type(count_type, p.count_type) || !parse_type(item_type, p.type))
-      throw InputError(file, where, "cannot read mesh: bad PLY list property types");
+      throw InputError(
+          file, where,
+          "cannot read mesh: bad PLY list property types; expected 'property list COUNT_TYPE ITEM_TYPE NAME'");
   } else if (!parse_type(type, p.type)) {
-    throw InputError(file, where, "cannot read mesh: unknown PLY property type '" + type + "'");
+    throw InputError(file, where,
+                     "cannot read mesh: unknown PLY property type '" + type +
+                         "'; expected char, uchar, short, ushort, int, uint, float or double (or int8 .. float64)");
   }
-  if (!(words >> p.name)) throw InputError(file, where, "cannot read mesh: PLY property without a name");
+  if (!(words >> p.name))
+    throw InputError(file, where, "cannot read mesh: PLY property without a name; expected 'property TYPE NAME'");
   return p;
 }
 
 PlyEncoding parse_format(std::istringstream& words, const std::string& file, const std::string& where) {
   std::string encoding, version;
   words >> encoding >> version;
-  if (version != "1.0") throw InputError(file, where, "cannot read mesh: unsupported PLY version '" + version + "'");
+  if (version != "1.0")
+    throw InputError(file, where, "cannot read mesh: unsupported PLY version '" + version + "'; expected 1.0");
   if (encoding == "ascii") return PlyEncoding::ascii;
   if (encoding == "binary_little_endian") return PlyEncoding::binary_little_endian;
   if (encoding == "binary_big_endian") return PlyEncoding::binary_big_endian;
-  throw InputError(file, where, "cannot read mesh: unknown PLY format '" + encoding + "'");
+  throw InputError(file, where,
+                   "cannot read mesh: unknown PLY format '" + encoding +
+                       "'; expected ascii, binary_little_endian or binary_big_endian");
 }
 
 // Applies one header line (after "ply") to `header`; returns true at "end_header".
@@ -104,13 +114,17 @@ bool apply_line(const HeaderLine& line, PlyHeader& header, bool& have_format, co
     words >> e.name >> count;
     const auto [end, ec] = std::from_chars(count.data(), count.data() + count.size(), e.count);
     if (e.name.empty() || ec != std::errc() || end != count.data() + count.size())
-      throw InputError(file, where, "cannot read mesh: bad PLY element line");
+      throw InputError(file, where, "cannot read mesh: bad PLY element line; expected 'element NAME COUNT'");
     header.elements.push_back(std::move(e));
   } else if (keyword == "property") {
-    if (header.elements.empty()) throw InputError(file, where, "cannot read mesh: PLY property before any element");
+    if (header.elements.empty())
+      throw InputError(file, where,
+                       "cannot read mesh: PLY property before any element; expected an element line first");
     header.elements.back().properties.push_back(parse_property(words, file, where));
   } else if (!header.elements.empty()) {
-    throw InputError(file, where, "cannot read mesh: unknown PLY header keyword '" + keyword + "'");
+    throw InputError(file, where,
+                     "cannot read mesh: unknown PLY header keyword '" + keyword +
+                         "'; expected format, element, property, comment, obj_info or end_header");
   }  // else a stray line before the first element, taken as a comment (Blender 2.47 writes "Created by ...")
   return false;
 }
@@ -123,16 +137,20 @@ PlyHeader parse_ply_header(const unsigned char* data, std::size_t size, const st
   if (!next_line(data, size, pos, line)) {
     // A cut inside the magic line itself: a prefix of "ply" is a truncated PLY file.
     const std::string start(reinterpret_cast<const char*>(data), std::min<std::size_t>(size, 3));
-    if (std::string("ply").starts_with(start)) throw InputError(file, "", "cannot read mesh: truncated PLY header");
+    if (std::string("ply").starts_with(start))
+      throw InputError(file, "", "cannot read mesh: truncated PLY header" + std::string(kExpectedEnd));
   }
-  if (line.text != "ply") throw InputError(file, "line 1", "cannot read mesh: not a PLY file (no 'ply' magic line)");
+  if (line.text != "ply")
+    throw InputError(file, "line 1", "cannot read mesh: not a PLY file (no 'ply' magic line); expected 'ply' first");
   PlyHeader header;
   bool have_format = false;
   while (true) {
-    if (!next_line(data, size, pos, line)) throw InputError(file, "", "cannot read mesh: truncated PLY header");
+    if (!next_line(data, size, pos, line))
+      throw InputError(file, "", "cannot read mesh: truncated PLY header" + std::string(kExpectedEnd));
     if (apply_line(line, header, have_format, file)) break;
   }
-  if (!have_format) throw InputError(file, "", "cannot read mesh: PLY header without a format line");
+  if (!have_format)
+    throw InputError(file, "", "cannot read mesh: PLY header without a format line; expected e.g. 'format ascii 1.0'");
   header.body_offset = pos;
   return header;
 }

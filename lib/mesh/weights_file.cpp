@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "mesh/weights_file.h"
 
 namespace pv {
@@ -25,14 +26,10 @@ std::string plural(std::size_t n, const char* one, const char* many) {
 
 // The whole file, refused before reading when larger than the bound for `expected_count` values.
 std::string read_bounded(const std::filesystem::path& path, std::size_t expected_count, const std::string& file) {
+  require_regular_file(path, "a weights file");
   std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (status.type() == std::filesystem::file_type::not_found) throw InputError(file, "", "file not found");
-  if (ec) throw InputError(file, "", "cannot read weights: " + ec.message());
-  if (status.type() != std::filesystem::file_type::regular)
-    throw InputError(file, "", "cannot read weights: not a regular file");
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (ec) throw InputError(file, "", "cannot read weights: " + ec.message());
+  if (ec) throw InputError(file, "", "cannot read weights: " + ec.message() + "; expected a readable file");
   const std::size_t per_value_cap =
       (std::numeric_limits<std::size_t>::max() - kWeightsFileSlackBytes) / kWeightsFileBytesPerValue;
   const std::size_t limit = expected_count > per_value_cap
@@ -45,10 +42,12 @@ std::string read_bounded(const std::filesystem::path& path, std::size_t expected
                          " bytes: " + std::to_string(kWeightsFileBytesPerValue) + " per value + 1 MiB)");
   // fopen rather than ifstream: errno gives the reason (permission denied, ...).
   std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!f) throw InputError(file, "", std::string("cannot read weights: ") + std::strerror(errno));
+  if (!f)
+    throw InputError(file, "",
+                     std::string("cannot read weights: ") + std::strerror(errno) + "; expected a readable file");
   std::string text(static_cast<std::size_t>(size), '\0');
   if (size > 0 && std::fread(text.data(), 1, text.size(), f.get()) != text.size())
-    throw InputError(file, "", "cannot read weights: read error");
+    throw InputError(file, "", "cannot read weights: read error; expected a readable file");
   return text;
 }
 
@@ -65,12 +64,14 @@ float parse_value(std::string_view token, int line, const std::string& file) {
   const std::string_view digits = token.substr(token[0] == '+' ? 1 : 0);  // from_chars takes no leading '+'
   double v = 0.0;
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
-  if (ec == std::errc::result_out_of_range) throw InputError(file, where, "weight out of range: " + shown);
+  if (ec == std::errc::result_out_of_range)
+    throw InputError(file, where, "weight out of range: " + shown + "; expected a float");
   if (ec != std::errc() || end != digits.data() + digits.size() || digits.empty())
-    throw InputError(file, where, "not a number: " + shown);
-  if (!std::isfinite(v)) throw InputError(file, where, "weight is NaN or infinite: " + shown);
+    throw InputError(file, where, "not a number: " + shown + "; expected one weight per vertex");
+  if (!std::isfinite(v))
+    throw InputError(file, where, "weight is NaN or infinite: " + shown + "; expected a finite weight");
   if (std::fabs(v) > std::numeric_limits<float>::max())
-    throw InputError(file, where, "weight out of float range: " + shown);
+    throw InputError(file, where, "weight out of float range: " + shown + "; expected a float");
   return static_cast<float>(v);
 }
 

@@ -45,7 +45,8 @@ void check_points(const PointSet& s, const std::string& source) {
   for (int i = 0; i < 4; ++i) {
     const glm::dvec2 p = s.points[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y))
-      throw InputError(source, where(s, {i}), point_text(s, i) + " is not a finite pixel position");
+      throw InputError(source, where(s, {i}),
+                       point_text(s, i) + " is not a finite pixel position; expected finite pixels");
     if (p.x < -0.5 || p.y < -0.5 || p.x > s.width - 0.5 || p.y > s.height - 0.5)
       throw InputError(source, where(s, {i}),
                        point_text(s, i) + " is outside the " + size + " " + s.image + "; expected a pixel of it");

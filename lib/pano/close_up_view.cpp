@@ -10,13 +10,16 @@ namespace pv {
 
 DewarpedView close_up_view(const CloseUp& c, const glm::dmat3& homography) {
   const int width = c.image.width, height = c.image.height;
-  if (width < 1 || height < 1) throw InputError(c.file, "image", "the close-up image is empty");
+  if (width < 1 || height < 1)
+    throw InputError(c.file, "image", "the close-up image is empty; expected at least 1x1 pixels");
   // Close-up pixel -> PRF ray: H to the view's pixels, then R_v^T K_v^-1. The sign is fixed so that the
   // centre maps in front of the view (w > 0); the rays of H x are then the close-up's own.
   const glm::dvec3 centre_px(0.5 * (width - 1), 0.5 * (height - 1), 1.0);
   const double w = (homography * centre_px).z;
   if (!(std::abs(w) > 0.0) || !std::isfinite(w))
-    throw InputError(c.file, "homography", "sends the close-up's centre to infinity in the view");
+    throw InputError(
+        c.file, "homography",
+        "sends the close-up's centre to infinity in the view; expected a close-up seen in front of the view");
   const glm::dmat3 to_ray = pixel_to_world(view_camera(c.view)) * (homography * (w > 0.0 ? 1.0 : -1.0));
   const glm::dvec3 centre = glm::normalize(to_ray * centre_px);
 

@@ -13,18 +13,19 @@ void validate_view(const DewarpedView& v, const std::string& source) {
     std::snprintf(s, sizeof(s), "%g", x);
     return std::string(s);
   };
-  if (!std::isfinite(v.pan)) throw InputError(source, "pan", "must be a finite number of degrees");
+  if (!std::isfinite(v.pan)) throw InputError(source, "pan", "is not finite; expected a finite number of degrees");
   if (!(v.tilt >= -90.0 && v.tilt <= 90.0))
-    throw InputError(source, "tilt", "must be in [-90, 90] degrees, got " + text(v.tilt));
+    throw InputError(source, "tilt", "is " + text(v.tilt) + "; expected degrees in [-90, 90]");
   if (v.focal_px > 0.0) {
-    if (!std::isfinite(v.focal_px)) throw InputError(source, "focal", "must be a finite number of pixels");
+    if (!std::isfinite(v.focal_px))
+      throw InputError(source, "focal", "is not finite; expected a finite number of pixels");
   } else if (!(v.fov_y > 0.0 && v.fov_y < 180.0)) {
-    throw InputError(source, "fov", "the vertical field of view must be in (0, 180) degrees, got " + text(v.fov_y));
+    throw InputError(source, "fov", "is " + text(v.fov_y) + "; expected a vertical field of view in (0, 180) degrees");
   }
   if (v.width < 1 || v.height < 1 || v.width > 16384 || v.height > 16384)
     throw InputError(
         source, "size",
-        "must be 1..16384 pixels each way, got " + std::to_string(v.width) + "x" + std::to_string(v.height));
+        "is " + std::to_string(v.width) + "x" + std::to_string(v.height) + "; expected 1..16384 pixels each way");
 }
 
 double focal_length_px(const DewarpedView& v) {

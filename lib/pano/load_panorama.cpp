@@ -43,8 +43,9 @@ Panorama load_panorama(const std::filesystem::path& path, PanoProjection project
     return p;
   }
   if (!(vfov >= 0.0 && vfov < 180.0))
-    throw InputError(p.file, "vfov",
-                     "a cylinder's vertical field of view must be in (0, 180) degrees, got " + std::to_string(vfov));
+    throw InputError(
+        p.file, "vfov",
+        "is " + std::to_string(vfov) + "; expected a cylinder's vertical field of view in (0, 180) degrees");
   p.vfov = vfov > 0.0 ? vfov : 360.0 / M_PI * std::atan(M_PI * h / w);
   return p;
 }

@@ -68,12 +68,13 @@ void check_painted_values(const Scene& scene, const std::vector<Mesh>& meshes) {
       for (size_t v = 0; v < s->values.size(); ++v)
         if (!std::isfinite(s->values[v]))
           throw InputError(scene.file, "/meshes/" + std::to_string(m),
-                           "vertex " + std::to_string(v) + " has a non-finite painted value in \"" + name + "\"");
+                           "vertex " + std::to_string(v) + " has a non-finite painted value in \"" + name +
+                               "\"; expected finite values");
     }
     if (!found)
-      throw InputError(
-          scene.file, painted_pointer(i, "attribute"),
-          "no mesh has a vertex scalar \"" + name + "\"; the meshes have: " + (available.empty() ? "none" : available));
+      throw InputError(scene.file, painted_pointer(i, "attribute"),
+                       "no mesh has a vertex scalar \"" + name +
+                           "\"; expected one the meshes have: " + (available.empty() ? "none" : available));
   }
 }
 

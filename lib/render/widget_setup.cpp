@@ -69,7 +69,7 @@ glm::vec3 mesh_normal_near(const Scene& scene, const std::vector<Mesh>& meshes, 
   const glm::vec3 n = glm::length(sum) > 1e-6f ? sum : nearest_normal;
   if (glm::length(n) < 1e-6f)
     throw InputError(scene.file, "/widgets/" + std::to_string(widget) + "/normal",
-                     "cannot be taken from the meshes near the center (no normals there); give \"normal\"");
+                     "cannot be taken from the meshes near the center (no normals there); expected \"normal\" given");
   return glm::normalize(n);
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace pv {
 
@@ -22,11 +23,13 @@ std::vector<GoldenCase> find_golden_cases(const std::filesystem::path& dir) {
     for (const char* name : {"reference.png", "reference.exr"})
       if (c.reference.empty() && fs::is_regular_file(folder / name)) c.reference = folder / name;
     if (c.reference.empty())
-      throw InputError(folder.string(), "", "no reference.png or reference.exr beside scene.json");
+      throw InputError(folder.string(), "", "has no reference.png or reference.exr; expected one beside scene.json");
     c.tolerance = folder / "tolerance";
-    if (!fs::is_regular_file(c.tolerance))
-      throw InputError(c.tolerance.string(), "",
-                       "missing; expected the case's compare options, e.g. --fail 0.1 --failpercent 0.5");
+    if (const std::string why = not_a_regular_file(c.tolerance); !why.empty())
+      throw InputError(
+          c.tolerance.string(), "",
+          (why == "file not found" ? std::string("missing") : why) +
+              "; expected a regular file of the case's compare options, e.g. --fail 0.1 --failpercent 0.5");
     cases.push_back(std::move(c));
   }
   if (cases.empty())

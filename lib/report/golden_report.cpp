@@ -1,11 +1,9 @@
 #include "report/golden_report.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace pv {
@@ -60,25 +58,8 @@ std::string report_relative_path(const std::filesystem::path& report, const std:
 
 void write_report(const std::filesystem::path& report, const std::vector<GoldenCaseResult>& cases,
                   const ReportInfo& info) {
-  std::error_code ec;
-  if (report.has_parent_path()) std::filesystem::create_directories(report.parent_path(), ec);
-  if (ec) throw RuntimeFailure(report.string() + ": cannot create the report's folder: " + ec.message());
-  const std::filesystem::path tmp = report.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << report_html(cases, info);
-    out.close();
-    if (!out) {
-      std::filesystem::remove(tmp, ec);
-      throw RuntimeFailure(report.string() + ": cannot write the report");
-    }
-  }
-  std::filesystem::rename(tmp, report, ec);
-  if (ec) {
-    const std::string reason = ec.message();
-    std::filesystem::remove(tmp, ec);
-    throw RuntimeFailure(report.string() + ": cannot write the report: " + reason);
-  }
+  // A new temporary, synced and renamed, like every file polyview writes (core/atomic_file.h).
+  write_text_atomically(report, report_html(cases, info), "the report");
 }
 
 }  // namespace pv

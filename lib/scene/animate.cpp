@@ -114,7 +114,8 @@ void apply_orbit(const Orbit& orbit, int frame, Json& document, const std::strin
   const Json::json_pointer at(orbit.camera);
   if (!json_contains(document, at) || !document.at(at).is_object())
     throw InputError(file, orbit.where + "/camera",
-                     "\"" + orbit.camera + "\" is not a camera object at frame " + std::to_string(frame));
+                     "\"" + orbit.camera + "\" is not a camera object at frame " + std::to_string(frame) +
+                         "; expected a camera there at every frame");
   Json& camera = document.at(at);
   const double t = std::clamp(static_cast<double>(frame - orbit.start) / (orbit.end - orbit.start), 0.0, 1.0);
   const glm::quat q = glm::angleAxis(glm::radians(static_cast<float>(orbit.degrees * t)), orbit.axis);
@@ -133,14 +134,20 @@ Json animate_document(const Json& document, const Animation& animation, int fram
   if (frame < animation.start || frame > animation.end)
     throw InputError(file, "/animation",
                      "frame " + std::to_string(frame) + " is outside the animation's range " +
-                         std::to_string(animation.start) + "-" + std::to_string(animation.end));
-  Json out = document;
-  out.erase("animation");
+                         std::to_string(animation.start) + "-" + std::to_string(animation.end) +
+                         "; expected a frame in it");
+  // Everything but the animation: copying the whole document (its keys included) for every frame
+  // made planning grow with frames x keys (10,000 keys: 75 s on this VM, docs/BENCHMARKS.md).
+  Json out = Json::object();
+  for (auto it = document.begin(); it != document.end(); ++it)
+    if (it.key() != "animation") out[it.key()] = *it;
   for (const Track& track : animation.tracks) {
+    if (track.overwritten) continue;  // a later track writes over it (load_animation.cpp)
     const Json::json_pointer at(track.target);
     if (!json_contains(out, at.parent_pointer()))
       throw InputError(file, track.where + "/target",
-                       "\"" + track.target + "\" points to nothing at frame " + std::to_string(frame));
+                       "\"" + track.target + "\" points to nothing at frame " + std::to_string(frame) +
+                           "; expected a value there at every frame");
     out[at] = track_value(track, frame);
   }
   for (const Orbit& orbit : animation.orbits) apply_orbit(orbit, frame, out, file);
@@ -148,8 +155,8 @@ Json animate_document(const Json& document, const Animation& animation, int fram
 }
 
 std::string animation_source_at(const Animation& animation, const std::string& pointer) {
-  for (const Track& t : animation.tracks)
-    if (pointer_within(pointer, t.target) || pointer_within(t.target, pointer)) return t.where;
+  for (const Track& t : animation.tracks)  // an overwritten track wrote nothing: its overwriter follows
+    if (!t.overwritten && (pointer_within(pointer, t.target) || pointer_within(t.target, pointer))) return t.where;
   for (const Orbit& o : animation.orbits)  // an orbit writes its camera's eye, center and up
     for (const char* key : {"/eye", "/center", "/up"})
       if (pointer_within(pointer, o.camera + key) || pointer_within(o.camera + key, pointer)) return o.where;

@@ -26,6 +26,7 @@ struct Track {
   Interpolation interpolation = Interpolation::Linear;
   std::vector<TrackKey> keys;  // frames strictly increasing; at least one
   std::string where;           // "/animation/tracks/N", for messages
+  bool overwritten = false;    // a later track writes the same target or one containing it: never evaluated
 };
 
 // A camera circling a center: at frame f its eye, look-at point and up turn by

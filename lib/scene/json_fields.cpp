@@ -1,12 +1,16 @@
 #include "scene/json_fields.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/json_depth.h"
 #include "core/resource_limits.h"
 #include "scene/scene_hash.h"
@@ -36,6 +40,30 @@ std::string type_name(const Json& v) {
   if (v.is_boolean()) return "a boolean";
   if (v.is_number()) return "a number";
   return "null";
+}
+
+// The byte offset of the first number (outside strings) too large for a double, or npos.
+// nlohmann reports it ("number overflow parsing '1e400'") without a position.
+size_t overflowing_number_at(const std::string& text) {
+  bool in_string = false, escaped = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '-' || (c >= '0' && c <= '9')) {
+      const size_t end = std::min(text.find_first_not_of("+-0123456789.eE", i), text.size());
+      if (std::isinf(std::strtod(text.substr(i, end - i).c_str(), nullptr))) return i;
+      i = end - 1;
+    }
+  }
+  return std::string::npos;
 }
 
 }  // namespace
@@ -76,7 +104,7 @@ bool json_contains(const Json& document, const Json::json_pointer& pointer) {
 
 Json read_json_file(const std::filesystem::path& path, const std::string& what) {
   const std::string file = path.string();
-  if (!std::filesystem::is_regular_file(path)) throw InputError(file, "", what + " not found");
+  require_regular_file(path, "the " + what);
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   const long long limit = resource_limits().json_bytes;
@@ -84,23 +112,42 @@ Json read_json_file(const std::filesystem::path& path, const std::string& what) 
     throw InputError(file, "", "the " + what + " has " + std::to_string(size) + " bytes, more than " +
                                    limit_text("json_bytes", limit));
   std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw InputError(file, "",
+                     std::string("cannot be opened (") + std::strerror(errno) + "); expected a readable " + what);
   std::stringstream text;
   text << in.rdbuf();
-  if (!in.good() && !in.eof()) throw InputError(file, "", "cannot read the " + what);
+  if (!in.good() && !in.eof()) throw InputError(file, "", "cannot be read; expected a readable " + what);
   if (const std::size_t at = json_too_deep_at(text.str()); at != std::string::npos)
     throw InputError(file, json_error_location(text.str(), at + 1),
-                     "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+                     "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels; expected at most " +
+                         std::to_string(kMaxJsonDepth));
   try {
     return Json::parse(text.str());
   } catch (const Json::parse_error& e) {
-    throw InputError(file, json_error_location(text.str(), e.byte), std::string("invalid JSON: ") + e.what());
-  } catch (const Json::exception& e) {  // e.g. a number that overflows a double
-    throw InputError(file, "", std::string("invalid JSON: ") + e.what());
+    const std::string why = e.what();  // nlohmann says what it expected for most syntax errors
+    throw InputError(
+        file, json_error_location(text.str(), e.byte),
+        "invalid JSON: " + why + (why.find("expected") == std::string::npos ? "; expected valid JSON" : ""));
+  } catch (const Json::exception& e) {  // a number that overflows a double, the only other throw
+    const size_t at = overflowing_number_at(text.str());
+    throw InputError(
+        file, at == std::string::npos ? "" : json_error_location(text.str(), at + 1),
+        std::string("invalid JSON: ") + e.what() + "; expected a number within a double's range (1.8e308)");
   }
 }
 
+void check_path_text(const std::string& text, const std::string& file, const std::string& pointer) {
+  const size_t at = find_control_character(text);
+  if (at == std::string::npos) return;
+  throw InputError(file, pointer,
+                   "\"" + text + "\" has the control character " + escape_control_characters(text.substr(at, 1)) +
+                       " at byte " + std::to_string(at) +
+                       "; expected a path without control characters (U+0000-U+001F, U+007F)");
+}
+
 void require_finite(double value, const std::string& file, const std::string& pointer) {
-  if (!std::isfinite(value)) throw InputError(file, pointer, "must be a finite number");
+  if (!std::isfinite(value)) throw InputError(file, pointer, "is not finite; expected a finite number");
 }
 
 JsonFields::JsonFields(const Json& value, std::string pointer, std::string file)
@@ -156,6 +203,12 @@ std::string JsonFields::string(std::string_view key, const std::string& fallback
   return v->get<std::string>();
 }
 
+std::string JsonFields::path(std::string_view key, const std::string& fallback) {
+  std::string text = string(key, fallback);
+  check_path_text(text, file_, pointer(key));
+  return text;
+}
+
 std::string JsonFields::choice(std::string_view key, const std::string& fallback,
                                const std::vector<std::string>& names) {
   const std::string s = string(key, fallback);
@@ -206,8 +259,10 @@ void JsonFields::finish() const {
     const std::string near = nearest_name(it.key(), valid);
     std::string list;
     for (const std::string& k : valid) list += (list.empty() ? "" : ", ") + k;
-    throw InputError(file_, pointer(it.key()),
-                     "unknown key" + (near.empty() ? "; expected one of " + list : "; did you mean \"" + near + "\"?"));
+    throw InputError(
+        file_, pointer(it.key()),
+        "unknown key; " + (near.empty() ? "expected one of " + list
+                                        : "did you mean \"" + near + "\"? (expected one of " + list + ")"));
   }
 }
 

@@ -39,6 +39,8 @@ class JsonFields {
   int integer(std::string_view key, int fallback, int min, int max);
   bool boolean(std::string_view key, bool fallback);
   std::string string(std::string_view key, const std::string& fallback);
+  // A file or folder path: a string without control characters (check_path_text).
+  std::string path(std::string_view key, const std::string& fallback);
   // One of `names`; the error lists them.
   std::string choice(std::string_view key, const std::string& fallback, const std::vector<std::string>& names);
   glm::vec2 vec2(std::string_view key, glm::vec2 fallback);
@@ -68,6 +70,13 @@ class JsonFields {
 // Reads and parses a JSON file. Throws InputError naming the file: "`what` not found", or
 // "invalid JSON" with the line and column of a syntax error. `what` says what the file is ("scene file").
 Json read_json_file(const std::filesystem::path& path, const std::string& what);
+
+// Throws InputError(file, pointer) when `text`, a path, holds a control character (U+0000-U+001F,
+// U+007F): a NUL cuts the path short where the file is opened, past every check of its text
+// ("victim.txt\u0000.png" passed the .png check and wrote victim.txt); a newline splits messages
+// and the list of files written. Every path a scene, an override, a sweep or a manifest gives is
+// read through JsonFields::path, which calls this.
+void check_path_text(const std::string& text, const std::string& file, const std::string& pointer);
 
 // Checks a number read from JSON is finite (JSON cannot say NaN, but overrides and big exponents can).
 void require_finite(double value, const std::string& file, const std::string& pointer);

@@ -2,6 +2,7 @@
 // and camera orbits, checked against the document they animate.
 #include <algorithm>
 #include <climits>
+#include <set>
 
 #include "core/error.h"
 #include "scene/animation.h"
@@ -46,13 +47,14 @@ nlohmann::json::json_pointer read_target(JsonFields& f, std::string_view key, co
   const auto parent = pointer.parent_pointer();
   if (!json_contains(document, parent) || !(document.at(parent).is_object() || document.at(parent).is_array()))
     f.fail(key, quoted(text) + " points to nothing: " + (parent.empty() ? "/" : parent.to_string()) +
-                    " is not in the scene");
+                    " is not in the scene; expected a pointer to a value of the scene");
   if (document.at(parent).is_array() && !json_contains(document, pointer))
-    f.fail(key, quoted(text) + " points past the end of the array " + parent.to_string());
+    f.fail(key,
+           quoted(text) + " points past the end of the array " + parent.to_string() + "; expected an index it has");
   if (changes_what_is_loaded(pointer))
     f.fail(key, quoted(text) +
-                    " cannot be animated: it changes what is loaded or the output's size and format "
-                    "(use --sweep, which reloads, for that)");
+                    " cannot be animated: it changes what is loaded or the output's size and format; "
+                    "expected another value (use --sweep, which reloads, for that)");
   return pointer;
 }
 
@@ -92,7 +94,8 @@ Orbit read_orbit(JsonFields& f, const Json& document, const Animation& animation
   if (!f.has("camera")) f.fail("camera", "is missing; expected the JSON pointer of a camera, such as \"/camera\"");
   const auto camera = read_target(f, "camera", document);
   if (!json_contains(document, camera) || !document.at(camera).is_object() || !document.at(camera).contains("eye"))
-    f.fail("camera", quoted(camera.to_string()) + " is not a camera with an \"eye\"");
+    f.fail("camera", quoted(camera.to_string()) +
+                         " is not a camera with an \"eye\"; expected the pointer of a camera, such as \"/camera\"");
   orbit.camera = camera.to_string();
   orbit.center = f.vec3("center", orbit.center);
   orbit.axis = f.vec3("axis", orbit.axis);
@@ -111,6 +114,21 @@ Orbit read_orbit(JsonFields& f, const Json& document, const Animation& animation
   return orbit;
 }
 
+// A track that a later one overwrites (the same target, or one containing it) changes no frame:
+// it is marked, not evaluated, so 10,000 tracks on one value cost one per frame, not 10,000.
+// Each target is looked up with its ancestors among the later ones: tracks x depth x log tracks.
+void mark_overwritten(std::vector<Track>& tracks) {
+  std::set<std::string> later;
+  for (auto t = tracks.rbegin(); t != tracks.rend(); ++t) {
+    for (size_t end = t->target.size(); end != std::string::npos && end > 0; end = t->target.rfind('/', end - 1))
+      if (later.count(t->target.substr(0, end))) {
+        t->overwritten = true;
+        break;
+      }
+    later.insert(t->target);
+  }
+}
+
 }  // namespace
 
 Animation read_animation(const Json& document, const std::string& file) {
@@ -122,7 +140,7 @@ Animation read_animation(const Json& document, const std::string& file) {
   JsonFields f(*section, "/animation", file);
   const bool range_given = f.has("start") || f.has("end");
   if (range_given && !(f.has("start") && f.has("end")))
-    f.fail(f.has("start") ? "end" : "start", "is missing; give both start and end, or neither");
+    f.fail(f.has("start") ? "end" : "start", "is missing; expected both start and end, or neither");
   animation.start = f.integer("start", 0, 0, INT_MAX / 2);
   animation.end = f.integer("end", 0, 0, INT_MAX / 2);
   if (range_given && animation.end < animation.start)
@@ -135,6 +153,7 @@ Animation read_animation(const Json& document, const std::string& file) {
       JsonFields tf((*tracks)[i], json_pointer_append(f.pointer("tracks"), std::to_string(i)), file);
       animation.tracks.push_back(read_track(tf, document));
     }
+  mark_overwritten(animation.tracks);
   if (!range_given && !animation.tracks.empty()) {  // the keys' extent
     animation.start = INT_MAX, animation.end = INT_MIN;
     for (const Track& t : animation.tracks)

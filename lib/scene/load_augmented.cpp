@@ -18,7 +18,7 @@ AugmentedView read_view(JsonFields& f, bool sized) {
   AugmentedView v;
   v.pan = f.number("pan", v.pan);
   v.tilt = f.number("tilt", v.tilt);
-  if (f.has("fov_y") && f.has("focal_px")) f.fail("focal_px", "cannot be combined with fov_y; give one of them");
+  if (f.has("fov_y") && f.has("focal_px")) f.fail("focal_px", "cannot be combined with fov_y; expected one of them");
   v.fov_y = f.number("fov_y", v.fov_y);
   v.focal_px = f.number("focal_px", v.focal_px);
   if (!(std::abs(v.pan) <= 360.0)) f.fail("pan", "is " + std::to_string(v.pan) + "; expected degrees in [-360, 360]");
@@ -104,7 +104,7 @@ int find_id(JsonFields& f, std::string_view key, const std::vector<std::string>&
     if (ids[i] == id) return static_cast<int>(i);
   std::string known;
   for (const std::string& i : ids) known += (known.empty() ? "" : ", ") + i;
-  const std::string expected = ids.empty() ? "; there are none" : "; expected one of: " + known;
+  const std::string expected = ids.empty() ? "; there are none (expected one)" : "; expected one of: " + known;
   if (!f.get(key)) f.fail(key, "is missing" + expected);
   const std::string near = nearest_name(id, ids);
   f.fail(key, "\"" + id + "\" names no " + what + (near.empty() ? "" : " (did you mean \"" + near + "\"?)") + expected);
@@ -156,7 +156,7 @@ std::vector<T> read_list(JsonFields& f, std::string_view key, size_t max, Read r
   if (!list) return out;
   if (!list->is_array()) f.fail(key, "expected an array");
   if (list->size() > max)
-    f.fail(key, "has " + std::to_string(list->size()) + " entries; the limit is " + std::to_string(max));
+    f.fail(key, "has " + std::to_string(list->size()) + " entries; expected at most " + std::to_string(max));
   for (size_t i = 0; i < list->size(); ++i) {
     JsonFields item((*list)[i], json_pointer_append(f.pointer(key), std::to_string(i)), f.file());
     out.push_back(read(item));
@@ -171,7 +171,9 @@ void read_augmented(JsonFields& root, Scene& scene, const std::filesystem::path&
   if (!value) return;
   for (const char* other : {"camera", "cameras", "widgets", "panorama", "meshes", "lights", "ambient"})
     if (root.has(other))
-      root.fail(other, "cannot be combined with \"augmented_panorama\", which draws a panorama and object movies");
+      root.fail(other,
+                "cannot be combined with \"augmented_panorama\"; expected one of them: an augmented panorama draws a "
+                "panorama and object movies");
   scene.has_augmented = true;
   AugmentedScene& a = scene.augmented;
   JsonFields f(*value, root.pointer("augmented_panorama"), root.file());
@@ -179,7 +181,8 @@ void read_augmented(JsonFields& root, Scene& scene, const std::filesystem::path&
   a.cylindrical = f.choice("projection", "equirectangular", {"equirectangular", "cylindrical"}) == "cylindrical";
   a.vfov = f.number("vfov", 0.0);
   if (!(a.vfov >= 0.0 && a.vfov < 180.0)) f.fail("vfov", "expected degrees in (0, 180), or 0 for the aspect's");
-  if (a.vfov != 0.0 && !a.cylindrical) f.fail("vfov", "applies to a cylindrical panorama only");
+  if (a.vfov != 0.0 && !a.cylindrical)
+    f.fail("vfov", "applies to a cylindrical panorama only; expected it with \"projection\": \"cylindrical\"");
   a.exposure = f.number("exposure", 0.0);
   if (!(std::abs(a.exposure) <= 64.0)) f.fail("exposure", "expected EV in [-64, 64]");
   a.view = read_view_at(f, "view", false);

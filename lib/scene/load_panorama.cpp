@@ -52,7 +52,8 @@ void read_panorama(JsonFields& root, Scene& scene) {
   if (!value) return;
   for (const char* other : {"camera", "cameras", "widgets"})
     if (root.has(other))
-      root.fail("panorama", std::string("cannot be combined with \"") + other + "\"; the keyframes are its cameras");
+      root.fail("panorama", std::string("cannot be combined with \"") + other +
+                                "\"; expected one of them: the keyframes are its cameras");
   JsonFields f(*value, root.pointer("panorama"), root.file());
   PanoramaSettings& p = scene.panorama;
   const bool has_keyframes = f.has("keyframes"), has_path = f.has("path");
@@ -76,7 +77,8 @@ void read_panorama(JsonFields& root, Scene& scene) {
   if (f.has("r_out") && !(p.r_out > 0.0f))
     f.fail("r_out", "is not positive; expected world units > 0 (leave it out for the default)");
   if (f.has("r_in") && !(p.r_in >= 0.0f)) f.fail("r_in", "is negative; expected world units >= 0");
-  if (f.has("r_in") && f.has("r_out") && !(p.r_in < p.r_out)) f.fail("r_in", "is not less than r_out");
+  if (f.has("r_in") && f.has("r_out") && !(p.r_in < p.r_out))
+    f.fail("r_in", "is not less than r_out; expected r_in < r_out");
   if (const Json* d = f.get("destinations")) {
     if (!d->is_array() || d->size() != p.keyframes.size())
       f.fail("destinations", "expected one [x, y] per keyframe (" + std::to_string(p.keyframes.size()) + ")");

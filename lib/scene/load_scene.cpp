@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "mesh/mesh.h"
 #include "scene/json_fields.h"
 #include "scene/scene.h"
@@ -27,7 +28,7 @@ OutputSettings read_output(JsonFields& f) {
   o.height = f.integer("height", o.height, 1, kMaxImageSize);
   o.samples = f.integer("samples", o.samples, 1, 64);
   o.background = f.vec4("background", o.background);
-  o.path = f.string("path", o.path);
+  o.path = f.path("path", o.path);
   const bool format_given = f.has("format");
   o.format = f.choice("format", "png", {"png", "exr"}) == "exr" ? ImageFormat::Exr : ImageFormat::Png;
   if (const Json* aovs = f.get("aovs")) {
@@ -92,10 +93,10 @@ std::string expand_environment(const std::string& text, JsonFields& f, std::stri
       continue;
     }
     const size_t end = text.find('}', i);
-    if (end == std::string::npos) f.fail(key, "has an unterminated ${ in \"" + text + "\"");
+    if (end == std::string::npos) f.fail(key, "has an unterminated ${ in \"" + text + "\"; expected ${NAME}");
     const std::string name = text.substr(i + 2, end - i - 2);
     const char* value = std::getenv(name.c_str());
-    if (!value) f.fail(key, "uses ${" + name + "}, which is not set in the environment");
+    if (!value) f.fail(key, "uses ${" + name + "}, which is not set in the environment; expected it set");
     out += value;
     i = end;
   }
@@ -105,7 +106,8 @@ std::string expand_environment(const std::string& text, JsonFields& f, std::stri
 glm::mat4 read_transform(JsonFields& f) {
   if (f.has("matrix")) {
     const Json& m = *f.get("matrix");
-    if (!m.is_array() || m.size() != 16) f.fail("matrix", "expected 16 numbers (column-major, as glTF)");
+    if (!m.is_array() || m.size() != 16)
+      f.fail("matrix", "is not 16 numbers; expected 16 numbers (column-major, as glTF)");
     glm::mat4 out;
     for (int i = 0; i < 16; ++i) {
       const std::string at = json_pointer_append(f.pointer("matrix"), std::to_string(i));
@@ -114,7 +116,7 @@ glm::mat4 read_transform(JsonFields& f) {
       out[i / 4][i % 4] = m[i].get<float>();
     }
     if (f.has("translate") || f.has("rotate") || f.has("scale"))
-      f.fail("matrix", "cannot be combined with translate/rotate/scale");
+      f.fail("matrix", "cannot be combined with translate/rotate/scale; expected one or the other");
     return out;
   }
   const glm::vec3 translate = f.vec3("translate", glm::vec3(0.0f));
@@ -144,14 +146,18 @@ glm::mat3 read_rotation(JsonFields& f, std::string_view key) {
 
 std::string read_input_file(JsonFields& f, std::string_view key, const std::filesystem::path& base_dir,
                             bool folder_ok) {
-  const std::string given = f.string(key, "");
+  const std::string given = f.path(key, "");
   if (given.empty())  // else the path would be base_dir, a folder that exists
     f.fail(key, std::string(f.get(key) ? "is empty" : "is missing") + "; expected the path of a " +
                     (folder_ok ? "file or folder" : "file") + " (relative to the scene file)");
   std::filesystem::path p = expand_environment(given, f, key);
+  check_path_text(p.string(), f.file(), f.pointer(key));  // ${VAR} may have brought one
   if (p.is_relative()) p = base_dir / p;
-  if (!std::filesystem::is_regular_file(p) && !(folder_ok && std::filesystem::is_directory(p)))
-    f.fail(key, (folder_ok ? "file or folder not found: " : "file not found: ") + p.string());
+  if (std::string why = regular_file_problem(p); !why.empty() && !(folder_ok && std::filesystem::is_directory(p))) {
+    if (folder_ok && !std::filesystem::exists(p)) why = "file or folder not found: " + p.string();
+    f.fail(key, why + (folder_ok ? "; expected a regular file or a folder" : "; expected a regular file") +
+                    " (relative to the scene file)");
+  }
   p = p.lexically_normal();
   if (!p.has_filename()) p = p.parent_path();  // "om/" names the folder "om"
   return p.string();
@@ -219,15 +225,17 @@ std::vector<T> read_list(JsonFields& f, std::string_view key, Read read) {
 }  // namespace
 
 void check_output_path(OutputSettings& o, bool format_given, const std::string& file, const std::string& pointer) {
+  check_path_text(o.path, file, pointer + "/path");  // a NUL would cut the name before its extension
   const std::string ext = lower_extension(o.path);
   if (ext != ".png" && ext != ".exr")
-    throw InputError(file, pointer + "/path", "\"" + o.path + "\" has no .png or .exr extension");
+    throw InputError(file, pointer + "/path", "\"" + o.path + "\" has no .png or .exr extension; expected one");
   const ImageFormat from_ext = ext == ".exr" ? ImageFormat::Exr : ImageFormat::Png;
   if (format_given && from_ext != o.format)
-    throw InputError(file, pointer + "/format", "disagrees with the extension of \"" + o.path + "\"");
+    throw InputError(file, pointer + "/format",
+                     "disagrees with the extension of \"" + o.path + "\"; expected the same format");
   o.format = from_ext;
   if ((o.aov_weights || o.aov_dominant) && o.format != ImageFormat::Exr)
-    throw InputError(file, pointer + "/aovs", "needs an EXR output; \"" + o.path + "\" is PNG");
+    throw InputError(file, pointer + "/aovs", "needs an EXR output; expected a .exr path, \"" + o.path + "\" is PNG");
 }
 
 Scene parse_scene(const Json& document, const std::string& file, const std::filesystem::path& base_dir) {

@@ -84,17 +84,19 @@ void read_singh_cameras(JsonFields& root, Scene& scene, const std::filesystem::p
   const Json* list = root.get("cameras");
   if (!list) {
     for (const char* key : {"master", "blend"})
-      if (root.has(key)) root.fail(key, "needs \"cameras\"");
+      if (root.has(key)) root.fail(key, "needs \"cameras\"; expected it only with Singh's cameras");
     if (root.has("lighting") && !root.has("widgets") && !root.has("panorama"))
-      root.fail("lighting", "needs \"cameras\", \"widgets\" or \"panorama\"");
+      root.fail("lighting", "needs \"cameras\", \"widgets\" or \"panorama\"; expected it only with one of them");
     scene.lighting = root.choice("lighting", "world", {"world", "blended"}) == "blended" ? SinghLighting::Blended
                                                                                          : SinghLighting::World;
     const bool aovs = scene.output.aov_weights || scene.output.aov_dominant;
-    if (aovs && !root.has("widgets")) root.fail("output", "has \"aovs\", which need \"cameras\" or \"widgets\"");
+    if (aovs && !root.has("widgets"))
+      root.fail("output", "has \"aovs\", which need \"cameras\" or \"widgets\"; expected one of them, or no aovs");
     return;
   }
   if (root.has("camera"))
-    root.fail("cameras", "cannot be combined with \"camera\"; the master of \"cameras\" is the camera");
+    root.fail("cameras",
+              "cannot be combined with \"camera\"; expected one of them: the master of \"cameras\" is the camera");
   if (!list->is_array() || list->empty() || list->size() > 16)
     root.fail("cameras", "expected an array of 1 to 16 exploratory cameras");
   for (size_t i = 0; i < list->size(); ++i) {

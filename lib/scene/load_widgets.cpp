@@ -19,7 +19,7 @@ WidgetVolume read_volume(JsonFields& f, WidgetType type) {
   if (has_sphere == has_box)
     f.fail(has_box ? "sphere" : "box", "expected exactly one of \"sphere\" or \"box\" (the source volume)");
   if (type == WidgetType::Clip && has_sphere)
-    f.fail("sphere", "a clipping widget's volume is a \"box\" (a section of the model)");
+    f.fail("sphere", "is not a clipping widget's volume; expected a \"box\" (a section of the model)");
   v.box = has_box;
   JsonFields vf(*f.get(has_box ? "box" : "sphere"), f.pointer(has_box ? "box" : "sphere"), f.file());
   v.center = vf.vec3("center", v.center);
@@ -64,14 +64,16 @@ Widget read_widget(JsonFields& f, std::vector<std::string>& parent_ids, std::vec
   if (w.id.empty()) f.fail("id", "is missing or empty; expected a name other widgets can refer to");
   w.volume = read_volume(f, w.type);
   if (f.has("normal")) {
-    if (w.type != WidgetType::Unwrap) f.fail("normal", "is only for unwrap widgets");
+    if (w.type != WidgetType::Unwrap)
+      f.fail("normal", "is only for unwrap widgets; expected it on an unwrap widget only");
     w.has_normal = true;
     w.normal = f.vec3("normal", w.normal);
     if (glm::length(w.normal) < 1e-12f)
       f.fail("normal", "is the zero vector; expected the surface normal at the center");
     w.normal = glm::normalize(w.normal);
   }
-  if (f.has("magnification") && w.type != WidgetType::Fisheye) f.fail("magnification", "is only for fisheye widgets");
+  if (f.has("magnification") && w.type != WidgetType::Fisheye)
+    f.fail("magnification", "is only for fisheye widgets; expected it on a fisheye widget only");
   w.magnification = static_cast<float>(f.number("magnification", w.magnification));
   if (!(w.magnification > 0.0f)) f.fail("magnification", "is not positive; expected m > 0");
   read_destination(f, w);
@@ -85,7 +87,8 @@ Widget read_widget(JsonFields& f, std::vector<std::string>& parent_ids, std::vec
 int widget_index(const std::vector<Widget>& widgets, const std::string& id, JsonFields& root, const std::string& at) {
   for (size_t i = 0; i < widgets.size(); ++i)
     if (widgets[i].id == id) return static_cast<int>(i);
-  throw InputError(root.file(), at, "names widget \"" + id + "\", which does not exist");
+  throw InputError(root.file(), at,
+                   "names widget \"" + id + "\", which does not exist; expected the id of another widget");
 }
 
 // Follows `next` from every widget; a walk longer than the list is a cycle.
@@ -95,7 +98,8 @@ void reject_cycles(const std::vector<Widget>& widgets, int Widget::*next, const 
     for (size_t steps = 0; at >= 0; ++steps, at = widgets[static_cast<size_t>(at)].*next)
       if (steps > widgets.size())
         throw InputError(root.file(), "/widgets/" + std::to_string(start) + "/" + key,
-                         "makes a cycle of widgets (\"" + widgets[start].id + "\" leads back to itself)");
+                         "makes a cycle of widgets (\"" + widgets[start].id +
+                             "\" leads back to itself); expected a tree of parents and chains");
   }
 }
 
@@ -116,7 +120,7 @@ void check_child_inside(const Widget& child, const Widget& parent, JsonFields& r
     throw InputError(root.file(), "/widgets/" + std::to_string(index) + "/parent",
                      "widget \"" + child.id + "\" reaches " + std::to_string(reach) +
                          " from its center, outside the inner region of its parent \"" + parent.id + "\" (" +
-                         (p.box ? "its box" : "r_in " + std::to_string(p.r_in)) + "); a child must lie inside it");
+                         (p.box ? "its box" : "r_in " + std::to_string(p.r_in)) + "); expected a child inside it");
 }
 
 }  // namespace
@@ -125,7 +129,8 @@ void read_widgets(JsonFields& root, Scene& scene) {
   const Json* list = root.get("widgets");
   if (!list) return;
   if (!scene.cameras.empty())
-    root.fail("widgets", "cannot be combined with \"cameras\"; widgets blend with \"camera\", the default camera");
+    root.fail("widgets",
+              "cannot be combined with \"cameras\"; expected \"camera\": widgets blend with the default camera");
   if (!list->is_array() || list->empty() || list->size() > kMaxWidgets)
     root.fail("widgets", "expected an array of 1 to 15 widgets");
   std::vector<std::string> parent_ids, chain_ids;
@@ -134,7 +139,8 @@ void read_widgets(JsonFields& root, Scene& scene) {
     scene.widgets.push_back(read_widget(f, parent_ids, chain_ids));
     for (size_t j = 0; j < i; ++j)
       if (scene.widgets[j].id == scene.widgets[i].id)
-        f.fail("id", "\"" + scene.widgets[i].id + "\" is already the id of /widgets/" + std::to_string(j));
+        f.fail("id", "\"" + scene.widgets[i].id + "\" is already the id of /widgets/" + std::to_string(j) +
+                         "; expected ids that differ");
   }
   std::vector<int> successors(scene.widgets.size(), 0);
   for (size_t i = 0; i < scene.widgets.size(); ++i) {
@@ -144,12 +150,14 @@ void read_widgets(JsonFields& root, Scene& scene) {
     if (!chain_ids[i].empty()) {
       const int prev = widget_index(scene.widgets, chain_ids[i], root, at + "/chain");
       if (++successors[static_cast<size_t>(prev)] > 1)
-        throw InputError(root.file(), at + "/chain",
-                         "\"" + chain_ids[i] + "\" already has a widget chained after it; a chain is a sequence");
+        throw InputError(
+            root.file(), at + "/chain",
+            "\"" + chain_ids[i] +
+                "\" already has a widget chained after it; expected one widget after each (a chain is a sequence)");
       scene.widgets[i].chain = prev;
     }
     if (scene.widgets[i].parent == static_cast<int>(i) || scene.widgets[i].chain == static_cast<int>(i))
-      throw InputError(root.file(), at, "refers to itself");
+      throw InputError(root.file(), at, "refers to itself; expected another widget's id");
   }
   reject_cycles(scene.widgets, &Widget::parent, "parent", root);
   reject_cycles(scene.widgets, &Widget::chain, "chain", root);

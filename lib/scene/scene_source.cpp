@@ -30,7 +30,9 @@ ValueOverride parse_override(const std::string& text, const std::string& option)
   }
   const std::string value = text.substr(eq + 1);
   if (json_too_deep_at(value) != std::string::npos)
-    throw InputError("", option, "\"" + o.pointer + "\": the value nests deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    throw InputError("", option,
+                     "\"" + o.pointer + "\": the value nests deeper than " + std::to_string(kMaxJsonDepth) +
+                         " levels; expected a flatter value");
   o.value = Json::parse(value, nullptr, false);  // no exceptions: not JSON means a string
   if (o.value.is_discarded()) o.value = value;
   return o;
@@ -46,7 +48,10 @@ void apply_override(Json& document, const ValueOverride& o, const std::string& f
                           : document.at(parent).is_array() && !json_contains(document, at)
                               ? "the array " + parent.to_string() + " has no such index"
                               : "";
-  if (!why.empty()) throw InputError(file, o.pointer, "points to nothing: " + why + " (set by " + o.origin + ")");
+  if (!why.empty())
+    throw InputError(
+        file, o.pointer,
+        "points to nothing: " + why + " (set by " + o.origin + "); expected a pointer to a value of the scene");
   document[at] = o.value;
 }
 
@@ -79,9 +84,9 @@ SceneSource build(const std::string& file, const std::filesystem::path& base_dir
   for (const ValueOverride& o : s.overrides)
     if (o.pointer.rfind("/animation", 0) != 0)
       if (const std::string track = animation_source_at(s.animation, o.pointer); !track.empty())
-        throw InputError(
-            file, o.pointer,
-            "is animated by " + track + ", which would override " + o.origin + "; set the track's keys instead");
+        throw InputError(file, o.pointer,
+                         "is animated by " + track + ", which would override " + o.origin +
+                             "; expected the track's keys to be set instead");
   return s;
 }
 
@@ -96,7 +101,8 @@ SceneSource with_overrides(const SceneSource& source, const std::vector<ValueOve
   for (const ValueOverride& m : more)
     for (const ValueOverride& o : source.overrides)
       if (pointer_within(m.pointer, o.pointer) || pointer_within(o.pointer, m.pointer))
-        throw InputError(source.file, m.pointer, m.origin + " and " + o.origin + " set the same value; keep one");
+        throw InputError(source.file, m.pointer,
+                         m.origin + " and " + o.origin + " set the same value; expected one of them");
   std::vector<ValueOverride> all = source.overrides;
   all.insert(all.end(), more.begin(), more.end());
   return build(source.file, source.base_dir, std::move(original), std::move(all));

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Writes the bad inputs that are binary or made from polyview's own output into OUT_DIR (the
 # build folder): a PNG claiming 100000x100000, truncated PNG/EXR/PLY/GLB/gzip files, manifests.
+# Also what git cannot hold: a FIFO, a folder named manifest.json, a 300 KB scene of 10,000 keys.
 # Usage: make_bad_inputs.sh POLYVIEW SOURCE_DIR OUT_DIR
 set -euo pipefail
 polyview="$1" src="$2" out="$3"
@@ -60,3 +61,25 @@ for dir in "$src"/manifests/*/; do
   cp "$out/good.png" "$case_dir/a.png" && cp "$out/good.png" "$case_dir/b.png"
   cp "$out/good_96.png" "$case_dir/wide.png" && cp "$out/huge.png" "$case_dir/huge.png"
 done
+
+# Inputs that are not regular files: a FIFO as a mesh and as a view's image (reading either would
+# block for ever), a folder where a manifest should be.
+mkfifo "$out/fifo.ply" "$out/manifests/fifo_image/fifo.png"
+mkdir -p "$out/manifests/manifest_is_directory/manifest.json"
+# 10,000 animation keys (300 KB), the last one out of range: planning and validating every frame
+# grew with frames x keys (75 s on a 2-core VM); now well within the suite's 10 s.
+awk 'BEGIN {
+  printf "{\"output\": {\"width\": 64, \"height\": 48}, \"meshes\": [{\"procedural\": \"sphere\"}],\n"
+  printf " \"camera\": {\"eye\": [0, 0, 4], \"center\": [0, 0, 0], \"fov_y\": 40},\n"
+  printf " \"animation\": {\"tracks\": [{\"target\": \"/camera/fov_y\", \"keys\": ["
+  for (i = 0; i < 10000; i++) printf "%s{\"frame\": %d, \"value\": %d}", (i ? ", " : ""), i, (i == 9999 ? 500 : 30 + i % 20)
+  print "]}]}}"
+}' > "$out/many_keys.json"
+# 10,000 tracks of one key each on the same value (the last one's steps out of range at the end):
+# every track was evaluated at every frame, tracks x frames.
+awk 'BEGIN {
+  printf "{\"output\": {\"width\": 64, \"height\": 48}, \"meshes\": [{\"procedural\": \"sphere\"}],\n"
+  printf " \"camera\": {\"eye\": [0, 0, 4], \"center\": [0, 0, 0], \"fov_y\": 40},\n \"animation\": {\"tracks\": ["
+  for (i = 0; i < 9999; i++) printf "{\"target\": \"/camera/fov_y\", \"keys\": [{\"frame\": %d, \"value\": %d}]},\n", i, 30 + i % 20
+  print "{\"target\": \"/camera/fov_y\", \"interpolation\": \"step\", \"keys\": [{\"frame\": 0, \"value\": 40}, {\"frame\": 9999, \"value\": 500}]}]}}"
+}' > "$out/many_tracks.json"

@@ -4,10 +4,17 @@
 #   atomic     a frame rendered over an existing file leaves the old bytes or the new, never a mix
 #   read_only  a read-only folder: exit 1 or 2, a message naming the file, nothing left there
 #   full_disk  a full disk (a 64 KiB tmpfs): the same, and an existing file keeps its bytes
-# read_only and full_disk mount a tmpfs as root; they exit 77 (skipped) where mount is refused.
+#   symlink    a scene's own output path cannot leave the working directory through a link in it
+#   planted_temporary  a link planted under a frame's or record's temporary name is not followed
+#   read_only_cache    object movies in a read-only folder: om prepare, morph and render cache their
+#              triangles per user ($XDG_CACHE_HOME/polyview) or in --cache DIR, and use a cache
+#              already in the folder as it is
+# read_only, full_disk and read_only_cache mount a tmpfs as root; they exit 77 (skipped) where
+# mount is refused.
 # Usage: run_output_safety.sh POLYVIEW SCENE WORK_DIR PART
 set -uo pipefail
 polyview="$1" scene="$2" work="$3" part="$4"
+src_dir=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work"
 fail() { echo "FAIL ($part): $*"; exit 1; }
 
@@ -90,6 +97,74 @@ case "$part" in
       done
     done
     [ "$(cat "$work/full/f.png")" = "OLD CONTENT" ] || fail "the existing file was changed"
+    ;;
+  symlink)
+    # The check used to read the path's text only: "out/f.png" with out -> elsewhere passed.
+    mkdir -p "$work/inside/real" "$work/outside"
+    ln -s "$work/outside" "$work/inside/out"
+    ln -s "$work/outside" "$work/inside/real/deeper"
+    cd "$work/inside" || fail "cd"
+    expect_clean_failure "leaves the working directory through a symbolic link" "$work/outside" "" \
+      render "$scene" -D /output/path=out/f.png
+    expect_clean_failure "leaves the working directory through a symbolic link" "$work/outside" "" \
+      render "$scene" -D /output/path=real/deeper/new/f_####.png
+    # A folder that is really inside, and one that does not exist yet, are fine.
+    "$polyview" render "$scene" -D /output/path=real/f.png > /dev/null || fail "an output inside was refused"
+    "$polyview" render "$scene" -D /output/path=new/sub/f.png > /dev/null || fail "a new folder was refused"
+    [ -f real/f.png ] && [ -f new/sub/f.png ] || fail "the outputs inside were not written"
+    echo "ok: links out of the working directory refused, folders inside written"
+    ;;
+  planted_temporary)
+    # The writer's temporaries are ".NAME.tmpPID": a link planted under that name made polyview
+    # write through it. The PID is known before the run: the subshell that execs polyview keeps it.
+    mkdir -p "$work/out"
+    printf 'precious' > "$work/victim"
+    (sleep 1; exec "$polyview" render "$scene" -o "$work/out/f.png") > "$work/log" 2>&1 &
+    pid=$!
+    ln -s "$work/victim" "$work/out/.f.png.tmp$pid"
+    ln -s "$work/victim" "$work/out/.f.png.record.json.tmp$pid"
+    wait "$pid" || fail "the render failed: $(cat "$work/log")"
+    [ "$(cat "$work/victim")" = precious ] || fail "the planted link's target was overwritten"
+    [ -f "$work/out/f.png" ] && [ ! -L "$work/out/f.png" ] || fail "f.png is not a new regular file"
+    [ -f "$work/out/f.png.record.json" ] && [ ! -L "$work/out/f.png.record.json" ] || fail "the record is not a new file"
+    [ -L "$work/out/.f.png.tmp$pid" ] || fail "the planted link was removed or replaced"
+    echo "ok: planted links left alone, the frame and its record written as new files"
+    ;;
+  read_only_cache)
+    mount_tmpfs "$work/ro" size=16m
+    "$polyview" om capture knotted_mug --pan 0:330:30 --tilt 0:60:30 --size 64x48 -o "$work/ro/om" > /dev/null 2>&1 ||
+      fail "om capture failed"
+    "$polyview" render "$scene" -D /output/width=128 -D /output/height=64 -o "$work/pano.png" > /dev/null ||
+      fail "the panorama was not rendered"
+    mount -o remount,ro "$work/ro" || fail "cannot remount read-only"
+    listing=$(cd "$work/ro" && find . -printf '%p %s\n' | sort)
+    unchanged() { [ "$(cd "$work/ro" && find . -printf '%p %s\n' | sort)" = "$listing" ] || fail "$1 changed the read-only folder"; }
+    export XDG_CACHE_HOME="$work/xdg"
+    out=$("$polyview" om prepare "$work/ro/om" 2>&1) || fail "om prepare of a read-only object movie: $out"
+    [[ "$out" == *"; cache $work/xdg/polyview/om-"* ]] || fail "om prepare did not use the per-user cache: $out"
+    ls "$work"/xdg/polyview/om-*/triangle_0000.exr > /dev/null || fail "no entry in the per-user cache"
+    out=$("$polyview" om prepare "$work/ro/om" 2>&1) || fail "second om prepare: $out"
+    [[ "$out" == *" 0 computed (0 repaired)"* ]] || fail "the per-user cache was not reused: $out"
+    out=$("$polyview" morph "$work/ro/om" --pan 17 --tilt 12 -o "$work/view.png" 2>&1) || fail "morph: $out"
+    [[ "$out" != *"not prepared"* ]] || fail "morph did not find the per-user cache: $out"
+    out=$(PV_TEST_PANO="$work/pano.png" PV_TEST_OM="$work/ro/om" "$polyview" render "$src_dir/augmented_read_only.json" \
+      -o "$work/augmented.png" --cache "$work/cache" 2>&1) || fail "render of an augmented scene: $out"
+    ls "$work"/cache/om-*/triangle_*.exr > /dev/null || fail "render --cache wrote no entry in $work/cache"
+    out=$("$polyview" morph "$work/ro/om" --pan 40 --tilt 20 -o "$work/view2.png" --cache "$work/cache2" 2>&1) ||
+      fail "morph --cache: $out"
+    ls "$work"/cache2/om-*/triangle_*.exr > /dev/null || fail "morph --cache wrote no entry in $work/cache2"
+    unchanged "om prepare, morph and render"
+    # A cache prepared in the folder before it became read-only is used as it is.
+    mount -o remount,rw "$work/ro" && "$polyview" om prepare "$work/ro/om" > /dev/null 2>&1 &&
+      mount -o remount,ro "$work/ro" || fail "preparing in the folder failed"
+    listing=$(cd "$work/ro" && find . -printf '%p %s\n' | sort)
+    export XDG_CACHE_HOME="$work/xdg2"
+    out=$("$polyview" om prepare "$work/ro/om" 2>&1) || fail "om prepare with a shipped cache: $out"
+    [[ "$out" == *" 0 computed (0 repaired)"* ]] || fail "the shipped cache was not used: $out"
+    out=$("$polyview" morph "$work/ro/om" --pan 17 --tilt 12 -o "$work/view3.png" 2>&1) || fail "morph: $out"
+    [ ! -e "$work/xdg2" ] || fail "something was computed although the folder holds a cache: $(find "$work/xdg2")"
+    unchanged "using the shipped cache"
+    echo "ok: read-only object movies cached per user and in --cache, a shipped cache used as is"
     ;;
   *) fail "unknown part" ;;
 esac

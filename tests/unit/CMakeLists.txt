@@ -58,6 +58,8 @@ pv_unit_test(test_augment SOURCES test_augment.cpp LIBS pv_augment)
 pv_unit_test(test_pano_cli SOURCES test_pano_cli.cpp LIBS pv_pano nlohmann_json::nlohmann_json)
 target_compile_definitions(test_pano_cli PRIVATE POLYVIEW_BINARY="$<TARGET_FILE:polyview>")
 add_dependencies(test_pano_cli polyview)
+# Paths and messages: temporaries, input kinds, control characters, one-line diagnostics.
+pv_unit_test(test_paths SOURCES test_core_files.cpp test_scene_paths.cpp LIBS pv_batch)
 # The fuzzers' crashing inputs (tests/fuzz/crashers/) through the harnesses' entry points, in
 # the normal build (no libFuzzer: PV_FUZZ_NO_MAIN leaves their main out).
 set(fuzz_dir ${PROJECT_SOURCE_DIR}/tests/fuzz)

@@ -84,7 +84,7 @@ TEST_F(ObjectMovieTest, ManifestRoundTripsExactly) {
 
 TEST_F(ObjectMovieTest, MissingImageIsLocated) {
   fs::remove(dir_ / "view_3.png");
-  expect_error("/views/3/image", "does not exist");
+  expect_error("/views/3/image", "file not found");
 }
 
 TEST_F(ObjectMovieTest, ImagesOfDifferentSizesAreRejected) {

@@ -738,7 +738,7 @@ TEST_F(MeshLoad, ObjMaterialLibrariesAreNeverOpened) {
 TEST_F(MeshLoad, PathProblems) {
   expect_throws_input_error(scratch("missing.ply"), "file not found");
   fs::create_directories(scratch("dir.ply"));
-  expect_throws_input_error(scratch("dir.ply"), "not a regular file");
+  expect_throws_input_error(scratch("dir.ply"), "is a directory; expected a regular file (a mesh file)");
   write_bytes(scratch("mesh.fbx"), "x");
   expect_throws_input_error(scratch("mesh.fbx"), "unknown extension");
   write_bytes(scratch("mesh.gz"), gzip_stored("x"));

@@ -73,7 +73,7 @@ TEST_F(PanoCli, DewarpBadInputIsLocated) {
   EXPECT_NE(r.output.find("--view: \"30,-10\" has 2 numbers; expected PAN,TILT,FOV"), std::string::npos) << r.output;
   r = run("dewarp " + pano + " --view 30,95,60 --size 160x120 -o " + out("a.png"));
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("--view: tilt: must be in [-90, 90] degrees, got 95"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--view: tilt: is 95; expected degrees in [-90, 90]"), std::string::npos) << r.output;
   r = run("dewarp " + pano + " --view 0,0,60 --size 160 -o " + out("a.png"));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("--size: \"160\" is not WxH"), std::string::npos) << r.output;
@@ -255,7 +255,8 @@ TEST_F(PanoCli, RenderAugmentedObjectMovieWithoutManifestExitsTwo) {
             augmented_scene(pano, box_clicks().points, R"([{"object_movie": "om", "srf": "box"}])", out("a.png")));
   const RunResult r = run("render " + scene.string() + " -o " + out("a.png"));
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find((dir_ / "om" / "manifest.json").string() + ": object movie manifest not found"),
+  EXPECT_NE(r.output.find((dir_ / "om" / "manifest.json").string() +
+                          ": file not found; expected a regular file (the object movie manifest)"),
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("placement /augmented_panorama/placements/0 of " + scene.string()), std::string::npos)

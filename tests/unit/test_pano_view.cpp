@@ -93,12 +93,12 @@ TEST(DewarpedView, BadViewsAreNamed) {
   DewarpedView v;
   v.tilt = 95;
   EXPECT_EQ(pv_test::input_error([&] { validate_view(v, "--view"); }),
-            "--view: tilt: must be in [-90, 90] degrees, got 95");
+            "--view: tilt: is 95; expected degrees in [-90, 90]");
   v.tilt = 0;
   v.fov_y = 180;
   EXPECT_NE(pv_test::input_error([&] {
               validate_view(v, "--view");
-            }).find("--view: fov: the vertical field of view must be in (0, 180)"),
+            }).find("--view: fov: is 180; expected a vertical field of view in (0, 180) degrees"),
             std::string::npos);
 }
 
@@ -168,7 +168,7 @@ TEST_F(LoadPanorama, CylinderVerticalFieldOfView) {
   EXPECT_EQ(load_panorama(strip, PanoProjection::Cylindrical, 50.0).vfov, 50.0);
   EXPECT_NE(pv_test::input_error([&] {
               load_panorama(strip, PanoProjection::Cylindrical, 190.0);
-            }).find(": vfov: a cylinder's vertical field of view must be in (0, 180) degrees"),
+            }).find(": vfov: is 190.000000; expected a cylinder's vertical field of view in (0, 180) degrees"),
             std::string::npos);
 }
 

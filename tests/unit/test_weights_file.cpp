@@ -69,7 +69,7 @@ TEST_F(WeightsFile, ReadsNumbersBetweenSpacesCommasAndLines) {
 
 TEST_F(WeightsFile, MissingOrNotAFileThrows) {
   expect_error_at(dir() / "nope.txt", 3, "", "file not found");
-  expect_error_at(dir(), 3, "", "not a regular file");
+  expect_error_at(dir(), 3, "", "is a directory; expected a regular file (a weights file)");
 }
 
 TEST_F(WeightsFile, TokenThatIsNotANumberNamesItsLine) {
