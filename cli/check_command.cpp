@@ -41,7 +41,7 @@ int run_check(const CheckParams& p) {
     read_image_header(c.reference);  // a reference that cannot be read is bad input, not a failed case
   }
   if (!p.report.empty() && fs::path(p.report).extension() != ".html")
-    throw InputError("--report", "", "\"" + p.report + "\" is not an .html file");
+    throw InputError("--report", "", "\"" + p.report + "\" is not an .html file; expected one");
   preload_image_module();
   const fs::path report = p.report.empty() ? fs::path() : fs::path(p.report);
   const fs::path images = !report.empty()

@@ -70,6 +70,11 @@ int run_compare(const CompareParams& p) {
     std::fprintf(stderr, "polyview: %s\n", e.what());
     return static_cast<int>(CompareVerdict::FileError);
   }
+  // A file that cannot be read: nothing was compared, so no report; one line, as any bad input.
+  if (!p.json && r.verdict == CompareVerdict::FileError && !r.message.empty()) {
+    std::fprintf(stderr, "%s\n", escape_control_characters(r.message).c_str());
+    return static_cast<int>(r.verdict);
+  }
   if (p.json)
     print_json(r);
   else
@@ -77,7 +82,7 @@ int run_compare(const CompareParams& p) {
   // The report stays on stdout; what went wrong (a file, the sizes) is one line on stderr.
   if (!r.message.empty()) {
     std::fflush(stdout);
-    std::fprintf(stderr, "%s\n", r.message.c_str());
+    std::fprintf(stderr, "%s\n", escape_control_characters(r.message).c_str());
   }
   return static_cast<int>(r.verdict);
 }

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace pv::cli {
 namespace {
@@ -62,6 +63,7 @@ std::vector<const char*> with_idiff_spellings(int argc, char** argv) {
 }
 
 CompareThresholds read_tolerance_file(const std::filesystem::path& path) {
+  require_regular_file(path, "a tolerance file of compare options");  // a FIFO would block the open
   std::ifstream file(path);
   if (!file)
     throw InputError(path.string(), "", "cannot read the tolerance file; expected compare options such as --fail 0.1");

@@ -5,9 +5,11 @@
 //   rectify DIR --pan P --tilt T -o DIR: the triangle holding a direction, its weights, and its
 //   three views rectified (eq. 3) as PNGs.
 #include <cstdio>
+#include <string>
 
 #include "core/event_log.h"
 #include "cli/backend_option.h"
+#include "cli/cache_option.h"
 #include "cli/commands.h"
 #include "ibr/capture_object_movie.h"
 #include "ibr/prepare_cache.h"
@@ -32,6 +34,7 @@ struct PrepareParams {
   std::string folder;
   PrepareOptions options;
   bool no_anchors = false;
+  std::string cache;  // --cache DIR
 };
 
 struct RectifyParams {
@@ -87,14 +90,19 @@ int run_prepare(const PrepareParams& p) {
   const ViewTriangulation t = triangulate_views(om);
   PrepareOptions options = p.options;
   options.depth.matching.anchors = !p.no_anchors;
+  options.cache_root = p.cache;
   const PrepareSummary s = prepare_object_movie(
       om, t, options, [](int done, int count) { log_progress("prepare", "triangle", done, count); },
       [](const std::string& warning) { log_note("warning", warning); });
-  char summary[512];
-  int n = std::snprintf(summary, sizeof(summary), "%s: %d triangles: %d computed (%d repaired), %d up to date",
-                        om.manifest.c_str(), s.triangles, s.computed, s.repaired, s.reused);
-  if (s.computed > 0 && n > 0 && n < int(sizeof(summary)))
-    std::snprintf(summary + n, sizeof(summary) - n, ", %.2f s per computed triangle", s.compute_seconds / s.computed);
+  std::string summary = om.manifest + ": " + std::to_string(s.triangles) + " triangles: " +
+                        std::to_string(s.computed) + " computed (" + std::to_string(s.repaired) + " repaired), " +
+                        std::to_string(s.reused) + " up to date";
+  if (s.computed > 0) {
+    char per[64];
+    std::snprintf(per, sizeof(per), ", %.2f s per computed triangle", s.compute_seconds / s.computed);
+    summary += per;
+  }
+  summary += "; cache " + s.cache.string();
   log_result("prepared", "summary", summary);
   return kExitOk;
 }
@@ -166,6 +174,7 @@ Runner add_om_command(CLI::App& app) {
                  "Search range per pair at matching resolution, pixels (wider pairs are matched scaled down)")
       ->check(CLI::Range(16, 1024))
       ->default_val(256);
+  add_cache_option(*pr, prepare->cache);
 
   auto rectify = std::make_shared<RectifyParams>();
   CLI::App* r = om->add_subcommand("rectify", "Write the rectified views (eq. 3) of the triangle holding a direction");

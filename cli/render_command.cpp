@@ -6,10 +6,12 @@
 #include "batch/job_work.h"
 #include "batch/run_job.h"
 #include "cli/backend_option.h"
+#include "cli/cache_option.h"
 #include "cli/commands.h"
 #include "cli/job_options.h"
 #include "cli/quick_look_options.h"
 #include "core/event_log.h"
+#include "ibr/prepare_cache.h"
 
 namespace pv::cli {
 namespace {
@@ -20,9 +22,11 @@ struct RenderParams {
   std::string backend = "auto";
   bool skip_existing = false;
   bool timings = false;
+  std::string cache;  // --cache DIR: object movies' t-DBVM caches
 };
 
 int run_render(const RenderParams& p) {
+  set_default_cache_root(p.cache);
   JobParams job = p.job;
   apply_quick_look(job, p.quick);
   const JobPlan plan = plan_from_params(job);
@@ -57,6 +61,7 @@ Runner add_render_command(CLI::App& app) {
   cmd->add_flag("--skip-existing", params->skip_existing,
                 "Skip frames whose output and record (OUTPUT.record.json) match this scene; resumes a killed run");
   cmd->add_flag("--timings", params->timings, "Print the time of each stage to stderr");
+  add_cache_option(*cmd, params->cache);
   return [params] { return run_render(*params); };
 }
 

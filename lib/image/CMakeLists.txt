@@ -6,7 +6,7 @@ add_library(pv_image_metrics STATIC ssim.cpp flip.cpp magma.cpp)
 target_include_directories(pv_image_metrics PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(pv_image_metrics PUBLIC pv_core PRIVATE polyview_warnings)
 
-add_library(polyview_oiio MODULE image_io.cpp image_read.cpp image_claims.cpp compare.cpp oiio_module_entry.cpp)
+add_library(polyview_oiio MODULE image_io.cpp image_read.cpp image_claims.cpp compare.cpp oiio_module_entry.cpp oiio_module_stderr.cpp)
 target_include_directories(polyview_oiio PRIVATE ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(polyview_oiio PRIVATE pv_core pv_image_metrics glm::glm OpenImageIO::OpenImageIO polyview_warnings)
 # Beside the polyview executable, where the loader looks first; only the entry symbol is exported.

@@ -1,9 +1,11 @@
 #include "image/compare.h"
 #include "image/image_claims.h"
 #include "image/oiio_module.h"
+#include "image/oiio_module_stderr.h"
 
 #include "core/error.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
@@ -14,6 +16,12 @@
 #include <filesystem>
 #include <optional>
 #include <utility>
+#include <vector>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/input_file.h"
 
 #include "image/magma.h"
 #include "image/srgb.h"
@@ -29,22 +37,15 @@ CompareResult failure(CompareVerdict verdict, std::string message) {
   return r;
 }
 
-// OIIO's error text on one line (it can hold several).
-std::string one_line(std::string text) {
-  std::replace(text.begin(), text.end(), '\n', ' ');
-  while (!text.empty() && text.back() == ' ') text.pop_back();
-  return text;
-}
-
-// Reads both files' headers, then their pixels: a claimed size is checked before the pixels are
-// allocated. Returns the failure (FileError, DifferentSize) when they cannot be compared.
+// Reads both files' headers, then their pixels: a claimed size, and whether the two sizes agree,
+// are checked before any pixels are allocated. Returns the failure (FileError, DifferentSize)
+// when they cannot be compared.
 std::optional<CompareResult> read_pair(OIIO::ImageBuf& A, OIIO::ImageBuf& B, const std::string& a, const std::string& b,
                                        long long max_pixels) {
   constexpr const char* kReadable = "; expected an image file OpenImageIO reads (PNG, EXR, ...)";
   for (auto [buf, name] : {std::pair{&A, &a}, std::pair{&B, &b}}) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(*name, ec))
-      return failure(CompareVerdict::FileError, *name + ": no such image file; expected an image to compare");
+    if (const std::string why = not_a_regular_file(*name); !why.empty())
+      return failure(CompareVerdict::FileError, *name + ": " + why + "; expected a regular file (an image to compare)");
     try {
       check_image_claims(*name, max_pixels);  // before OpenEXR allocates what a header claims
     } catch (const InputError& e) {
@@ -56,10 +57,6 @@ std::optional<CompareResult> read_pair(OIIO::ImageBuf& A, OIIO::ImageBuf& B, con
     const std::string why = image_size_problem(buf->spec().width, buf->spec().height, max_pixels);
     if (!why.empty()) return failure(CompareVerdict::FileError, *name + ": header: " + why);
   }
-  for (auto [buf, name] : {std::pair{&A, &a}, std::pair{&B, &b}})
-    if (!buf->read(0, 0, true, OIIO::TypeDesc::FLOAT))
-      return failure(CompareVerdict::FileError, *name + ": pixel data: cannot read the image: " +
-                                                    one_line(buf->geterror()) + "; expected a complete image");
   const OIIO::ImageSpec &sa = A.spec(), &sb = B.spec();
   auto size = [](const OIIO::ImageSpec& s) { return std::to_string(s.width) + "x" + std::to_string(s.height); };
   if (sa.width != sb.width || sa.height != sb.height)
@@ -68,7 +65,30 @@ std::optional<CompareResult> read_pair(OIIO::ImageBuf& A, OIIO::ImageBuf& B, con
   if (sa.nchannels != sb.nchannels)
     return failure(CompareVerdict::DifferentSize, a + ": has " + std::to_string(sa.nchannels) + " channels; expected " +
                                                       std::to_string(sb.nchannels) + ", as " + b + " has");
+  for (auto [buf, name] : {std::pair{&A, &a}, std::pair{&B, &b}})
+    if (!buf->read(0, 0, true, OIIO::TypeDesc::FLOAT))
+      return failure(CompareVerdict::FileError, *name + ": pixel data: cannot read the image: " +
+                                                    one_line(buf->geterror()) + "; expected a complete image");
   return std::nullopt;
+}
+
+// The diff image encoded in memory, then written atomically like every output
+// (core/atomic_file.h); "" or why it could not be.
+std::string write_diff(const OIIO::ImageBuf& diff, const std::string& path) {
+  std::vector<unsigned char> encoded;
+  OIIO::Filesystem::IOVecOutput memory(encoded);
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) return "no OpenImageIO writer for it: " + one_line(OIIO::geterror()) + "; expected .png or .exr";
+  if (!out->supports("ioproxy")) return "its format cannot be written to memory; expected .png or .exr";
+  bool ok = out->set_ioproxy(&memory) && out->open(path, diff.spec()) && diff.write(out.get());
+  ok = out->close() && ok;
+  if (!ok) return one_line(out->geterror());
+  try {
+    write_bytes_atomically(path, {reinterpret_cast<const char*>(encoded.data()), encoded.size()}, "the diff image");
+  } catch (const RuntimeFailure& e) {
+    return e.what();
+  }
+  return "";
 }
 
 // The R, G, B channels of a buffer read as float (by name, else the first three; grey: its one
@@ -154,7 +174,11 @@ CompareResult oiio_compare_images(const std::string& a, const std::string& b, co
                                   const std::string& diff_path, float diff_scale, DiffMap diff_map,
                                   long long max_pixels) {
   OIIO::ImageBuf A, B;
-  if (std::optional<CompareResult> why = read_pair(A, B, a, b, max_pixels)) return *why;
+  LibraryStderr quiet;  // libpng's own "libpng error:" lines: the message has their reason
+  if (std::optional<CompareResult> why = read_pair(A, B, a, b, max_pixels)) {
+    quiet.read_failed();
+    return *why;
+  }
   const OIIO::ImageSpec& sa = A.spec();
   const auto cr = OIIO::ImageBufAlgo::compare(A, B, static_cast<float>(t.fail), static_cast<float>(t.warn));
   // cr.error is not an error report: OIIO 2.4 sets it whenever some pixel exceeds `fail`.
@@ -195,9 +219,8 @@ CompareResult oiio_compare_images(const std::string& a, const std::string& b, co
   if (!diff_path.empty()) {
     OIIO::ImageBuf diff =
         diff_map == DiffMap::Flip ? flip_diff_image(flip_map, diff_path) : absolute_diff_image(A, B, diff_scale);
-    if (!diff.write(diff_path))
-      r.message = diff_path + ": cannot write the diff image: " + one_line(diff.geterror()) +
-                  "; expected a writable path with an image extension";
+    if (const std::string why = write_diff(diff, diff_path); !why.empty())
+      r.message = diff_path + ": cannot write the diff image: " + why;
   }
   return r;
 }

@@ -25,8 +25,12 @@ class Cursor {
   bool open() const { return static_cast<bool>(in_); }
   std::uint64_t left() const { return size_ - pos_; }
   std::uint64_t pos() const { return pos_; }
+  // Most reasons are a claim larger than what holds it; those say what was expected themselves.
   [[noreturn]] void fail(const std::string& why) const {
-    throw InputError(file_, "header", "byte " + std::to_string(pos_) + ": " + why);
+    const bool says_expected = why.find("; expected") != std::string::npos;
+    throw InputError(file_, "header",
+                     "byte " + std::to_string(pos_) + ": " + why +
+                         (says_expected ? "" : "; expected a well-formed header whose sizes fit the file"));
   }
   void set_file(const std::string& file) { file_ = file; }
   void read(void* out, std::uint64_t n) {

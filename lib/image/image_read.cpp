@@ -10,6 +10,7 @@
 #include "image/image_io.h"
 #include "image/image_read.h"
 #include "image/oiio_module.h"
+#include "image/oiio_module_stderr.h"
 #include "image/srgb.h"
 
 #include <algorithm>
@@ -19,6 +20,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/resource_limits.h"
 
 namespace pv::oiio_module {
@@ -58,6 +60,11 @@ ChannelMap map_channels(const OIIO::ImageSpec& spec) {
   return m;
 }
 
+// OpenImageIO's reason (libpng's and OpenEXR's own messages, often several lines) on one line.
+std::string cannot_read(const std::string& reason) {
+  return "cannot read the image: " + one_line(reason) + "; expected a whole PNG, EXR or other image file";
+}
+
 // Named channels other than R G B A Z (e.g. the t-DBVM cache's inverse depths) come along.
 std::vector<int> extra_channels(const OIIO::ImageSpec& spec, const ChannelMap& m) {
   std::vector<int> extra;
@@ -83,7 +90,7 @@ OpenedImage open_checked(const std::filesystem::path& path, long long max_pixels
   // Straight alpha as stored: polyview decodes sRGB before premultiplying, in linear light.
   if (straight_alpha) config.attribute("oiio:UnassociatedAlpha", 1);
   OpenedImage o{OIIO::ImageInput::open(path.string(), &config), {}};
-  if (!o.in) throw InputError(path.string(), "header", "cannot read the image: " + OIIO::geterror());
+  if (!o.in) throw InputError(path.string(), "header", cannot_read(OIIO::geterror()));
   o.spec = o.in->spec();
   // The claimed size is checked before the pixels are allocated (a 66-byte PNG can claim 10^10).
   if (const std::string why = image_size_problem(o.spec.width, o.spec.height, max_pixels); !why.empty())
@@ -110,7 +117,7 @@ void read_strips(OpenedImage& o, const std::filesystem::path& path, Take take) {
                                                         s.nchannels, OIIO::TypeDesc::FLOAT, strip.data())
                                      : o.in->read_scanlines(0, 0, s.y + y, s.y + y + n, s.z, 0, s.nchannels,
                                                             OIIO::TypeDesc::FLOAT, strip.data());
-    if (!ok) throw InputError(path.string(), "pixel data", "cannot read the image: " + o.in->geterror());
+    if (!ok) throw InputError(path.string(), "pixel data", cannot_read(o.in->geterror()));
     take(y, n, strip.data());
   }
 }
@@ -228,6 +235,8 @@ Image read_fitted(const std::filesystem::path& path, long long max_pixels, int m
 }  // namespace
 
 ImageHeader oiio_read_image_header(const std::filesystem::path& path, long long max_pixels) {
+  require_regular_file(path, "an image file");
+  const LibraryStderr quiet;
   return reading_within_memory(path.string(), "the image header", [&] {
     OpenedImage o = open_checked(path, max_pixels, false);
     ImageHeader header{o.spec.width, o.spec.height, o.spec.nchannels,
@@ -238,14 +247,14 @@ ImageHeader oiio_read_image_header(const std::filesystem::path& path, long long 
 }
 
 Image oiio_read_image(const std::filesystem::path& path, long long max_pixels) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path.string(), "", "no such image file");
+  require_regular_file(path, "an image file");
+  const LibraryStderr quiet;  // libpng's own "libpng error:" lines: the message has their reason
   return reading_within_memory(path.string(), "the image", [&] { return read_full(path, max_pixels); });
 }
 
 Image oiio_read_image_fitted(const std::filesystem::path& path, long long max_pixels, int max_width, int max_height) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path.string(), "", "no such image file");
+  require_regular_file(path, "an image file");
+  const LibraryStderr quiet;  // libpng's own "libpng error:" lines: the message has their reason
   return reading_within_memory(path.string(), "the image",
                                [&] { return read_fitted(path, max_pixels, max_width, max_height); });
 }

@@ -31,13 +31,13 @@ void check_glb_sizes(const std::vector<unsigned char>& bytes, const std::string&
   if (length > size)
     fail(file, 8,
          "GLB header claims " + std::to_string(length) + " bytes but the file has " + std::to_string(size) +
-             " (truncated?)");
+             "; expected the whole file (truncated?)");
   for (std::size_t at = 12; at + 8 <= length;) {
     const std::size_t chunk = le32(bytes, at);
     if (chunk > length - at - 8)
       fail(file, at,
            "GLB chunk claims " + std::to_string(chunk) + " bytes but only " + std::to_string(length - at - 8) +
-               " follow (truncated?)");
+               " follow; expected the chunk within the file (truncated?)");
     at += 8 + chunk;
   }
 }
@@ -51,11 +51,11 @@ void check_stl_sizes(const std::vector<unsigned char>& bytes, const std::string&
     return;
   }
   if (start == "solid") return;
-  if (size < 84) fail(file, 0, "neither ASCII STL ('solid') nor a binary STL's 84-byte header");
+  if (size < 84) fail(file, 0, "neither ASCII STL nor binary STL; expected 'solid' or an 84-byte binary header");
   const uint32_t count = le32(bytes, 80);
   fail(file, 80,
        "binary STL claims " + std::to_string(count) + " triangles (" + std::to_string(84 + 50 * std::size_t{count}) +
-           " bytes) but the file has " + std::to_string(size));
+           " bytes) but the file has " + std::to_string(size) + "; expected 84 + 50 bytes a triangle");
 }
 
 }  // namespace pv::mesh_detail

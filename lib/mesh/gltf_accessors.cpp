@@ -44,7 +44,10 @@ std::size_t component_size(int component_type) {
 ElementSpan checked_span(const tinygltf::Model& model, int view, std::size_t offset, std::size_t count,
                          std::size_t element_size, bool stride_allowed, const std::string& where,
                          const std::string& file) {
-  auto fail = [&](const std::string& why) { throw InputError(file, where, "cannot read mesh: " + why); };
+  auto fail = [&](const std::string& why) {
+    throw InputError(file, where,
+                     "cannot read mesh: " + why + "; expected an accessor inside its bufferView and buffer (glTF 2.0)");
+  };
   if (view < 0 || static_cast<std::size_t>(view) >= model.bufferViews.size()) fail("bufferView out of range");
   const tinygltf::BufferView& bv = model.bufferViews[view];
   if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= model.buffers.size()) fail("buffer out of range");

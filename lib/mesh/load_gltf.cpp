@@ -79,7 +79,7 @@ std::vector<uint32_t> triangle_corners(int mode, const std::vector<uint32_t>& v,
   if (mode == TINYGLTF_MODE_TRIANGLES) {
     if (v.size() % 3 != 0)
       throw InputError(file, where,
-                       "cannot read mesh: " + std::to_string(v.size()) + " triangle corners, not a multiple of 3");
+                       "cannot read mesh: " + std::to_string(v.size()) + " triangle corners; expected a multiple of 3");
     return v;
   }
   // glTF 2.0 §3.7.2.1: strip triangle i is (v[i], v[i+1+i%2], v[i+2-i%2]); fan triangle i is (v[i+1], v[i+2], v[0]).
@@ -133,7 +133,7 @@ Mesh read_primitive(const tinygltf::Model& model, const tinygltf::Primitive& pri
     if (c >= part.positions.size())
       throw InputError(file, where,
                        "cannot read mesh: vertex index " + std::to_string(c) + " out of range (" +
-                           std::to_string(part.positions.size()) + " vertices)");
+                           std::to_string(part.positions.size()) + " vertices); expected an index below that");
   part.indices = triangle_corners(prim.mode, corners, where, file);
   return part;
 }

@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/resource_limits.h"
 #include "mesh/mesh_loaders.h"
 
@@ -14,16 +15,6 @@ namespace {
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
-}
-
-// A regular file, or a clear error: reading a directory or a FIFO would fail obscurely or block.
-void check_regular_file(const std::filesystem::path& path, const std::string& file) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (status.type() == std::filesystem::file_type::not_found) throw InputError(file, "", "file not found");
-  if (ec) throw InputError(file, "", "cannot read mesh: " + ec.message());
-  if (status.type() != std::filesystem::file_type::regular)
-    throw InputError(file, "", "cannot read mesh: not a regular file");
 }
 
 // The format's extension, lower case, a .gz suffix undone: dragon.PLY.gz -> .ply.
@@ -39,7 +30,7 @@ bool known_extension(const std::string& ext) {
 }
 
 Mesh load_checked_mesh_file(const std::filesystem::path& path, const std::string& file) {
-  check_regular_file(path, file);
+  require_regular_file(path, "a mesh file");  // a directory or a FIFO would fail obscurely or block
   const bool gzipped = lower(path.extension().string()) == ".gz";
   const std::string ext = inner_extension(path);
 
@@ -48,14 +39,26 @@ Mesh load_checked_mesh_file(const std::filesystem::path& path, const std::string
   if (!known_extension(ext))
     throw InputError(file, "",
                      "cannot read mesh: unknown extension '" + ext +
-                         "' (expected .gltf .glb .ply .obj .off .stl, optionally + .gz)");
+                         "'; expected .gltf .glb .ply .obj .off .stl, optionally + .gz");
 
   std::vector<unsigned char> bytes = mesh_detail::read_file_bytes(path, file);
   if (gzipped) bytes = mesh_detail::gunzip_bytes(bytes, file);
-  if (bytes.empty()) throw InputError(file, "byte 0", "cannot read mesh: file is empty");
+  if (bytes.empty()) throw InputError(file, "byte 0", "cannot read mesh: file is empty; expected a mesh");
   if (gltf) return mesh_detail::load_gltf_bytes(bytes, ext == ".glb", path.parent_path(), file);
   if (ply) return mesh_detail::load_ply_bytes(bytes, file);
   return mesh_detail::load_assimp_bytes(bytes, ext.substr(1), file);
+}
+
+// Every reason says what was expected (the promise of docs/LIMITS.md): a reader's own words where
+// it has them, else the format's; a limit's message names the limit instead.
+InputError saying_what_was_expected(const InputError& e, const std::string& ext) {
+  const std::string& why = e.message();
+  if (why.find("expected") != std::string::npos || why.find("the limit ") != std::string::npos) return e;
+  std::string format = ext.size() > 1 ? ext.substr(1) : "mesh";
+  std::transform(format.begin(), format.end(), format.begin(), [](unsigned char c) { return std::toupper(c); });
+  if (ext == ".gltf") format = "glTF 2.0";
+  if (ext == ".glb") format = "GLB (binary glTF 2.0)";
+  return InputError(e.file(), e.where(), why + "; expected a well-formed " + format + " file");
 }
 
 }  // namespace
@@ -64,7 +67,11 @@ bool is_mesh_file_name(const std::filesystem::path& path) { return known_extensi
 
 Mesh load_mesh_file(const std::filesystem::path& path) {
   const std::string file = path.string();
-  return reading_within_memory(file, "the mesh", [&] { return load_checked_mesh_file(path, file); });
+  try {
+    return reading_within_memory(file, "the mesh", [&] { return load_checked_mesh_file(path, file); });
+  } catch (const InputError& e) {
+    throw saying_what_was_expected(e, inner_extension(path));
+  }
 }
 
 }  // namespace pv

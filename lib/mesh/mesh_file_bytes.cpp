@@ -57,7 +57,7 @@ void inflate_gzip(const std::vector<unsigned char>& gz, const std::string& file,
       fed += zs.avail_in;
     }
     if (zs.avail_in == 0)
-      throw InputError(file, "byte " + std::to_string(gz.size()), "cannot read mesh: truncated gzip data");
+      throw InputError(file, "byte " + std::to_string(gz.size()), "cannot read mesh: truncated gzip data; expected a complete gzip stream");
     zs.next_out = window.data();
     zs.avail_out = static_cast<uInt>(window.size());
     const int rc = inflate(&zs, Z_NO_FLUSH);

@@ -43,8 +43,9 @@ Panorama load_panorama(const std::filesystem::path& path, PanoProjection project
     }
   } else {
     if (!(vfov >= 0.0 && vfov < 180.0))
-      throw InputError(p.file, "vfov",
-                       "a cylinder's vertical field of view must be in (0, 180) degrees, got " + std::to_string(vfov));
+      throw InputError(
+          p.file, "vfov",
+          "is " + std::to_string(vfov) + "; expected a cylinder's vertical field of view in (0, 180) degrees");
     p.vfov = vfov > 0.0 ? vfov : 360.0 / M_PI * std::atan(M_PI * h / w);  // the file's aspect, not a resampled one
   }
   // Larger than every GL 4.5 texture may be: resampled on load, never decoded at full size.

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace pv {
 namespace {
@@ -51,11 +52,14 @@ GoldenCase read_case(const fs::path& folder) {
   c.scene = case_scene(folder);
   for (const char* name : {"reference.png", "reference.exr"})
     if (c.reference.empty() && fs::is_regular_file(folder / name, ec)) c.reference = folder / name;
-  if (c.reference.empty()) throw InputError(folder.string(), "", "no reference.png or reference.exr beside its scene");
+  if (c.reference.empty())
+    throw InputError(folder.string(), "", "has no reference.png or reference.exr; expected one beside its scene");
   c.tolerance = folder / "tolerance";
-  if (!fs::is_regular_file(c.tolerance, ec))
-    throw InputError(c.tolerance.string(), "",
-                     "missing; expected the case's compare options, e.g. --fail 0.1 --failpercent 0.5");
+  if (const std::string why = not_a_regular_file(c.tolerance); !why.empty())
+    throw InputError(
+        c.tolerance.string(), "",
+        (why == "file not found" ? std::string("missing") : why) +
+            "; expected a regular file of the case's compare options, e.g. --fail 0.1 --failpercent 0.5");
   if (fs::exists(folder / "frame", ec)) {
     c.frames = read_trimmed(folder / "frame");
     if (c.frames.empty() || c.frames.find_first_not_of("0123456789") != std::string::npos)

@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "mesh/mesh.h"
 #include "scene/data_folder.h"
 #include "scene/json_fields.h"
@@ -30,7 +31,7 @@ OutputSettings read_output(JsonFields& f, const std::string& output_option) {
   o.height = f.integer("height", o.height, 1, kMaxImageSize);
   o.samples = f.integer("samples", o.samples, 1, 64);
   o.background = f.vec4("background", o.background);
-  o.path = f.string("path", o.path);
+  o.path = f.path("path", o.path);
   const bool from_option = !output_option.empty();
   if (from_option) o.path = output_option;
   const bool format_given = f.has("format") && !from_option;
@@ -103,18 +104,18 @@ std::string expand_environment(const std::string& text, JsonFields& f, std::stri
       continue;
     }
     const size_t end = text.find('}', i);
-    if (end == std::string::npos) f.fail(key, "has an unterminated ${ in \"" + text + "\"");
+    if (end == std::string::npos) f.fail(key, "has an unterminated ${ in \"" + text + "\"; expected ${NAME}");
     const std::string name = text.substr(i + 2, end - i - 2);
     if (name == "POLYVIEW_DATA") {
       data = true;
       const DataFolder folder = polyview_data_folder();
       if (folder.path.empty())
         f.fail(key, "uses ${POLYVIEW_DATA}, which is not set, nor HOME for its default (" + default_data_folder_text() +
-                        "); set POLYVIEW_DATA");
+                        "); expected POLYVIEW_DATA set");
       out += folder.path;
     } else {
       const char* value = std::getenv(name.c_str());
-      if (!value) f.fail(key, "uses ${" + name + "}, which is not set in the environment");
+      if (!value) f.fail(key, "uses ${" + name + "}, which is not set in the environment; expected it set");
       out += value;
     }
     i = end;
@@ -125,7 +126,8 @@ std::string expand_environment(const std::string& text, JsonFields& f, std::stri
 glm::mat4 read_transform(JsonFields& f) {
   if (f.has("matrix")) {
     const Json& m = *f.get("matrix");
-    if (!m.is_array() || m.size() != 16) f.fail("matrix", "expected 16 numbers (column-major, as glTF)");
+    if (!m.is_array() || m.size() != 16)
+      f.fail("matrix", "is not 16 numbers; expected 16 numbers (column-major, as glTF)");
     glm::mat4 out;
     for (int i = 0; i < 16; ++i) {
       const std::string at = json_pointer_append(f.pointer("matrix"), std::to_string(i));
@@ -134,7 +136,7 @@ glm::mat4 read_transform(JsonFields& f) {
       out[i / 4][i % 4] = m[i].get<float>();
     }
     if (f.has("translate") || f.has("rotate") || f.has("scale"))
-      f.fail("matrix", "cannot be combined with translate/rotate/scale");
+      f.fail("matrix", "cannot be combined with translate/rotate/scale; expected one or the other");
     return out;
   }
   const glm::vec3 translate = f.vec3("translate", glm::vec3(0.0f));
@@ -164,16 +166,21 @@ glm::mat3 read_rotation(JsonFields& f, std::string_view key) {
 
 std::string read_input_file(JsonFields& f, std::string_view key, const std::filesystem::path& base_dir,
                             bool folder_ok) {
-  const std::string given = f.string(key, "");
+  const std::string given = f.path(key, "");
   if (given.empty())  // else the path would be base_dir, a folder that exists
     f.fail(key, std::string(f.get(key) ? "is empty" : "is missing") + "; expected the path of a " +
                     (folder_ok ? "file or folder" : "file") + " (relative to the scene file)");
   bool data = false;
   std::filesystem::path p = expand_environment(given, f, key, data);
+  check_path_text(p.string(), f.file(), f.pointer(key));  // ${VAR} may have brought one
   if (p.is_relative()) p = base_dir / p;
-  if (!std::filesystem::is_regular_file(p) && !(folder_ok && std::filesystem::is_directory(p)))
-    f.fail(key, (folder_ok ? "file or folder not found: " : "file not found: ") + p.string() +
-                    (data ? "; " + missing_data_hint(polyview_data_folder()) : ""));
+  if (std::string why = regular_file_problem(p); !why.empty() && !(folder_ok && std::filesystem::is_directory(p))) {
+    if (folder_ok && !std::filesystem::exists(p)) why = "file or folder not found: " + p.string();
+    // A missing test asset: where the data folder is and how to fill it says what was expected.
+    f.fail(key, why + (data ? "; " + missing_data_hint(polyview_data_folder())
+                            : (folder_ok ? "; expected a regular file or a folder" : "; expected a regular file") +
+                                  std::string(" (relative to the scene file)")));
+  }
   p = p.lexically_normal();
   if (!p.has_filename()) p = p.parent_path();  // "om/" names the folder "om"
   return p.string();
@@ -241,15 +248,17 @@ std::vector<T> read_list(JsonFields& f, std::string_view key, Read read) {
 }  // namespace
 
 void check_output_path(OutputSettings& o, bool format_given, const std::string& file, const std::string& pointer) {
+  check_path_text(o.path, file, pointer + "/path");  // a NUL would cut the name before its extension
   const std::string ext = lower_extension(o.path);
   if (ext != ".png" && ext != ".exr")
-    throw InputError(file, pointer + "/path", "\"" + o.path + "\" has no .png or .exr extension");
+    throw InputError(file, pointer + "/path", "\"" + o.path + "\" has no .png or .exr extension; expected one");
   const ImageFormat from_ext = ext == ".exr" ? ImageFormat::Exr : ImageFormat::Png;
   if (format_given && from_ext != o.format)
-    throw InputError(file, pointer + "/format", "disagrees with the extension of \"" + o.path + "\"");
+    throw InputError(file, pointer + "/format",
+                     "disagrees with the extension of \"" + o.path + "\"; expected the same format");
   o.format = from_ext;
   if ((o.aov_weights || o.aov_dominant) && o.format != ImageFormat::Exr)
-    throw InputError(file, pointer + "/aovs", "needs an EXR output; \"" + o.path + "\" is PNG");
+    throw InputError(file, pointer + "/aovs", "needs an EXR output; expected a .exr path, \"" + o.path + "\" is PNG");
 }
 
 Scene parse_scene(const Json& document, const std::string& file, const std::filesystem::path& base_dir,

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# The bad-input suite: every row of cases.txt run through polyview must exit 2 (or the row's own
-# code: compare exits 4, idiff's code for a file it cannot read) within 10 s, with a peak resident
-# memory of at most 1 GiB (POLYVIEW_BAD_INPUT_MAX_RSS_KB; GNU time's %M), print
-# "FILE: PLACE" (the file and where in it), and leave no file behind (in its output folder or
-# among the inputs). The largest peak is printed at the end.
+# The bad-input suite: every row of cases.txt run through polyview (in an empty folder of its own)
+# must exit 2 (or the row's own code: compare exits 4, idiff's code for a file it cannot read)
+# within 10 s, with a peak resident memory of at most 1 GiB (POLYVIEW_BAD_INPUT_MAX_RSS_KB; GNU
+# time's %M), print exactly one line "FILE: PLACE: what is wrong; what was expected" (beginning
+# with the row's FILE: PLACE, saying what was expected or the limit crossed), and leave no file
+# behind (in its folder or among the inputs). The largest peak is printed at the end.
 # Usage: run_bad_inputs.sh POLYVIEW SOURCE_DIR WORK_DIR
 set -uo pipefail
 polyview="$1" src="$2" work="$3"
@@ -28,7 +29,7 @@ while IFS='|' read -r name args file place expected; do
   [[ -z "$name" || "$name" == \#* ]] && continue
   out="$work/out/$name"
   rm -rf "$out" && mkdir -p "$out"
-  args=$(expand "$(trim "$args")") file=$(expand "$(trim "$file")") place=$(trim "$place")
+  args=$(expand "$(trim "$args")") file=$(expand "$(trim "$file")") place=$(expand "$(trim "$place")")
   expected=$(trim "${expected:-2}")
   if [[ "$args" == *"$data"* && ! -d "$data/assimp" ]]; then
     echo "SKIP $name: needs the test data ($data; scripts/fetch-data.sh)"
@@ -37,7 +38,7 @@ while IFS='|' read -r name args file place expected; do
   fi
   # shellcheck disable=SC2086  # the arguments are words (no paths with spaces)
   # time(1) waits for timeout(1), which waits for polyview: %M is polyview's peak (its last line).
-  output=$(/usr/bin/time -f %M -o "$rss_file" timeout 10 "$polyview" $args 2>&1 < /dev/null)
+  output=$(cd "$out" && /usr/bin/time -f %M -o "$rss_file" timeout 10 "$polyview" $args 2>&1 < /dev/null)
   code=$?
   rss_kb=$(tail -n 1 "$rss_file")
   problems=()
@@ -46,7 +47,12 @@ while IFS='|' read -r name args file place expected; do
   [ "$rss_kb" -gt "$largest_kb" ] && largest_kb=$rss_kb largest_name=$name
   [ "$code" -eq 124 ] && problems+=("did not finish within 10 s")
   [ "$code" -ne "$expected" ] && [ "$code" -ne 124 ] && problems+=("exit code $code, expected $expected")
-  [[ "$output" == *"$file: $place"* ]] || problems+=("message does not contain \"$file: $place\"")
+  [[ "$output" == "$file: $place"* ]] || problems+=("message does not begin with \"$file: $place\"")
+  [[ -n "$output" && "$output" != *$'\n'* ]] || problems+=("output is not exactly one line")
+  # A limit's message names the limit crossed; a typo's suggestion ("did you mean") is what was expected.
+  if [[ "$output" != *"expected"* && "$output" != *"more than the limit"* && "$output" != *"did you mean"* ]]; then
+    problems+=("message does not say what was expected")
+  fi
   leftover=$(find "$out" -mindepth 1)
   [ -n "$leftover" ] && problems+=("left files: $leftover")
   if [ ${#problems[@]} -eq 0 ]; then

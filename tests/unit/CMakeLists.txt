@@ -70,6 +70,8 @@ add_dependencies(test_pano_cli polyview)
 pv_unit_test(test_quick_look SOURCES test_quick_look.cpp LIBS pv_scene pv_image nlohmann_json::nlohmann_json)
 target_compile_definitions(test_quick_look PRIVATE POLYVIEW_BINARY="$<TARGET_FILE:polyview>")
 add_dependencies(test_quick_look polyview)
+# Paths and messages: temporaries, input kinds, control characters, one-line diagnostics.
+pv_unit_test(test_paths SOURCES test_core_files.cpp test_scene_paths.cpp LIBS pv_batch)
 # The fuzzers' crashing inputs (tests/fuzz/crashers/) through the harnesses' entry points, in
 # the normal build (no libFuzzer: PV_FUZZ_NO_MAIN leaves their main out).
 set(fuzz_dir ${PROJECT_SOURCE_DIR}/tests/fuzz)

@@ -77,7 +77,7 @@ TEST_F(CompareCli, ProblemsAreOneLineOnStderrAndTheReportStaysOnStdout) {
   const std::string missing = path("missing.png");
   const SplitResult file = run_split("compare " + a + " " + missing + " --json");
   EXPECT_EQ(file.code, 4);
-  EXPECT_EQ(file.err, missing + ": no such image file; expected an image to compare\n");
+  EXPECT_EQ(file.err, missing + ": file not found; expected a regular file (an image to compare)\n");
   EXPECT_EQ(nlohmann::json::parse(file.out).at("verdict"), "file-error");
   const std::string text = write("text.png", "hello").string();
   const SplitResult unreadable = run_split("compare " + text + " " + a);
