@@ -12,4 +12,5 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_
 cmake --build build-asan -j"$(nproc)"
 export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export POLYVIEW_REQUIRE_DATA=1  # as scripts/test.sh: missing data or tools fail, never skip
 ctest --test-dir build-asan --output-on-failure -j"$(nproc)" "$@"

@@ -4,4 +4,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
+# The whole suite: a test whose data or tool (installed by setup.sh) is missing fails, never skips.
+export POLYVIEW_REQUIRE_DATA=1
 ctest --test-dir build --output-on-failure -j"$(nproc)" "$@"

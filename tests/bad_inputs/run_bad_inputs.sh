@@ -32,8 +32,14 @@ while IFS='|' read -r name args file place expected; do
   args=$(expand "$(trim "$args")") file=$(expand "$(trim "$file")") place=$(expand "$(trim "$place")")
   expected=$(trim "${expected:-2}")
   if [[ "$args" == *"$data"* && ! -d "$data/assimp" ]]; then
-    echo "SKIP $name: needs the test data ($data; scripts/fetch-data.sh)"
-    skipped=$((skipped + 1))
+    # Under CI (or POLYVIEW_REQUIRE_DATA=1, as scripts/test.sh sets) missing data is a failure.
+    if [ "${CI:-}" = true ] || [ "${POLYVIEW_REQUIRE_DATA:-}" = 1 ]; then
+      echo "FAIL $name: needs the test data ($data; scripts/fetch-data.sh), required here"
+      failed=$((failed + 1))
+    else
+      echo "SKIP $name: needs the test data ($data; scripts/fetch-data.sh)"
+      skipped=$((skipped + 1))
+    fi
     continue
   fi
   # shellcheck disable=SC2086  # the arguments are words (no paths with spaces)

@@ -4,12 +4,14 @@
 # and an '&' to exercise escaping), checked with --report, the report's folder moved elsewhere (it
 # must hold everything it references), then loaded in headless Chromium. The dumped DOM must show
 # the failure first and every image loaded (the page's script marks each <img> by naturalWidth).
-# Exit 77 (skipped) when chromium is not installed.
+# Exit 77 (skipped) when chromium is not installed; a failure under CI (tests/skip_or_fail.sh).
 # Usage: run_check_report.sh POLYVIEW GOLDEN_SRC_DIR OUT_DIR
 set -euo pipefail
 polyview="$1" src="$2" out="$3"
 chromium="${CHROMIUM:-chromium}"
-command -v "$chromium" >/dev/null || { echo "SKIP: $chromium is not installed (scripts/setup.sh installs it)"; exit 77; }
+# shellcheck source=../skip_or_fail.sh
+. "$(dirname "$0")/../skip_or_fail.sh"
+command -v "$chromium" >/dev/null || skip_or_fail "$chromium is not installed (scripts/setup.sh installs it)"
 fail() { echo "check_report: $*"; exit 1; }
 
 rm -rf "$out" && mkdir -p "$out/golden"

@@ -9,7 +9,8 @@
 #
 # WORKDIR (default: a new temporary folder) receives the cluster, the scene, the frames and the
 # job logs; it is removed on success unless KEEP=1, kept on failure. Exit 77 (skipped) when
-# Slurm is not installed or this is not root. The cluster is always stopped on exit.
+# this is not root, or when Slurm is not installed (a failure under CI: tests/skip_or_fail.sh).
+# The cluster is always stopped on exit.
 set -euo pipefail
 
 [ $# -ge 1 ] || { echo "usage: $0 POLYVIEW [WORKDIR]" >&2; exit 2; }
@@ -19,11 +20,11 @@ repo=$(cd "$here/../.." && pwd)
 cluster_sh=$repo/scripts/slurm/local-cluster.sh
 array_sbatch=$repo/scripts/slurm/polyview-array.sbatch
 
+# shellcheck source=../skip_or_fail.sh
+. "$here/../skip_or_fail.sh"
 for tool in slurmctld slurmd sbatch squeue scontrol sinfo munged; do
-  if ! command -v "$tool" >/dev/null; then
-    echo "SKIP: $tool is not installed (apt-get install slurmctld slurmd slurm-client munge)"
-    exit 77
-  fi
+  command -v "$tool" >/dev/null ||
+    skip_or_fail "$tool is not installed (apt-get install slurmctld slurmd slurm-client munge)"
 done
 if [ "$(id -u)" -ne 0 ]; then
   echo "SKIP: the local Slurm cluster needs root (slurmd starts jobs as their users)"

@@ -13,8 +13,11 @@ try:
     import numpy as np
     from skimage.metrics import structural_similarity
 except ImportError:
-    print("compare_ssim_skimage: no python3-skimage (scripts/setup.sh installs it); skipped")
-    sys.exit(77)
+    # A failure under CI=true or POLYVIEW_REQUIRE_DATA=1 (scripts/test.sh): setup.sh installs it.
+    required = os.environ.get("CI") == "true" or os.environ.get("POLYVIEW_REQUIRE_DATA") == "1"
+    print("compare_ssim_skimage: no python3-skimage (scripts/setup.sh installs it); " +
+          ("failed: required here" if required else "skipped"))
+    sys.exit(1 if required else 77)
 
 W, H = 48, 40
 

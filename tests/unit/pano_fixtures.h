@@ -1,6 +1,7 @@
 // Test helpers for panoramas: a smooth synthetic equirectangular panorama (a function of the
 // direction, so continuous across the seam and at the poles), and the interior.exr of Debian's
-// blender-data (a hotel room), skipped with a message when the package is absent.
+// blender-data (a hotel room), skipped with a message when the package is absent (a failure
+// under CI: required_data.h).
 #pragma once
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include "pano/dewarped_view.h"
 #include "pano/pano_mapping.h"
 #include "pano/panorama.h"
+#include "required_data.h"
 
 namespace pv_test {
 
@@ -43,8 +45,8 @@ inline pv::DewarpedView make_view(double pan, double tilt, double fov, int w, in
 
 inline const char* kInteriorExr = "/usr/share/blender/datafiles/studiolights/world/interior.exr";
 
-#define PV_REQUIRE_INTERIOR_EXR()                      \
-  if (!std::filesystem::exists(pv_test::kInteriorExr)) \
-  GTEST_SKIP() << pv_test::kInteriorExr << " is absent: install Debian's blender-data (scripts/setup.sh lists it)"
+#define PV_REQUIRE_INTERIOR_EXR()                                                                    \
+  if (!std::filesystem::exists(pv_test::kInteriorExr))                                               \
+  PV_SKIP_UNLESS_REQUIRED(pv_test::kInteriorExr << " is absent: install Debian's blender-data (scripts/setup.sh lists it)")
 
 }  // namespace pv_test

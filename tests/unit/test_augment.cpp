@@ -275,7 +275,7 @@ namespace {
 // field of view (so the true close-up camera is known): at progress 1 the view is the close-up's
 // and the frame is the close-up itself; at 0 it is the browsing view with no close-up drawn.
 TEST(AugmentHop, EndsOnTheCloseUpAndStartsWithoutIt) {
-  if (!std::filesystem::exists(pv_test::kInteriorExr)) GTEST_SKIP() << pv_test::kInteriorExr << " is absent";
+  PV_REQUIRE_INTERIOR_EXR();
   const auto dir = temp_folder("hop");
   const pv::DewarpedView truth{-50.0, -33.7, 12.0, 0.0, 480, 360};
   const pv::Panorama pano = pv::load_panorama(pv_test::kInteriorExr, pv::PanoProjection::Equirectangular);

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "ibr/disparity.h"
 #include "ibr/disparity_errors.h"
+#include "required_data.h"
 
 namespace {
 
@@ -127,9 +128,7 @@ TEST(IbrDisparity, BadInputThrowsInputError) {
 TEST(IbrDisparity, AloeNoWorseThanStereoSGBM) {
   const std::string dir = "/usr/share/doc/opencv-doc/examples/data";
   if (!std::filesystem::exists(dir + "/aloeGT.png"))
-    GTEST_SKIP() << dir
-                 << "/aloe{L,R}.jpg, aloeGT.png missing: apt-get install "
-                    "opencv-doc (scripts/setup.sh)";
+    PV_SKIP_UNLESS_REQUIRED(dir << "/aloe{L,R}.jpg, aloeGT.png missing: apt-get install opencv-doc (scripts/setup.sh)");
   const cv::Mat l = cv::imread(dir + "/aloeL.jpg", cv::IMREAD_GRAYSCALE);
   const cv::Mat r = cv::imread(dir + "/aloeR.jpg", cv::IMREAD_GRAYSCALE);
   const cv::Mat gt = cv::imread(dir + "/aloeGT.png", cv::IMREAD_UNCHANGED);
