@@ -142,10 +142,7 @@ cv::Mat guide_of(const Image& view) {
   return guide;
 }
 
-}  // namespace
-
-std::array<std::vector<float>, 3> triangle_inverse_depth(const Rectification& r, const std::array<Image, 3>& rectified,
-                                                         const TriangleDepthOptions& o, TriangleDepthStats* stats_out) {
+void check_views(const Rectification& r, const std::array<Image, 3>& rectified, const TriangleDepthOptions& o) {
   for (int k = 0; k < 3; ++k)
     if (rectified[k].width != r.width || rectified[k].height != r.height ||
         rectified[k].rgba.size() != size_t(r.width) * size_t(r.height) * 4)
@@ -154,71 +151,108 @@ std::array<std::vector<float>, 3> triangle_inverse_depth(const Rectification& r,
                            "; expected the rectification's " + std::to_string(r.width) + "x" +
                            std::to_string(r.height));
   if (o.max_disparities < 16) throw InputError("", "max_disparities", "is less than 16; expected at least 16");
-  TriangleDepthStats stats;
-  stats.object_radius = o.radius_margin * estimate_object_radius(r, rectified);
+}
+
+// The depths the object can have: its centre's, plus and minus its radius.
+struct DepthRange {
+  double z_min = 0.0, z_max = 0.0;
+};
+
+DepthRange depth_range(const Rectification& r, double object_radius) {
   const double z_center = r.depth(glm::dvec3(0.0));
-  const double z_max = z_center + stats.object_radius;
-  const double z_min = std::max(z_center - stats.object_radius, 0.05 * z_center);
+  return {std::max(z_center - object_radius, 0.05 * z_center), z_center + object_radius};
+}
 
-  // Per view, its estimates from its two pairs, with the pair's baseline
-  // length.
-  std::array<std::vector<std::pair<Estimate, double>>, 3> estimates;
-  double longest = 0.0;
-  for (int p = 0; p < 3; ++p) {
-    const int i = kPairs[p][0], j = kPairs[p][1];
-    const glm::dvec2 b = baseline(r, i, j);
-    const double length = glm::length(b);
-    longest = std::max(longest, length);
-    const glm::dvec2 u = b / length;
-    const double full_range = length * (1.0 / z_min - 1.0 / z_max);
-    const double scale = std::min(1.0, o.max_disparities / std::max(full_range, 1.0));
-    const double shift = scale * length / z_max;
-    DisparityOptions m = o.matching;
-    m.min_disparity = 0;
-    m.num_disparities = int(std::ceil(scale * full_range)) + 2;
-    const int pad = m.block_size + 4, side_pad = (m.num_disparities + 15) / 16 * 16 + pad;
+// One pair's matching set-up: both views turned so the baseline is horizontal and scaled, and
+// the canvas they are warped onto.
+struct PairFrame {
+  int i = 0, j = 0;
+  double length = 0.0, scale = 1.0, shift = 0.0;
+  DisparityOptions matching;
+  Affine left, right;
+  int width = 0, height = 0;
+};
 
-    Affine left, right;
-    left.m = right.m = scale * glm::transpose(glm::dmat2(-u.x, -u.y, u.y,
-                                                         -u.x));  // rows (-ux, -uy), (uy, -ux)
-    right.t = {shift, 0.0};
-    // The canvas: the two views' object boxes, mapped, with room for the search
-    // on both sides (SGBM gives nothing in the reference's first
-    // num_disparities columns, and the right view is the reference of the
-    // mirrored pair).
-    glm::dvec2 lo(1e300), hi(-1e300);
-    for (const auto& [view, a] : {std::pair{i, left}, std::pair{j, right}}) {
-      const Image& img = rectified[view];
-      for (int y = 0; y < img.height; ++y)
-        for (int x = 0; x < img.width; ++x)
-          if (alpha_at(img, x, y) > 0.0f) {
-            const glm::dvec2 q = a(glm::dvec2(x, y));
-            lo = glm::min(lo, q), hi = glm::max(hi, q);
-          }
-    }
-    if (!(hi.x >= lo.x)) lo = hi = glm::dvec2(0.0);  // no object at all: a tiny empty canvas
-    const glm::dvec2 t(side_pad - lo.x, pad - lo.y);
-    left.t += t, right.t += t;
-    const int width = int(std::ceil(hi.x - lo.x)) + 2 * side_pad, height = int(std::ceil(hi.y - lo.y)) + 2 * pad;
+PairFrame pair_frame(const Rectification& r, const std::array<Image, 3>& rectified, const TriangleDepthOptions& o,
+                     const DepthRange& range, int p) {
+  PairFrame f;
+  f.i = kPairs[p][0], f.j = kPairs[p][1];
+  const glm::dvec2 b = baseline(r, f.i, f.j);
+  f.length = glm::length(b);
+  const glm::dvec2 u = b / f.length;
+  const double full_range = f.length * (1.0 / range.z_min - 1.0 / range.z_max);
+  f.scale = std::min(1.0, o.max_disparities / std::max(full_range, 1.0));
+  f.shift = f.scale * f.length / range.z_max;
+  f.matching = o.matching;
+  f.matching.min_disparity = 0;
+  f.matching.num_disparities = int(std::ceil(f.scale * full_range)) + 2;
+  const int pad = f.matching.block_size + 4, side_pad = (f.matching.num_disparities + 15) / 16 * 16 + pad;
 
-    const WarpedView a = warp_view(rectified[i], left, width, height, scale);
-    const WarpedView c = warp_view(rectified[j], right, width, height, scale);
-    const PairDisparity d = compute_pair_disparity(a.grey, c.grey, m, a.mask, c.mask, true);
-    const double to_s = 1.0 / (scale * length);
-    estimates[i].push_back({sample_back(d.left, left, rectified[i], to_s, shift), length});
-    estimates[j].push_back({sample_back(d.right, right, rectified[j], to_s, shift), length});
-    stats.pairs[p] = {
-        {i, j}, scale, width, height, 0, m.num_disparities, int(d.left.anchors.size() + d.right.anchors.size())};
+  f.left.m = f.right.m = f.scale * glm::transpose(glm::dmat2(-u.x, -u.y, u.y,
+                                                             -u.x));  // rows (-ux, -uy), (uy, -ux)
+  f.right.t = {f.shift, 0.0};
+  // The canvas: the two views' object boxes, mapped, with room for the search on both sides
+  // (SGBM gives nothing in the reference's first num_disparities columns, and the right view is
+  // the reference of the mirrored pair).
+  glm::dvec2 lo(1e300), hi(-1e300);
+  for (const auto& [view, a] : {std::pair{f.i, f.left}, std::pair{f.j, f.right}}) {
+    const Image& img = rectified[view];
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x)
+        if (alpha_at(img, x, y) > 0.0f) {
+          const glm::dvec2 q = a(glm::dvec2(x, y));
+          lo = glm::min(lo, q), hi = glm::max(hi, q);
+        }
   }
+  if (!(hi.x >= lo.x)) lo = hi = glm::dvec2(0.0);  // no object at all: a tiny empty canvas
+  const glm::dvec2 t(side_pad - lo.x, pad - lo.y);
+  f.left.t += t, f.right.t += t;
+  f.width = int(std::ceil(hi.x - lo.x)) + 2 * side_pad, f.height = int(std::ceil(hi.y - lo.y)) + 2 * pad;
+  return f;
+}
 
-  // Fuse each view's two estimates.
-  const double tolerance = o.consistency_tolerance / longest;  // in s
-  const size_t n = size_t(r.width) * size_t(r.height);
+// Per view, its estimates from its two pairs, with the pair's baseline length.
+using ViewEstimates = std::array<std::vector<std::pair<Estimate, double>>, 3>;
+
+ViewEstimates match_pairs(const Rectification& r, const std::array<Image, 3>& rectified, const TriangleDepthOptions& o,
+                          const DepthRange& range, TriangleDepthStats& stats, double& longest) {
+  ViewEstimates estimates;
+  longest = 0.0;
+  for (int p = 0; p < 3; ++p) {
+    const PairFrame f = pair_frame(r, rectified, o, range, p);
+    longest = std::max(longest, f.length);
+    const WarpedView a = warp_view(rectified[f.i], f.left, f.width, f.height, f.scale);
+    const WarpedView c = warp_view(rectified[f.j], f.right, f.width, f.height, f.scale);
+    const PairDisparity d = compute_pair_disparity(a.grey, c.grey, f.matching, a.mask, c.mask, true);
+    const double to_s = 1.0 / (f.scale * f.length);
+    estimates[f.i].push_back({sample_back(d.left, f.left, rectified[f.i], to_s, f.shift), f.length});
+    estimates[f.j].push_back({sample_back(d.right, f.right, rectified[f.j], to_s, f.shift), f.length});
+    stats.pairs[p] = {{f.i, f.j},
+                      f.scale,
+                      f.width,
+                      f.height,
+                      0,
+                      f.matching.num_disparities,
+                      int(d.left.anchors.size() + d.right.anchors.size())};
+  }
+  return estimates;
+}
+
+// Each view's inverse depths and which of them are checked.
+struct ViewDepths {
   std::array<std::vector<float>, 3> s;
   std::array<std::vector<std::uint8_t>, 3> checked;
+};
+
+// Fuses each view's two estimates: agreeing checked ones averaged by baseline, a lone checked
+// one taken, unchecked ones averaged.
+ViewDepths fuse_estimates(const Rectification& r, const std::array<Image, 3>& rectified, const ViewEstimates& estimates,
+                          double tolerance, TriangleDepthStats& stats) {
+  const size_t n = size_t(r.width) * size_t(r.height);
+  ViewDepths v;
   for (int k = 0; k < 3; ++k) {
-    s[k].assign(n, kNaN);
-    checked[k].assign(n, 0);
+    v.s[k].assign(n, kNaN);
+    v.checked[k].assign(n, 0);
     const auto& [e1, l1] = estimates[k][0];
     const auto& [e2, l2] = estimates[k][1];
     for (size_t i = 0; i < n; ++i) {
@@ -226,21 +260,36 @@ std::array<std::vector<float>, 3> triangle_inverse_depth(const Rectification& r,
       ++stats.pixels[k];
       const bool c1 = e1.checked[i] && std::isfinite(e1.s[i]), c2 = e2.checked[i] && std::isfinite(e2.s[i]);
       if (c1 && c2 && std::abs(e1.s[i] - e2.s[i]) <= tolerance)
-        s[k][i] = float((l1 * e1.s[i] + l2 * e2.s[i]) / (l1 + l2)), checked[k][i] = 1;
+        v.s[k][i] = float((l1 * e1.s[i] + l2 * e2.s[i]) / (l1 + l2)), v.checked[k][i] = 1;
       else if (c1 != c2)
-        s[k][i] = c1 ? e1.s[i] : e2.s[i], checked[k][i] = 1;
+        v.s[k][i] = c1 ? e1.s[i] : e2.s[i], v.checked[k][i] = 1;
       else if (std::isfinite(e1.s[i]) && std::isfinite(e2.s[i]))
-        s[k][i] = 0.5f * (e1.s[i] + e2.s[i]);
+        v.s[k][i] = 0.5f * (e1.s[i] + e2.s[i]);
       else
-        s[k][i] = std::isfinite(e1.s[i]) ? e1.s[i] : e2.s[i];
+        v.s[k][i] = std::isfinite(e1.s[i]) ? e1.s[i] : e2.s[i];
     }
   }
+  return v;
+}
 
-  // Cross-view check: a checked pixel must land inside each partner's mask
-  // (every object point projects into every silhouette), and the partner must
-  // not see something farther there (it would have seen this nearer surface
-  // instead; seeing something nearer is an occlusion).
-  std::array<std::vector<std::uint8_t>, 3> confirmed = checked;
+// Whether the pixel (qx, qy) of `view` is within a pixel of its mask.
+bool near_mask(const Image& view, int qx, int qy) {
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int sx = qx + dx, sy = qy + dy;
+      if (sx >= 0 && sy >= 0 && sx < view.width && sy < view.height && alpha_at(view, sx, sy) > 0.5f) return true;
+    }
+  return false;
+}
+
+// Cross-view check: a checked pixel must land inside each partner's mask (every object point
+// projects into every silhouette), and the partner must not see something farther there (it
+// would have seen this nearer surface instead; seeing something nearer is an occlusion).
+// Returns the checked pixels that pass.
+std::array<std::vector<std::uint8_t>, 3> cross_view_check(const Rectification& r, const std::array<Image, 3>& rectified,
+                                                          const ViewDepths& v, double tolerance,
+                                                          TriangleDepthStats& stats) {
+  std::array<std::vector<std::uint8_t>, 3> confirmed = v.checked;
   for (int k = 0; k < 3; ++k)
     for (int j = 0; j < 3; ++j) {
       if (j == k) continue;
@@ -248,26 +297,65 @@ std::array<std::vector<float>, 3> triangle_inverse_depth(const Rectification& r,
       for (int y = 0; y < r.height; ++y)
         for (int x = 0; x < r.width; ++x) {
           const size_t i = size_t(y) * size_t(r.width) + size_t(x);
-          if (!checked[k][i]) continue;
-          const glm::dvec2 q = glm::dvec2(x, y) + b * double(s[k][i]);
+          if (!v.checked[k][i]) continue;
+          const glm::dvec2 q = glm::dvec2(x, y) + b * double(v.s[k][i]);
           const int qx = int(std::lround(q.x)), qy = int(std::lround(q.y));
           bool ok = qx >= 0 && qy >= 0 && qx < r.width && qy < r.height;
           if (ok) {
             const size_t o2 = size_t(qy) * size_t(r.width) + size_t(qx);
-            bool in_mask = false;  // within a pixel of the partner's mask
-            for (int dy = -1; dy <= 1 && !in_mask; ++dy)
-              for (int dx = -1; dx <= 1 && !in_mask; ++dx) {
-                const int sx = qx + dx, sy = qy + dy;
-                in_mask = sx >= 0 && sy >= 0 && sx < r.width && sy < r.height && alpha_at(rectified[j], sx, sy) > 0.5f;
-              }
-            ok = in_mask && !(std::isfinite(s[j][o2]) && checked[j][o2] && s[j][o2] < s[k][i] - tolerance);
+            ok = near_mask(rectified[j], qx, qy) &&
+                 !(std::isfinite(v.s[j][o2]) && v.checked[j][o2] && v.s[j][o2] < v.s[k][i] - tolerance);
           }
           if (!ok && confirmed[k][i]) confirmed[k][i] = 0, ++stats.rejected[k];
         }
     }
-  // Anchors, matched across the three views: they reject confirmed pixels of
-  // their grey level nearby that disagree with them, then take their place with
-  // a high confidence (held fixed: the fill keeps confident pixels).
+  return confirmed;
+}
+
+// Anchors, matched across the three views: they reject confirmed pixels of their grey level
+// nearby that disagree with them, then take their place with a high confidence (held fixed: the
+// fill keeps confident pixels).
+void apply_anchors(const Rectification& r, const std::array<cv::Mat, 3>& guides, const std::array<cv::Mat, 3>& masks,
+                   const DepthRange& range, const DisparityOptions& m, double longest,
+                   std::array<std::vector<float>, 3>& s, std::array<std::vector<float>, 3>& confidence,
+                   TriangleDepthStats& stats) {
+  const std::vector<TriangleAnchor> anchors =
+      match_triangle_anchors(r, guides, masks, 1.0 / range.z_max, 1.0 / range.z_min, m);
+  const double reject = m.anchor_reject / longest;  // in s
+  for (const TriangleAnchor& a : anchors) {
+    const int grey = guides[a.view].at<std::uint8_t>(a.y, a.x);
+    for (int y = std::max(0, a.y - m.anchor_radius); y <= std::min(r.height - 1, a.y + m.anchor_radius); ++y)
+      for (int x = std::max(0, a.x - m.anchor_radius); x <= std::min(r.width - 1, a.x + m.anchor_radius); ++x) {
+        const size_t i = size_t(y) * size_t(r.width) + size_t(x);
+        if (confidence[a.view][i] == 1.0f &&
+            std::abs(guides[a.view].at<std::uint8_t>(y, x) - grey) < 255.0f * m.anchor_color &&
+            std::abs(s[a.view][i] - a.s) > reject)
+          confidence[a.view][i] = 0.0f, ++stats.rejected_by_anchors[a.view];
+      }
+  }
+  for (const TriangleAnchor& a : anchors) {
+    const size_t i = size_t(a.y) * size_t(r.width) + size_t(a.x);
+    s[a.view][i] = a.s;
+    confidence[a.view][i] = m.anchor_weight;
+    ++stats.anchors[a.view];
+  }
+}
+
+}  // namespace
+
+std::array<std::vector<float>, 3> triangle_inverse_depth(const Rectification& r, const std::array<Image, 3>& rectified,
+                                                         const TriangleDepthOptions& o, TriangleDepthStats* stats_out) {
+  check_views(r, rectified, o);
+  TriangleDepthStats stats;
+  stats.object_radius = o.radius_margin * estimate_object_radius(r, rectified);
+  const DepthRange range = depth_range(r, stats.object_radius);
+  double longest = 0.0;
+  const ViewEstimates estimates = match_pairs(r, rectified, o, range, stats, longest);
+  const double tolerance = o.consistency_tolerance / longest;  // in s
+  ViewDepths v = fuse_estimates(r, rectified, estimates, tolerance, stats);
+  const std::array<std::vector<std::uint8_t>, 3> confirmed = cross_view_check(r, rectified, v, tolerance, stats);
+
+  const size_t n = size_t(r.width) * size_t(r.height);
   std::array<cv::Mat, 3> guides, masks;
   std::array<std::vector<float>, 3> confidence;
   for (int k = 0; k < 3; ++k) {
@@ -278,33 +366,13 @@ std::array<std::vector<float>, 3> triangle_inverse_depth(const Rectification& r,
     for (size_t i = 0; i < n; ++i) confidence[k][i] = confirmed[k][i] ? 1.0f : 0.0f;
   }
   const DisparityOptions& m = o.matching;
-  if (m.anchors) {
-    const std::vector<TriangleAnchor> anchors = match_triangle_anchors(r, guides, masks, 1.0 / z_max, 1.0 / z_min, m);
-    const double reject = m.anchor_reject / longest;  // in s
-    for (const TriangleAnchor& a : anchors) {
-      const int grey = guides[a.view].at<std::uint8_t>(a.y, a.x);
-      for (int y = std::max(0, a.y - m.anchor_radius); y <= std::min(r.height - 1, a.y + m.anchor_radius); ++y)
-        for (int x = std::max(0, a.x - m.anchor_radius); x <= std::min(r.width - 1, a.x + m.anchor_radius); ++x) {
-          const size_t i = size_t(y) * size_t(r.width) + size_t(x);
-          if (confidence[a.view][i] == 1.0f &&
-              std::abs(guides[a.view].at<std::uint8_t>(y, x) - grey) < 255.0f * m.anchor_color &&
-              std::abs(s[a.view][i] - a.s) > reject)
-            confidence[a.view][i] = 0.0f, ++stats.rejected_by_anchors[a.view];
-        }
-    }
-    for (const TriangleAnchor& a : anchors) {
-      const size_t i = size_t(a.y) * size_t(r.width) + size_t(a.x);
-      s[a.view][i] = a.s;
-      confidence[a.view][i] = m.anchor_weight;
-      ++stats.anchors[a.view];
-    }
-  }
+  if (m.anchors) apply_anchors(r, guides, masks, range, m, longest, v.s, confidence, stats);
   for (int k = 0; k < 3; ++k) {
     for (size_t i = 0; i < n; ++i) stats.checked[k] += confidence[k][i] > 0.0f;
-    fill_unconfident(rectified[k], guides[k], s[k], confidence[k], m);
+    fill_unconfident(rectified[k], guides[k], v.s[k], confidence[k], m);
   }
   if (stats_out) *stats_out = stats;
-  return s;
+  return v.s;
 }
 
 }  // namespace pv
