@@ -99,6 +99,7 @@ std::vector<unsigned char> gunzip_bytes(const std::vector<unsigned char>& gz, co
   std::vector<unsigned char> out(*size);
   std::size_t filled = 0;
   inflate_gzip(gz, file, [&](const unsigned char* data, std::size_t n) {
+    if (n == 0) return;  // an empty member: out.data() may be null, which memcpy must not get
     if (n > out.size() - filled) {  // only if the two counts disagree: still within the limit
       if (filled + n > limit) throw over_limit();
       out.resize(filled + n);
