@@ -78,33 +78,89 @@ Scene combo_base_scene(const JobPlan& plan, size_t combo) {
   return with_output_option(frame_scene(source, source.animation.start), plan.output_option);
 }
 
-JobPlan plan_job(const JobOptions& options) {
-  JobPlan plan;
-  plan.scene_file = options.scene;
-  plan.output_option = options.output;
-  std::vector<ValueOverride> overrides;
-  for (const std::string& text : options.overrides) overrides.push_back(parse_override(text));
+namespace {
+
+// The sweeps of --sweep, their combinations held to the job_items limit (a typo must not plan
+// for hours).
+std::vector<Sweep> parse_sweeps(const JobOptions& options, long long max_items) {
   std::vector<Sweep> sweeps;
   double combinations = 1.0;
   for (const std::string& text : options.sweeps) {
     sweeps.push_back(parse_sweep(text));
     combinations *= static_cast<double>(sweeps.back().values.size());
   }
-  // The job_items limit: sweeps multiply, and a typo must not plan for hours.
-  const long long max_items = resource_limits().job_items;
   if (combinations > static_cast<double>(max_items))
     throw InputError("", "--sweep",
                      "makes " + std::to_string(static_cast<long long>(combinations)) + " combinations, more than " +
                          limit_text("job_items", max_items) + "; or split the sweep");
-  SceneSource base =
-      options.document.is_null()
-          ? load_scene_source(options.scene, overrides)
-          : scene_source_from_document(options.scene, std::filesystem::path(options.scene).parent_path(),
-                                       options.document, overrides);
+  return sweeps;
+}
+
+SceneSource load_base_source(const JobOptions& options, const std::vector<ValueOverride>& overrides) {
+  SceneSource base = options.document.is_null()
+                         ? load_scene_source(options.scene, overrides)
+                         : scene_source_from_document(options.scene, std::filesystem::path(options.scene).parent_path(),
+                                                      options.document, overrides);
   base.output_option = options.output;  // every frame is validated for the format it is written in
-  const std::string scene_name = std::filesystem::path(options.scene).stem().string();
-  std::map<std::string, size_t> writers;  // output -> item, to find collisions
+  return base;
+}
+
+// What planning the items of every combination shares: the sweeps, the names they give outputs,
+// and what is already planned (to find two items writing one file).
+struct ItemPlanning {
+  const JobOptions& options;
+  const std::vector<Sweep>& sweeps;
+  std::map<std::string, size_t> writers;            // output -> item
   std::set<std::filesystem::path> checked_folders;  // by check_scene_output_folder
+};
+
+// The items of combination c: one per frame, each validated, named and checked for collisions.
+void plan_combo_items(JobPlan& plan, size_t c, const std::vector<int>& frames, OutputNameValues names,
+                      ItemPlanning& planning) {
+  const JobOptions& options = planning.options;
+  const bool own_path = options.output.empty();
+  const std::string structure = scene_structure(combo_base_scene(plan, c));
+  for (int frame : frames) {
+    JobItem item{c, frame, "", ""};
+    const Scene scene = item_scene(plan, item);  // validates the frame
+    if (scene_structure(scene) != structure)
+      throw InputError(options.scene, "/animation",
+                       "frame " + std::to_string(frame) +
+                           " changes what is loaded (meshes, output size or format, camera or widget counts); "
+                           "expected the same at every frame (a --sweep can change them)");
+    names.frame = frame;
+    const std::string pattern = own_path ? scene.output.path : options.output;
+    if (own_path) check_scene_output_path(pattern, options.scene);
+    item.output = expand_output_pattern(pattern, names, own_path ? options.scene + ": /output/path" : "-o");
+    if (own_path) check_scene_output_folder(item.output, options.scene, planning.checked_folders);
+    item.scene_hash = scene.hash;
+    if (const auto [at, fresh] = planning.writers.emplace(item.output, plan.items.size()); !fresh) {
+      const JobItem& other = plan.items[at->second];
+      const bool swept = !planning.sweeps.empty();
+      throw InputError(
+          "", own_path ? "/output/path" : "-o",
+          "\"" + pattern + "\" names the same file \"" + item.output + "\" for frame " + std::to_string(other.frame) +
+              (swept ? " of sweep " + plan.combo_sweep[other.combo].dump() : "") + " and frame " +
+              std::to_string(frame) + (swept ? " of sweep " + plan.combo_sweep[c].dump() : "") +
+              "; expected a name per item: add #### or {frame}" + (swept ? " and {sweep}" : "") + " to it");
+    }
+    plan.items.push_back(std::move(item));
+  }
+}
+
+}  // namespace
+
+JobPlan plan_job(const JobOptions& options) {
+  JobPlan plan;
+  plan.scene_file = options.scene;
+  plan.output_option = options.output;
+  std::vector<ValueOverride> overrides;
+  for (const std::string& text : options.overrides) overrides.push_back(parse_override(text));
+  const long long max_items = resource_limits().job_items;
+  const std::vector<Sweep> sweeps = parse_sweeps(options, max_items);
+  const SceneSource base = load_base_source(options, overrides);
+  const std::string scene_name = std::filesystem::path(options.scene).stem().string();
+  ItemPlanning planning{options, sweeps, {}, {}};
   for (const std::vector<ValueOverride>& combo : sweep_combinations(sweeps)) {
     plan.combos.push_back(with_overrides(base, combo));
     OutputNameValues names{0, scene_name, {}};
@@ -121,33 +177,7 @@ JobPlan plan_job(const JobOptions& options) {
       throw InputError("", "--frames",
                        "with the sweeps makes " + std::to_string(plan.combos.size() * frames.size()) +
                            " items, more than " + limit_text("job_items", max_items) + "; or split the job");
-    const std::string structure = scene_structure(combo_base_scene(plan, c));
-    for (int frame : frames) {
-      JobItem item{c, frame, "", ""};
-      const Scene scene = item_scene(plan, item);  // validates the frame
-      if (scene_structure(scene) != structure)
-        throw InputError(options.scene, "/animation",
-                         "frame " + std::to_string(frame) +
-                             " changes what is loaded (meshes, output size or format, camera or widget counts); "
-                             "expected the same at every frame (a --sweep can change them)");
-      names.frame = frame;
-      const std::string pattern = options.output.empty() ? scene.output.path : options.output;
-      if (options.output.empty()) check_scene_output_path(pattern, options.scene);
-      item.output =
-          expand_output_pattern(pattern, names, options.output.empty() ? options.scene + ": /output/path" : "-o");
-      if (options.output.empty()) check_scene_output_folder(item.output, options.scene, checked_folders);
-      item.scene_hash = scene.hash;
-      if (const auto [at, fresh] = writers.emplace(item.output, plan.items.size()); !fresh) {
-        const JobItem& other = plan.items[at->second];
-        throw InputError(
-            "", options.output.empty() ? "/output/path" : "-o",
-            "\"" + pattern + "\" names the same file \"" + item.output + "\" for frame " + std::to_string(other.frame) +
-                (sweeps.empty() ? "" : " of sweep " + plan.combo_sweep[other.combo].dump()) + " and frame " +
-                std::to_string(frame) + (sweeps.empty() ? "" : " of sweep " + sweep_json.dump()) +
-                "; expected a name per item: add #### or {frame}" + (sweeps.empty() ? "" : " and {sweep}") + " to it");
-      }
-      plan.items.push_back(std::move(item));
-    }
+    plan_combo_items(plan, c, frames, names, planning);
   }
   return plan;
 }

@@ -95,6 +95,47 @@ FrameRenderer& renderer_for(const JobPlan& plan, size_t combo, ActiveRenderer& a
   return *active.renderer;
 }
 
+// A frame rendered, with what writing it needs (copied: the next set_scene changes them).
+struct RenderedFrame {
+  std::shared_ptr<Image> image;
+  ImageMetadata metadata;
+  OutputSettings output;
+};
+
+RenderedFrame render_item(const JobPlan& plan, const JobItem& item, ActiveRenderer& active, const RunOptions& options,
+                          FrameWriter& writer, RunResult& result, ProgressLog& log) {
+  try {
+    FrameRenderer& renderer = renderer_for(plan, item.combo, active, options, writer, result);
+    auto clock = std::chrono::steady_clock::now();
+    const Scene scene = item_scene(plan, item);
+    renderer.set_scene(scene);
+    RenderedFrame frame;
+    frame.image = std::make_shared<Image>(renderer.render(item.frame));
+    result.render_s += seconds_since(clock);
+    frame.metadata = renderer.metadata(item.frame);
+    frame.output = scene.output;
+    return frame;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    log.frame_failed(item.frame, item.output, e.what());
+    throw;
+  }
+}
+
+// Encodes and writes the image, then its record (so a record always describes finished bytes).
+void write_item(const JobItem& item, const RenderedFrame& frame, FrameRecord& record,
+                std::chrono::steady_clock::time_point start, RunResult& result) {
+  auto clock = std::chrono::steady_clock::now();
+  write_image(*frame.image, item.output, frame.output.format, frame.output.bit_depth, frame.metadata);
+  record.sha256 = sha256_file(item.output);
+  record.bytes = std::filesystem::file_size(item.output);
+  record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  record.written = utc_now();
+  write_frame_record(record, item.output);
+  result.write_s += seconds_since(clock);  // only this thread writes it until finish()
+}
+
 }  // namespace
 
 RunResult run_job(const JobPlan& plan, const std::vector<size_t>& items, const RunOptions& options, ProgressLog& log) {
@@ -114,45 +155,17 @@ RunResult run_job(const JobPlan& plan, const std::vector<size_t>& items, const R
     }
     log.frame_started(item.frame, item.output);
     const auto start = std::chrono::steady_clock::now();
-    std::shared_ptr<Image> image;
-    ImageMetadata metadata;
-    OutputSettings output;
-    try {
-      FrameRenderer& renderer = renderer_for(plan, item.combo, active, options, writer, result);
-      auto clock = std::chrono::steady_clock::now();
-      const Scene scene = item_scene(plan, item);
-      renderer.set_scene(scene);
-      image = std::make_shared<Image>(renderer.render(item.frame));
-      result.render_s += seconds_since(clock);
-      metadata = renderer.metadata(item.frame);  // now: the next set_scene changes it
-      output = scene.output;
-    } catch (const InputError&) {
-      throw;
-    } catch (const std::exception& e) {
-      log.frame_failed(item.frame, item.output, e.what());
-      throw;
-    }
-    FrameRecord record{kPolyviewVersion,
-                       plan.scene_file,
-                       item.scene_hash,
-                       item.frame,
-                       plan.combo_sweep[item.combo],
-                       std::filesystem::path(item.output).filename().string(),
-                       "",
-                       0,
-                       0.0,
-                       ""};
+    const RenderedFrame frame = render_item(plan, item, active, options, writer, result, log);
+    FrameRecord record{.polyview = kPolyviewVersion,
+                       .scene = plan.scene_file,
+                       .scene_hash = item.scene_hash,
+                       .frame = item.frame,
+                       .sweep = plan.combo_sweep[item.combo],
+                       .output = std::filesystem::path(item.output).filename().string()};
     // Rethrows an earlier frame's failed write (which the writer logged).
     writer.submit([=, &log, &result]() mutable {
-      auto clock = std::chrono::steady_clock::now();
       try {
-        write_image(*image, item.output, output.format, output.bit_depth, metadata);
-        record.sha256 = sha256_file(item.output);
-        record.bytes = std::filesystem::file_size(item.output);
-        record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        record.written = utc_now();
-        write_frame_record(record, item.output);
-        result.write_s += seconds_since(clock);  // only this thread writes it until finish()
+        write_item(item, frame, record, start, result);
       } catch (const std::exception& e) {
         log.frame_failed(item.frame, item.output, e.what());
         throw;
