@@ -92,74 +92,97 @@ bool off_keyword(std::string_view t, int& numbers_per_vertex) {
   return true;
 }
 
-}  // namespace
+[[noreturn]] void fail(const std::string& file, const std::string& where, const std::string& why) {
+  throw InputError(file, where, "cannot read mesh: " + why);
+}
 
-void check_off_text(const std::vector<unsigned char>& bytes, const std::string& file) {
-  auto fail = [&](const std::string& where, const std::string& why) -> void {
-    throw InputError(file, where, "cannot read mesh: " + why);
-  };
-  for (std::size_t i = 0; i < bytes.size(); ++i)
-    if (bytes[i] == 0) fail("byte " + std::to_string(i), "a NUL byte in an OFF file; expected text");
-  TokenLines lines(bytes);
-  if (!lines.next()) return;  // Assimp's own message ("file is empty") says it
-  auto at = [&] { return "line " + std::to_string(lines.number); };
+std::string line_at(const TokenLines& lines) { return "line " + std::to_string(lines.number); }
+
+// The keyword and the counts (on the keyword's line or the next), checked against the file's size
+// and the limits.
+struct OffHeader {
   int numbers_per_vertex = 3;
+  long long vertices = 0, faces = 0;
+};
+
+OffHeader read_header(TokenLines& lines, std::size_t file_bytes, const std::string& file) {
+  OffHeader h;
   // The spec lets the keyword be left out, but Assimp then reads the first vertex as the counts.
-  if (!off_keyword(lines.tokens[0], numbers_per_vertex))
-    fail(at(), quoted(lines.tokens[0]) + " is not an OFF keyword Assimp reads; expected [ST][C][N][4]OFF first");
+  if (!off_keyword(lines.tokens[0], h.numbers_per_vertex))
+    fail(file, line_at(lines),
+         quoted(lines.tokens[0]) + " is not an OFF keyword Assimp reads; expected [ST][C][N][4]OFF first");
   std::vector<std::string_view> counts(lines.tokens.begin() + 1, lines.tokens.end());  // may follow on its line
   if (counts.empty()) {
-    if (!lines.next()) fail(at(), "no vertex and face counts after the keyword; expected \"VERTICES FACES EDGES\"");
+    if (!lines.next())
+      fail(file, line_at(lines), "no vertex and face counts after the keyword; expected \"VERTICES FACES EDGES\"");
     counts = lines.tokens;
   }
-  const std::string counts_at = at();
   const long long huge = 1LL << 60;
   // All three: Assimp reads past the line for a missing edge count.
   const bool three = counts.size() == 3;
-  const long long vertices = three ? whole_number(counts[0], huge) : -1;
-  const long long faces = three ? whole_number(counts[1], huge) : -1;
-  if (vertices < 0 || faces < 0 || !three || whole_number(counts[2], huge) < 0)
-    fail(counts_at, "expected the counts \"VERTICES FACES EDGES\" as whole numbers");
+  h.vertices = three ? whole_number(counts[0], huge) : -1;
+  h.faces = three ? whole_number(counts[1], huge) : -1;
+  if (h.vertices < 0 || h.faces < 0 || !three || whole_number(counts[2], huge) < 0)
+    fail(file, line_at(lines), "expected the counts \"VERTICES FACES EDGES\" as whole numbers");
   // A vertex line takes at least 6 bytes ("0 0 0\n") and a face at least 4 ("1 0\n").
-  if (static_cast<unsigned long long>(vertices) > bytes.size() / 6 ||
-      static_cast<unsigned long long>(faces) > bytes.size() / 4)
-    fail("header", "OFF header declares " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
-                       " faces, more than the file's " + std::to_string(bytes.size()) +
-                       " bytes can hold; expected the counts of the lines that follow");
-  check_mesh_size(static_cast<std::size_t>(vertices), static_cast<std::size_t>(faces), file, "header");
+  if (static_cast<unsigned long long>(h.vertices) > file_bytes / 6 ||
+      static_cast<unsigned long long>(h.faces) > file_bytes / 4)
+    fail(file, "header",
+         "OFF header declares " + std::to_string(h.vertices) + " vertices and " + std::to_string(h.faces) +
+             " faces, more than the file's " + std::to_string(file_bytes) +
+             " bytes can hold; expected the counts of the lines that follow");
+  check_mesh_size(static_cast<std::size_t>(h.vertices), static_cast<std::size_t>(h.faces), file, "header");
+  return h;
+}
+
+// One face line: 1 to 9 corners, each a vertex index, then perhaps a colour.
+void check_face(const std::vector<std::string_view>& t, long long f, long long vertices, const std::string& file,
+                const std::string& at) {
+  // Assimp 5.2.5 silently drops faces of more than 9 corners (a decagon and a triangle load as one triangle).
+  const long long corners = whole_number(t[0], 10);
+  if (corners < 1)
+    fail(file, at, "face " + std::to_string(f) + ": " + quoted(t[0]) + " corners; expected 1 to 9 (Assimp's limit)");
+  if (t.size() < static_cast<std::size_t>(corners) + 1)
+    fail(file, at,
+         "face " + std::to_string(f) + ": " + std::to_string(corners) + " corners declared, " +
+             std::to_string(t.size() - 1) + " given; expected as many indices as corners");
+  for (long long c = 1; c <= corners; ++c)
+    if (whole_number(t[c], vertices) < 0)
+      fail(file, at,
+           "face " + std::to_string(f) + ": " + quoted(t[c]) + " is not a vertex index from 0 to " +
+               std::to_string(vertices - 1) + "; expected one");
+  for (std::size_t c = corners + 1; c < t.size(); ++c)  // a colour may follow
+    if (!is_number(t[c]))
+      fail(file, at, "face " + std::to_string(f) + ": " + quoted(t[c]) + " is not a number; expected a colour value");
+}
+
+}  // namespace
+
+void check_off_text(const std::vector<unsigned char>& bytes, const std::string& file) {
+  for (std::size_t i = 0; i < bytes.size(); ++i)
+    if (bytes[i] == 0) fail(file, "byte " + std::to_string(i), "a NUL byte in an OFF file; expected text");
+  TokenLines lines(bytes);
+  if (!lines.next()) return;  // Assimp's own message ("file is empty") says it
+  const OffHeader h = read_header(lines, bytes.size(), file);
   long long read = 0;
   auto next_line = [&] {
     if (!lines.next())
-      fail("line " + std::to_string(lines.number), "the file ends after " + std::to_string(read) + " of its " +
-                                                       std::to_string(vertices) + " vertex and " +
-                                                       std::to_string(faces) + " face lines; expected all of them");
+      fail(file, line_at(lines),
+           "the file ends after " + std::to_string(read) + " of its " + std::to_string(h.vertices) + " vertex and " +
+               std::to_string(h.faces) + " face lines; expected all of them");
     ++read;
   };
-  for (long long v = 0; v < vertices; ++v) {
+  for (long long v = 0; v < h.vertices; ++v) {
     next_line();
-    bool ok = lines.tokens.size() >= static_cast<std::size_t>(numbers_per_vertex);
+    bool ok = lines.tokens.size() >= static_cast<std::size_t>(h.numbers_per_vertex);
     for (std::string_view t : lines.tokens) ok = ok && is_number(t);
     if (!ok)
-      fail(at(),
-           "vertex " + std::to_string(v) + ": expected " + std::to_string(numbers_per_vertex) + " or more numbers");
+      fail(file, line_at(lines),
+           "vertex " + std::to_string(v) + ": expected " + std::to_string(h.numbers_per_vertex) + " or more numbers");
   }
-  for (long long f = 0; f < faces; ++f) {
+  for (long long f = 0; f < h.faces; ++f) {
     next_line();
-    const std::vector<std::string_view>& t = lines.tokens;
-    // Assimp 5.2.5 silently drops faces of more than 9 corners (a decagon and a triangle load as one triangle).
-    const long long corners = whole_number(t[0], 10);
-    if (corners < 1)
-      fail(at(), "face " + std::to_string(f) + ": " + quoted(t[0]) + " corners; expected 1 to 9 (Assimp's limit)");
-    if (t.size() < static_cast<std::size_t>(corners) + 1)
-      fail(at(), "face " + std::to_string(f) + ": " + std::to_string(corners) + " corners declared, " +
-                     std::to_string(t.size() - 1) + " given; expected as many indices as corners");
-    for (long long c = 1; c <= corners; ++c)
-      if (whole_number(t[c], vertices) < 0)
-        fail(at(), "face " + std::to_string(f) + ": " + quoted(t[c]) + " is not a vertex index from 0 to " +
-                       std::to_string(vertices - 1) + "; expected one");
-    for (std::size_t c = corners + 1; c < t.size(); ++c)  // a colour may follow
-      if (!is_number(t[c]))
-        fail(at(), "face " + std::to_string(f) + ": " + quoted(t[c]) + " is not a number; expected a colour value");
+    check_face(lines.tokens, f, h.vertices, file, line_at(lines));
   }
 }
 
