@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <opencv2/imgproc.hpp>
 
@@ -46,6 +47,63 @@ float ncc_at(const Partner& p, const std::vector<float>& t, double t_norm, int x
   return float(cross / (t_norm * std::sqrt(var)));
 }
 
+// The zero-mean template of the window around (x, y), into t; returns its norm.
+double zero_mean_template(const cv::Mat& grey, int x, int y, int h, std::vector<float>& t) {
+  double mean = 0.0;
+  for (int yy = y - h, i = 0; yy <= y + h; ++yy)
+    for (int xx = x - h; xx <= x + h; ++xx) mean += (t[size_t(i++)] = grey.at<std::uint8_t>(yy, xx));
+  mean /= double(t.size());
+  double norm = 0.0;
+  for (float& v : t) v = float(v - mean), norm += double(v) * v;
+  return std::sqrt(norm);
+}
+
+// The search along inverse depth s = s_min + i step, for one view's partners.
+struct AnchorSearch {
+  std::array<Partner, 2> partners;
+  double s_min = 0.0, step = 0.0;
+  int steps = 0, apart = 0, h = 0;
+};
+
+// The template's score at each step: the lower NCC of the two partners, -1 where either is
+// outside its eroded mask or the image.
+void score_steps(const AnchorSearch& a, const std::vector<float>& t, double norm, int x, int y,
+                 std::vector<float>& scores) {
+  scores.assign(size_t(a.steps), -1.0f);
+  for (int i = 0; i < a.steps; ++i) {
+    const double s = a.s_min + i * a.step;
+    float score = 1.0f;
+    for (const Partner& p : a.partners) {
+      const int qx = int(std::lround(x + p.b.x * s)), qy = int(std::lround(y + p.b.y * s));
+      if (qx < a.h || qy < a.h || qx >= p.grey->cols - a.h || qy >= p.grey->rows - a.h ||
+          !p.inside.at<std::uint8_t>(qy, qx)) {
+        score = -1.0f;
+        break;
+      }
+      score = std::min(score, ncc_at(p, t, norm, qx, qy, a.h));
+    }
+    scores[size_t(i)] = score;
+  }
+}
+
+// The best step, if it is good enough and clear of the second best (at least `apart` steps
+// away), refined by a parabola through the peak and its neighbours; nullopt otherwise.
+std::optional<std::pair<double, float>> best_step(const AnchorSearch& a, const std::vector<float>& scores,
+                                                  const DisparityOptions& o) {
+  const int best = int(std::max_element(scores.begin(), scores.end()) - scores.begin());
+  float second = -1.0f;
+  for (int i = 0; i < a.steps; ++i)
+    if (std::abs(i - best) > a.apart) second = std::max(second, scores[size_t(i)]);
+  if (scores[size_t(best)] < o.anchor_min_ncc || scores[size_t(best)] - second < o.anchor_margin) return std::nullopt;
+  double offset = 0.0;
+  if (best > 0 && best + 1 < a.steps) {
+    const double l = scores[size_t(best - 1)], b = scores[size_t(best)], d = scores[size_t(best + 1)];
+    const double den = l - 2.0 * b + d;
+    if (den < 0.0 && l > -1.0f && d > -1.0f) offset = std::clamp(0.5 * (l - d) / den, -0.5, 0.5);
+  }
+  return std::pair{best + offset, scores[size_t(best)]};
+}
+
 }  // namespace
 
 std::vector<TriangleAnchor> match_triangle_anchors(const Rectification& r, const std::array<cv::Mat, 3>& grey,
@@ -62,55 +120,26 @@ std::vector<TriangleAnchor> match_triangle_anchors(const Rectification& r, const
   std::vector<TriangleAnchor> anchors;
   std::vector<float> t(size_t(o.anchor_window) * size_t(o.anchor_window)), scores;
   for (int k = 0; k < 3; ++k) {
-    std::array<Partner, 2> partners{views[(k + 1) % 3], views[(k + 2) % 3]};
-    partners[0].b = baseline(r, k, (k + 1) % 3);
-    partners[1].b = baseline(r, k, (k + 2) % 3);
-    const double longest = std::max(glm::length(partners[0].b), glm::length(partners[1].b));
-    const double step = 1.0 / longest;  // a pixel along the longest baseline; the parabola refines
-    const int steps = int(std::ceil((s_max - s_min) / step)) + 1;
-    const int apart = int(std::ceil(2.0 / (step * longest)));  // 2 px along the longest baseline
+    AnchorSearch a;
+    a.partners = {views[(k + 1) % 3], views[(k + 2) % 3]};
+    a.partners[0].b = baseline(r, k, (k + 1) % 3);
+    a.partners[1].b = baseline(r, k, (k + 2) % 3);
+    const double longest = std::max(glm::length(a.partners[0].b), glm::length(a.partners[1].b));
+    a.s_min = s_min;
+    a.step = 1.0 / longest;  // a pixel along the longest baseline; the parabola refines
+    a.steps = int(std::ceil((s_max - s_min) / a.step)) + 1;
+    a.apart = int(std::ceil(2.0 / (a.step * longest)));  // 2 px along the longest baseline
+    a.h = h;
     std::vector<cv::Point2f> corners;
     cv::goodFeaturesToTrack(grey[k], corners, std::min(o.max_anchors, kMaxCorners), o.corner_quality, o.corner_distance,
                             views[k].inside, 3);
     for (const cv::Point2f& c : corners) {
       const int x = int(std::lround(c.x)), y = int(std::lround(c.y));
       if (x < h || y < h || x >= grey[k].cols - h || y >= grey[k].rows - h) continue;
-      // The zero-mean template.
-      double mean = 0.0;
-      for (int yy = y - h, i = 0; yy <= y + h; ++yy)
-        for (int xx = x - h; xx <= x + h; ++xx) mean += (t[size_t(i++)] = grey[k].at<std::uint8_t>(yy, xx));
-      mean /= double(t.size());
-      double norm = 0.0;
-      for (float& v : t) v = float(v - mean), norm += double(v) * v;
-      norm = std::sqrt(norm);
-      scores.assign(size_t(steps), -1.0f);
-      for (int i = 0; i < steps; ++i) {
-        const double s = s_min + i * step;
-        float score = 1.0f;
-        for (const Partner& p : partners) {
-          const int qx = int(std::lround(x + p.b.x * s)), qy = int(std::lround(y + p.b.y * s));
-          if (qx < h || qy < h || qx >= p.grey->cols - h || qy >= p.grey->rows - h ||
-              !p.inside.at<std::uint8_t>(qy, qx)) {
-            score = -1.0f;
-            break;
-          }
-          score = std::min(score, ncc_at(p, t, norm, qx, qy, h));
-        }
-        scores[size_t(i)] = score;
-      }
-      const int best = int(std::max_element(scores.begin(), scores.end()) - scores.begin());
-      float second = -1.0f;
-      for (int i = 0; i < steps; ++i)
-        if (std::abs(i - best) > apart) second = std::max(second, scores[size_t(i)]);
-      if (scores[size_t(best)] < o.anchor_min_ncc || scores[size_t(best)] - second < o.anchor_margin) continue;
-      // Sub-step: a parabola through the peak and its neighbours.
-      double offset = 0.0;
-      if (best > 0 && best + 1 < steps) {
-        const double a = scores[size_t(best - 1)], b = scores[size_t(best)], d = scores[size_t(best + 1)];
-        const double den = a - 2.0 * b + d;
-        if (den < 0.0 && a > -1.0f && d > -1.0f) offset = std::clamp(0.5 * (a - d) / den, -0.5, 0.5);
-      }
-      anchors.push_back({k, x, y, float(s_min + (best + offset) * step), scores[size_t(best)]});
+      const double norm = zero_mean_template(grey[k], x, y, h, t);
+      score_steps(a, t, norm, x, y, scores);
+      if (const auto best = best_step(a, scores, o))
+        anchors.push_back({k, x, y, float(s_min + best->first * a.step), best->second});
     }
   }
   return anchors;
