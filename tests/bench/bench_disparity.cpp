@@ -17,7 +17,7 @@
 #include "bench_setup.h"
 #include "core/error.h"
 #include "ibr/disparity.h"
-#include "ibr/disparity_errors.h"
+#include "eval/disparity_errors.h"
 
 namespace {
 

@@ -9,8 +9,8 @@
 #include "core/malloc_tuning.h"
 #include "ibr/capture_plan.h"
 #include "ibr/morph.h"
-#include "ibr/true_depth.h"
-#include "ibr/view_error.h"
+#include "eval/true_depth.h"
+#include "eval/view_error.h"
 #include "ibr/view_renderer.h"
 #include "ibr/view_triangulation.h"
 

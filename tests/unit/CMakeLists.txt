@@ -55,12 +55,12 @@ target_compile_definitions(test_batch_cli PRIVATE POLYVIEW_BINARY="$<TARGET_FILE
 add_dependencies(test_batch_cli polyview)
 pv_unit_test(test_ibr SOURCES test_ibr_object_movie.cpp test_ibr_triangulation.cpp test_ibr_rectification.cpp
              test_ibr_disparity.cpp test_ibr_triangle_depth.cpp
-             test_ibr_direction_path.cpp LIBS pv_ibr opencv_core opencv_imgproc opencv_imgcodecs)
+             test_ibr_direction_path.cpp LIBS pv_ibr pv_eval opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(test_ibr PRIVATE POLYVIEW_BINARY="$<TARGET_FILE:polyview>")  # cli_harness.h (its folders only)
 pv_unit_test(test_ibr_capture SOURCES test_ibr_capture.cpp test_ibr_prepare.cpp LIBS pv_ibr_capture opencv_core opencv_imgproc)
 target_compile_definitions(test_ibr_capture PRIVATE POLYVIEW_BINARY="$<TARGET_FILE:polyview>")
 add_dependencies(test_ibr_capture polyview)
-pv_unit_test(test_ibr_morph SOURCES test_ibr_morph.cpp LIBS pv_ibr_capture)
+pv_unit_test(test_ibr_morph SOURCES test_ibr_morph.cpp LIBS pv_ibr_capture pv_eval)
 pv_unit_test(test_pano SOURCES test_srf.cpp test_pano_view.cpp test_pano_gpu.cpp test_close_up.cpp
              LIBS pv_pano)
 pv_unit_test(test_augment SOURCES test_augment.cpp LIBS pv_augment)

@@ -11,7 +11,7 @@
 
 #include "core/error.h"
 #include "ibr/disparity.h"
-#include "ibr/disparity_errors.h"
+#include "eval/disparity_errors.h"
 #include "required_data.h"
 
 namespace {

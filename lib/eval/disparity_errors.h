@@ -1,4 +1,4 @@
-// polyview ibr: bad-pixel counts of a disparity map against a ground truth (Middlebury's
+// polyview eval: bad-pixel counts of a disparity map against a ground truth (Middlebury's
 // measure), for the benchmark and the tests.
 #pragma once
 

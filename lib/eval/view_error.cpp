@@ -1,5 +1,5 @@
 // The error of two views of an object inside the union of their masks.
-#include "ibr/view_error.h"
+#include "eval/view_error.h"
 
 #include <algorithm>
 #include <cmath>

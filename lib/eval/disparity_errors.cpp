@@ -1,5 +1,5 @@
 // polyview ibr: bad-pixel counts of a disparity map (see disparity_errors.h).
-#include "ibr/disparity_errors.h"
+#include "eval/disparity_errors.h"
 
 #include <cmath>
 #include <string>

@@ -1,4 +1,4 @@
-// polyview ibr: ground truth for the morph: a rectified view's inverse depth from the depth the
+// polyview eval: ground truth for the morph: a rectified view's inverse depth from the depth the
 // renderer gives a captured view, and a prepared triangle of rendered views with true depths.
 #pragma once
 

@@ -1,4 +1,4 @@
-// polyview ibr: how close a novel view is to the truth: the error of two views of an object over
+// polyview eval: how close a novel view is to the truth: the error of two views of an object over
 // the pixels either one covers, in the sRGB-encoded colour a viewer sees over black, and alpha.
 #pragma once
 

@@ -1,4 +1,4 @@
-// polyview ibr: the structural similarity (SSIM, Wang et al. 2004) of two views
+// polyview eval: the structural similarity (SSIM, Wang et al. 2004) of two views
 // of an object, averaged over the pixels either one covers: the luma of the
 // sRGB-encoded colour over black.
 #pragma once

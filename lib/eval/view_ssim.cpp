@@ -1,5 +1,5 @@
 // SSIM of two views inside the union of their masks (see view_ssim.h).
-#include "ibr/view_ssim.h"
+#include "eval/view_ssim.h"
 
 #include <algorithm>
 #include <string>

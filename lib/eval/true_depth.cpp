@@ -1,6 +1,6 @@
 // Ground-truth inverse depth of rectified views: back-project the rendered depth, re-measure it
 // along the rectified axis, warp the Z map with the view's homography.
-#include "ibr/true_depth.h"
+#include "eval/true_depth.h"
 
 #include <cmath>
 #include <limits>
