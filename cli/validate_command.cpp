@@ -67,7 +67,15 @@ int run_validate(const ValidateParams& p) {
   every_frame.overrides = p.overrides;
   every_frame.output = "validate_####" + std::filesystem::path(scene.output.path).extension().string();
   plan_job(every_frame);
-  if (scene.has_augmented) return validate_augmented(p, scene);
+  switch (scene.mode) {
+    case ProjectionMode::Augmented:
+      return validate_augmented(p, scene);  // object movies and SRFs instead of meshes
+    case ProjectionMode::Linear:
+    case ProjectionMode::Singh:
+    case ProjectionMode::Widgets:
+    case ProjectionMode::Panorama:
+      break;
+  }
   // Meshes first: "ok" is printed only when everything loaded.
   const std::vector<Mesh> meshes = p.skip_meshes ? std::vector<Mesh>{} : load_scene_meshes(scene);
   std::printf("%s: ok (%zu meshes, %dx%d, scene hash %s)\n", p.scene.c_str(), scene.meshes.size(), scene.output.width,

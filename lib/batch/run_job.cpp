@@ -68,11 +68,17 @@ FrameRenderer& renderer_for(const JobPlan& plan, size_t combo, ActiveRenderer& a
   active.renderer.reset();
   active.base = std::move(base);
   active.key = key;
-  if (active.base.has_augmented) {  // a panorama and object movies: no meshes
-    active.renderer = std::make_unique<AugmentedRenderer>(active.base, options.backend);
-    preload_image_module();
-    result.setup_s += seconds_since(clock);
-    return *active.renderer;
+  switch (active.base.mode) {
+    case ProjectionMode::Augmented:  // a panorama and object movies: no meshes
+      active.renderer = std::make_unique<AugmentedRenderer>(active.base, options.backend);
+      preload_image_module();
+      result.setup_s += seconds_since(clock);
+      return *active.renderer;
+    case ProjectionMode::Linear:
+    case ProjectionMode::Singh:
+    case ProjectionMode::Widgets:
+    case ProjectionMode::Panorama:  // meshes, drawn by a SceneRenderer below
+      break;
   }
   // Meshes load on a second thread while this one starts GL (context, shaders, warm-up frame).
   auto meshes = std::async(std::launch::async, [&active] { return load_scene_meshes(active.base); });
@@ -86,11 +92,8 @@ FrameRenderer& renderer_for(const JobPlan& plan, size_t combo, ActiveRenderer& a
   r.upload(meshes.get());
   result.load_s += seconds_since(clock);
   if (options.log_setup) {  // the adjusted default camera and every destination, to the log
-    if (!active.base.widgets.empty()) {
-      log_note("widgets", r.widget_setup().report);
-      for (const std::string& warning : r.widget_setup().layout.warnings) log_note("warning", warning);
-    }
-    if (active.base.has_panorama) log_note("panorama", r.panorama_setup().report);
+    for (const auto& [name, report] : r.projection().reports) log_note(name, report);
+    for (const std::string& warning : r.widget_setup().layout.warnings) log_note("warning", warning);
   }
   return *active.renderer;
 }

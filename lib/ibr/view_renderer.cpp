@@ -32,13 +32,15 @@ Scene capture_scene(const CaptureSettings& s) {
   Scene scene;
   if (is_scene_file(s.source)) {
     scene = load_scene(s.source);
-    if (!scene.cameras.empty() || !scene.widgets.empty() || scene.has_panorama)
+    if (scene.mode == ProjectionMode::Singh || scene.mode == ProjectionMode::Widgets ||
+        scene.mode == ProjectionMode::Panorama) {
       log_note("warning", s.source +
                               ": an object movie uses linear cameras; the scene's cameras, widgets and panorama "
                               "are not used");
-    scene.cameras.clear();
-    scene.widgets.clear();
-    scene.has_panorama = false;
+      scene.cameras.clear();
+      scene.widgets.clear();
+      scene.mode = ProjectionMode::Linear;
+    }
   } else {
     MeshItem item;
     if (std::filesystem::exists(s.source)) {

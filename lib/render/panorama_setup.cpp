@@ -2,15 +2,14 @@
 
 #include <cstdio>
 
-#include "render/scene_renderer.h"
+#include "render/scene_camera.h"
 
 namespace pv {
 namespace {
 
 std::vector<PvCamera> keyframe_cameras(const Scene& scene) {
-  const float aspect = static_cast<float>(scene.output.width) / static_cast<float>(scene.output.height);
   std::vector<PvCamera> out;
-  for (const LinearCamera& k : scene.panorama.keyframes) out.push_back(make_gpu_camera(k, aspect));
+  for (const LinearCamera& k : scene.panorama.keyframes) out.push_back(make_gpu_camera(k, scene_aspect(scene)));
   return out;
 }
 

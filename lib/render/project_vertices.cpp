@@ -5,38 +5,16 @@
 
 #include "render/cpu_projection.h"
 #include "render/painted_weights.h"
-#include "render/scene_renderer.h"
-#include "render/panorama_setup.h"
-#include "render/singh_setup.h"
-#include "render/widget_setup.h"
+#include "render/scene_projection.h"
 
 namespace pv {
 namespace {
-
-// What the GPU projects a scene's vertices with: its camera, Singh's cameras, or the widgets'.
-struct SceneProjection {
-  PvCamera camera;
-  PvSingh singh;
-  bool widgets = false;
-  PvWidgetBlock volumes{};
-  std::vector<std::vector<PvWeights>> panorama_weights;  // per mesh (panorama scenes)
-};
-
-SceneProjection scene_projection(const Scene& scene, const std::vector<Mesh>& meshes) {
-  if (scene.has_panorama) {
-    PanoramaSetup p = panorama_setup(scene, meshes);
-    return {p.average_camera, p.singh, false, {}, std::move(p.weights)};
-  }
-  if (scene.widgets.empty()) return {scene_gpu_camera(scene), singh_uniforms(scene)};
-  const WidgetSetup w = widget_setup(scene, meshes);
-  return {w.singh.cameras[0], w.singh, true, w.widgets};
-}
 
 // The widgets' CPU twin, per point (widgets.glsl's weights, then eq. 4's blend of points).
 void project_widget_points(const SceneProjection& p, const std::vector<glm::vec3>& world,
                            std::vector<glm::vec3>& screen, std::span<PvWeights> weights) {
   for (size_t v = 0; v < world.size(); ++v) {
-    const PvWeights w = glsl::pv_widget_weights(p.singh, p.volumes, world[v]);
+    const PvWeights w = glsl::pv_widget_weights(p.singh, p.widget.widgets, world[v]);
     screen[v] = glsl::pv_screen_from_clip(glsl::pv_singh_clip_weighted(p.singh, w, world[v]));
     if (!weights.empty()) weights[v] = w;
   }
@@ -51,8 +29,9 @@ ProjectedMesh project_mesh(const Scene& scene, const std::vector<Mesh>& meshes, 
   out.world.reserve(meshes[m].positions.size());
   for (const glm::vec3& p : meshes[m].positions) out.world.push_back(glm::vec3(model * glm::vec4(p, 1.0f)));
   out.screen.resize(out.world.size());
+  const std::vector<std::vector<PvWeights>>& keyframe_weights = projection.panorama.weights;
   const std::vector<PvWeights> painted =
-      projection.panorama_weights.empty() ? painted_values(scene, meshes[m]) : projection.panorama_weights[m];
+      keyframe_weights.empty() ? painted_values(scene, meshes[m]) : keyframe_weights[m];
   std::span<PvWeights> weights_out;
   if (weights != nullptr) {
     weights->resize(out.world.size());
@@ -68,7 +47,7 @@ ProjectedMesh project_mesh(const Scene& scene, const std::vector<Mesh>& meshes, 
 }  // namespace
 
 std::vector<ProjectedMesh> project_scene(const Scene& scene, const std::vector<Mesh>& meshes) {
-  const SceneProjection p = scene_projection(scene, meshes);
+  const SceneProjection p = scene_projection(scene, &meshes);
   std::vector<ProjectedMesh> out;
   out.reserve(meshes.size());
   for (size_t m = 0; m < meshes.size(); ++m) out.push_back(project_mesh(scene, meshes, m, p, nullptr));
@@ -76,7 +55,7 @@ std::vector<ProjectedMesh> project_scene(const Scene& scene, const std::vector<M
 }
 
 void write_projected_vertices_csv(const Scene& scene, const std::vector<Mesh>& meshes, std::ostream& out) {
-  const SceneProjection p = scene_projection(scene, meshes);
+  const SceneProjection p = scene_projection(scene, &meshes);
   const int n = p.singh.setup.x;
   out << "mesh,vertex,x,y,z";
   for (int i = 0; i < n; ++i) out << ",w" << i;

@@ -101,11 +101,6 @@ std::vector<Mesh> load_scene_meshes(const Scene& scene) {
   return meshes;
 }
 
-PvCamera scene_gpu_camera(const Scene& scene) {
-  const float aspect = static_cast<float>(scene.output.width) / static_cast<float>(scene.output.height);
-  return make_gpu_camera(scene.camera, aspect);
-}
-
 FrameLighting scene_lighting(const Scene& scene) {
   FrameLighting lighting;
   lighting.ambient = scene.ambient;
@@ -132,16 +127,7 @@ std::string frame_output_path(const std::string& pattern, int frame) {
 SceneRenderer::SceneRenderer(const Scene& scene, std::unique_ptr<GlContext> context)
     : scene_(scene), context_(std::move(context)) {
   renderer_ = std::make_unique<MeshRenderer>(*context_);
-  if (!scene_.cameras.empty())
-    renderer_->set_singh(singh_uniforms(scene_), {scene_paints(scene_), scene_.lighting == SinghLighting::Blended});
-  if (scene_.has_panorama)
-    renderer_->set_singh(panorama_program_setup(scene_),
-                         {true, scene_.lighting == SinghLighting::Blended});  // programs; cameras at upload
-  if (!scene_.widgets.empty()) {  // the programs only: the cameras come with the meshes (upload)
-    widgets_ = widget_program_setup(scene_);
-    renderer_->set_singh(widgets_.singh, {false, scene_.lighting == SinghLighting::Blended});
-    renderer_->set_widgets(widgets_.widgets);
-  }
+  apply_projection(scene_projection(scene_, nullptr));  // the programs only: the cameras come with the meshes
   Mesh box_mesh = make_box();
   const int box = renderer_->upload(box_mesh, painted_values(scene_, box_mesh));
   const glm::mat4 tiny = glm::scale(glm::mat4(1.0f), glm::vec3(1e-3f));
@@ -149,37 +135,24 @@ SceneRenderer::SceneRenderer(const Scene& scene, std::unique_ptr<GlContext> cont
 }
 
 void SceneRenderer::upload(const std::vector<Mesh>& meshes) {
-  for (size_t m = 0; m < meshes.size(); ++m)
-    mesh_ids_.push_back(renderer_->upload(
-        meshes[m], scene_.has_panorama ? std::vector<PvWeights>{} : painted_values(scene_, meshes[m])));
-  if (scene_.has_panorama || !scene_.widgets.empty()) meshes_ = meshes;
-  apply_projection_setup();
+  // Painted values are Singh's; a panorama's keyframe weights replace them in apply_projection.
+  for (const Mesh& mesh : meshes) mesh_ids_.push_back(renderer_->upload(mesh, painted_values(scene_, mesh)));
+  apply_projection(scene_projection(scene_, &meshes));
+  if (projection_.keeps_meshes) meshes_ = meshes;
 }
 
 void SceneRenderer::set_scene(const Scene& scene) {
   if (scene.hash == scene_.hash) return;
   scene_ = scene;
-  apply_projection_setup();
+  apply_projection(scene_projection(scene_, &meshes_));
 }
 
-void SceneRenderer::apply_projection_setup() {
-  const SinghOptions options{true, scene_.lighting == SinghLighting::Blended};
-  if (scene_.has_panorama) {  // the keyframes' weights enter as painted values
-    panorama_ = pv::panorama_setup(scene_, meshes_);
-    for (size_t m = 0; m < mesh_ids_.size(); ++m) renderer_->set_painted(mesh_ids_[m], panorama_.weights[m]);
-    renderer_->set_singh(panorama_.singh, options);
-  } else if (!scene_.widgets.empty()) {
-    widgets_ = pv::widget_setup(scene_, meshes_);
-    renderer_->set_singh(widgets_.singh, {false, options.blended_lighting});
-    renderer_->set_widgets(widgets_.widgets);
-  } else if (!scene_.cameras.empty()) {
-    renderer_->set_singh(singh_uniforms(scene_), {scene_paints(scene_), options.blended_lighting});
-  }
-}
-
-PvCamera SceneRenderer::frame_camera() const {
-  if (scene_.has_panorama) return panorama_.average_camera;
-  return scene_.widgets.empty() ? scene_gpu_camera(scene_) : widgets_.singh.cameras[0];
+void SceneRenderer::apply_projection(SceneProjection projection) {
+  projection_ = std::move(projection);
+  const std::vector<std::vector<PvWeights>>& keyframe_weights = projection_.panorama.weights;
+  for (size_t m = 0; m < keyframe_weights.size(); ++m) renderer_->set_painted(mesh_ids_[m], keyframe_weights[m]);
+  renderer_->set_singh(projection_.singh, {projection_.painted, scene_.lighting == SinghLighting::Blended});
+  if (projection_.widgets) renderer_->set_widgets(projection_.widget.widgets);
 }
 
 FrameRequest SceneRenderer::frame_request() const {
@@ -213,8 +186,7 @@ ImageMetadata SceneRenderer::metadata(int frame) const {
   metadata.world_to_ndc = world_to_ndc_matrix(frame_camera());
   metadata.extra = {
       {"frame", std::to_string(frame)}, {"backend", context_->info().backend}, {"renderer", context_->info().renderer}};
-  if (!scene_.widgets.empty()) metadata.extra.push_back({"widgets", widgets_.report});
-  if (scene_.has_panorama) metadata.extra.push_back({"panorama", panorama_.report});
+  metadata.extra.insert(metadata.extra.end(), projection_.reports.begin(), projection_.reports.end());
   return metadata;
 }
 

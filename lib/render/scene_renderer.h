@@ -14,8 +14,8 @@
 #include "image/image_io.h"
 #include "mesh/mesh.h"
 #include "render/frame_renderer.h"
-#include "render/panorama_setup.h"
-#include "render/widget_setup.h"
+#include "render/scene_camera.h"
+#include "render/scene_projection.h"
 #include "scene/scene.h"
 
 namespace pv {
@@ -23,9 +23,6 @@ namespace pv {
 // Every mesh of the scene (file or procedural), in scene order. Throws InputError naming the
 // mesh's JSON pointer when its file is bad.
 std::vector<Mesh> load_scene_meshes(const Scene& scene);
-
-// The GPU camera of the scene (for its output's aspect).
-PvCamera scene_gpu_camera(const Scene& scene);
 
 // The lights of the scene in world space (a headlight points from the scene towards the eye).
 FrameLighting scene_lighting(const Scene& scene);
@@ -57,25 +54,26 @@ class SceneRenderer : public FrameRenderer {
   const ContextInfo& context_info() const { return context_->info(); }
   MeshRenderer& mesh_renderer() { return *renderer_; }
   const std::vector<int>& mesh_ids() const { return mesh_ids_; }
+  // The current scene's projection set-up (after upload: over the meshes).
+  const SceneProjection& projection() const { return projection_; }
   // Widget scenes, after upload: the cameras and destinations (report, warnings).
-  const WidgetSetup& widget_setup() const { return widgets_; }
+  const WidgetSetup& widget_setup() const { return projection_.widget; }
   // Panorama scenes, after upload: ROI centers, destinations, weights.
-  const PanoramaSetup& panorama_setup() const { return panorama_; }
+  const PanoramaSetup& panorama_setup() const { return projection_.panorama; }
   // The linear camera frames are lit and written with: the scene's, the default camera after
   // the widgets' layout, or a panorama's average camera.
-  PvCamera frame_camera() const;
+  PvCamera frame_camera() const { return projection_.camera; }
 
  private:
   FrameRequest frame_request() const;
-  // The projection set-up of scene_ over meshes_: Singh's cameras, the widgets, the panorama.
-  void apply_projection_setup();
+  // Hands a projection set-up of scene_ to the GL renderer and keeps it.
+  void apply_projection(SceneProjection projection);
   Scene scene_;
-  std::vector<Mesh> meshes_;  // kept for widget and panorama scenes, whose set-up reads them
+  std::vector<Mesh> meshes_;  // kept when the set-up reads them (widget and panorama scenes)
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<MeshRenderer> renderer_;
   std::vector<int> mesh_ids_;
-  WidgetSetup widgets_;
-  PanoramaSetup panorama_;
+  SceneProjection projection_;
 };
 
 }  // namespace pv

@@ -17,13 +17,15 @@ std::string scene_structure(const Scene& scene) {
     s << "painted " << c.painted.enabled << ' ' << c.painted.attribute << '|' << c.painted.file << '\n';
   for (const Widget& w : scene.widgets)
     s << "widget " << static_cast<int>(w.type) << " parent " << w.parent << " chain " << w.chain << '\n';
-  if (scene.has_augmented) {  // what an AugmentedRenderer loads: the panorama, object movies, close-ups
+  s << "mode " << projection_mode_name(scene.mode) << '\n';
+  // An augmented scene: what an AugmentedRenderer loads (the panorama, object movies, close-ups).
+  if (scene.mode == ProjectionMode::Augmented) {
     const AugmentedScene& a = scene.augmented;
     s << "augmented " << a.panorama << ' ' << a.cylindrical << ' ' << a.vfov << '\n';
     for (const OmPlacement& p : a.placements) s << "om " << p.object_movie << ' ' << static_cast<int>(p.views) << '\n';
     for (const CloseUpSpec& c : a.close_ups) s << "close-up " << c.image << '\n';
   }
-  s << "panorama " << scene.has_panorama << ' ' << scene.panorama.keyframes.size() << '\n';
+  s << "panorama " << scene.panorama.keyframes.size() << '\n';
   return s.str();
 }
 

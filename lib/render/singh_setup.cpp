@@ -1,5 +1,7 @@
 #include "render/singh_setup.h"
 
+#include "render/scene_camera.h"
+
 namespace pv {
 namespace {
 
@@ -9,7 +11,7 @@ glm::vec4 dropoff_vector(const Dropoff& d) { return {d.intensity, d.radius, d.de
 
 PvSingh singh_uniforms(const Scene& scene) {
   PvSingh s{};
-  const float aspect = static_cast<float>(scene.output.width) / static_cast<float>(scene.output.height);
+  const float aspect = scene_aspect(scene);
   const int n = static_cast<int>(scene.cameras.size());
   for (int i = 0; i < n; ++i) {
     const ExploratoryCamera& e = scene.cameras[static_cast<size_t>(i)];

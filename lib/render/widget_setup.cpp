@@ -5,7 +5,7 @@
 
 #include "camera/widget_cameras.h"
 #include "core/error.h"
-#include "render/scene_renderer.h"
+#include "render/scene_camera.h"
 
 namespace pv {
 namespace {

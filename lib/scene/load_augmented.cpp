@@ -174,7 +174,7 @@ void read_augmented(JsonFields& root, Scene& scene, const std::filesystem::path&
       root.fail(other,
                 "cannot be combined with \"augmented_panorama\"; expected one of them: an augmented panorama draws a "
                 "panorama and object movies");
-  scene.has_augmented = true;
+  scene.mode = ProjectionMode::Augmented;
   AugmentedScene& a = scene.augmented;
   JsonFields f(*value, root.pointer("augmented_panorama"), root.file());
   a.panorama = read_input_file(f, "panorama", base_dir);

@@ -93,7 +93,7 @@ void read_panorama(JsonFields& root, Scene& scene) {
     }
   }
   f.finish();
-  scene.has_panorama = true;
+  scene.mode = ProjectionMode::Panorama;
   scene.camera = p.keyframes[p.keyframes.size() / 2];  // until the average camera replaces it (lighting, metadata)
 }
 

@@ -282,9 +282,10 @@ Scene parse_scene(const Json& document, const std::string& file, const std::file
   read_panorama(root, scene);
   read_augmented(root, scene, base_dir);
   scene.meshes = read_list<MeshItem>(root, "meshes", [&](JsonFields& f) { return read_mesh(f, base_dir); });
-  if (scene.meshes.empty() && !scene.has_augmented)
+  const bool augmented = scene.mode == ProjectionMode::Augmented;
+  if (scene.meshes.empty() && !augmented)
     root.fail("meshes", "expected an array of at least one mesh (or an \"augmented_panorama\")");
-  if (scene.has_augmented)
+  if (augmented)
     scene.lights.clear();
   else if (root.has("lights"))
     scene.lights = read_list<Light>(root, "lights", read_light);

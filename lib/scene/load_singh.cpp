@@ -109,6 +109,7 @@ void read_singh_cameras(JsonFields& root, Scene& scene, const std::filesystem::p
   scene.lighting = root.choice("lighting", "world", {"world", "blended"}) == "blended" ? SinghLighting::Blended
                                                                                        : SinghLighting::World;
   scene.camera = scene.cameras[static_cast<size_t>(scene.master)].camera;
+  scene.mode = ProjectionMode::Singh;
 }
 
 }  // namespace pv

@@ -133,6 +133,7 @@ void read_widgets(JsonFields& root, Scene& scene) {
               "cannot be combined with \"cameras\"; expected \"camera\": widgets blend with the default camera");
   if (!list->is_array() || list->empty() || list->size() > kMaxWidgets)
     root.fail("widgets", "expected an array of 1 to 15 widgets");
+  scene.mode = ProjectionMode::Widgets;
   std::vector<std::string> parent_ids, chain_ids;
   for (size_t i = 0; i < list->size(); ++i) {
     JsonFields f((*list)[i], json_pointer_append(root.pointer("widgets"), std::to_string(i)), root.file());

@@ -12,6 +12,7 @@
 #include "camera/camera.h"
 #include "scene/augmented_scene.h"
 #include "image/image.h"
+#include "scene/projection_mode.h"
 
 namespace pv {
 
@@ -129,16 +130,17 @@ enum class SinghLighting { World, Blended };
 struct Scene {
   std::string file;  // the scene file as given, for messages
   OutputSettings output;
+  // Which of the sections below the scene draws with, set once by the loader (projection_mode.h);
+  // the other sections stay empty.
+  ProjectionMode mode = ProjectionMode::Linear;
   LinearCamera camera;                     // the linear camera; with "cameras", the master one
-  std::vector<ExploratoryCamera> cameras;  // Singh's cameras (empty: one linear camera)
+  std::vector<ExploratoryCamera> cameras;  // Singh's cameras (mode Singh)
   int master = 0;                          // index into cameras
   BlendMode blend = BlendMode::Camera;     // Singh's interpolated camera, or blended points
   SinghLighting lighting = SinghLighting::World;
-  std::vector<Widget> widgets;  // the widgets paper's widgets over `camera` (the default camera)
-  bool has_panorama = false;    // "panorama": keyframe cameras instead of `camera`
-  PanoramaSettings panorama;
-  bool has_augmented = false;  // "augmented_panorama": a panorama with object movies, no meshes
-  AugmentedScene augmented;
+  std::vector<Widget> widgets;  // the widgets paper's widgets over `camera`, the default camera (mode Widgets)
+  PanoramaSettings panorama;    // keyframe cameras instead of `camera` (mode Panorama)
+  AugmentedScene augmented;     // a panorama with object movies, no meshes (mode Augmented)
   std::vector<MeshItem> meshes;
   std::vector<Light> lights;  // absent in the file: one headlight
   glm::vec3 ambient{0.08f};   // linear RGB

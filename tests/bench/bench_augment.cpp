@@ -45,7 +45,7 @@ Scene desk_scene() {
       std::filesystem::temp_directory_path() / (bench::quick() ? "pv_bench_augment_quick" : "pv_bench_augment");
   Scene s;
   s.file = "bench";
-  s.has_augmented = true;
+  s.mode = ProjectionMode::Augmented;
   s.output.width = bench::frame_width(1920);
   s.output.height = bench::frame_height(1080);
   AugmentedScene& a = s.augmented;

@@ -43,6 +43,7 @@ Scene dragon_singh8_scene(BlendMode blend) {
     e.directional = {true, 1.0f, 1.0f, 1.0f};
     scene.cameras.push_back(e);
   }
+  scene.mode = ProjectionMode::Singh;
   scene.blend = blend;
   return scene;
 }

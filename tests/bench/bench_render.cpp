@@ -115,7 +115,10 @@ void BM_WarmFrameSingh(benchmark::State& state) {
     e.directional = {true, 0.5f, 1.0f, 1.0f};
     scene.cameras.push_back(e);
   }
-  if (!scene.cameras.empty()) scene.camera = scene.cameras[0].camera;
+  if (!scene.cameras.empty()) {
+    scene.mode = ProjectionMode::Singh;
+    scene.camera = scene.cameras[0].camera;
+  }
   scene.blend = state.range(1) ? BlendMode::Points : BlendMode::Camera;
   time_warm_frames(state, scene, mesh);
 }
@@ -162,7 +165,7 @@ void BM_WarmFramePanorama(benchmark::State& state) {
   };
   scene.camera = arc(0.0f);
   if (state.range(0) > 0) {
-    scene.has_panorama = true;
+    scene.mode = ProjectionMode::Panorama;
     for (int i = 0; i < state.range(0); ++i)
       scene.panorama.keyframes.push_back(arc(-75.0f + 15.0f * static_cast<float>(i)));
   }

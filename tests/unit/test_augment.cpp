@@ -31,7 +31,7 @@ std::filesystem::path temp_folder(const std::string& name) {
 pv::Scene flat_scene(const std::filesystem::path& dir, float grey) {
   pv::Scene s;
   s.file = "test.json";
-  s.has_augmented = true;
+  s.mode = pv::ProjectionMode::Augmented;
   s.output.width = 320;
   s.output.height = 240;
   s.augmented.panorama = pv_test::write_flat_panorama(dir / "flat.exr", grey);
@@ -282,7 +282,7 @@ TEST(AugmentHop, EndsOnTheCloseUpAndStartsWithoutIt) {
   pv::write_image(pv::dewarp_cpu(pano, truth), dir / "close.exr", pv::ImageFormat::Exr, 32, {});
   pv::Scene scene;
   scene.file = "hop.json";
-  scene.has_augmented = true;
+  scene.mode = pv::ProjectionMode::Augmented;
   scene.output.width = 480;
   scene.output.height = 360;
   scene.augmented.panorama = pv_test::kInteriorExr;

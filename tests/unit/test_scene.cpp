@@ -316,11 +316,30 @@ TEST(SceneWidgets, BadWidgetsAreRejectedWithTheirPointer) {
                   "cannot be combined");
 }
 
+// The loader chooses the projection mode once, from the section the scene has (the augmented
+// one: test_scene_augmented.cpp).
+TEST(SceneMode, EachSectionChoosesItsMode) {
+  const std::string sphere = R"("meshes": [{"procedural": "sphere"}])";
+  EXPECT_EQ(parse("{" + sphere + "}").mode, ProjectionMode::Linear);
+  EXPECT_EQ(parse("{" + sphere + R"(, "camera": {"eye": [0, 0, 4]}})").mode, ProjectionMode::Linear);
+  EXPECT_EQ(parse("{" + sphere + R"(, "cameras": [{}, {"eye": [1, 0, 5]}]})").mode, ProjectionMode::Singh);
+  EXPECT_EQ(
+      parse(
+          "{" + sphere +
+          R"(, "widgets": [{"type": "fisheye", "id": "f", "sphere": {"center": [0, 0, 0], "r_in": 0.2, "r_out": 0.4}}]})")
+          .mode,
+      ProjectionMode::Widgets);
+  EXPECT_EQ(parse("{" + sphere + R"(, "panorama": {"keyframes": [{"eye": [0, 0, 5]}, {"eye": [5, 0, 0]}]}})").mode,
+            ProjectionMode::Panorama);
+  EXPECT_EQ(projection_mode_name(ProjectionMode::Linear), "linear");
+  EXPECT_EQ(projection_mode_name(ProjectionMode::Augmented), "augmented");
+}
+
 TEST(ScenePanorama, KeyframesOrAPathLoad) {
   const Scene k = parse(
       R"({"meshes": [{"procedural": "sphere"}], "panorama": {"keyframes": [{"eye": [0, 0, 5]}, {"eye": [5, 0, 0]}],
     "occlusion": true, "blend": "paper", "r_out": 0.8, "r_in": 0.2, "destinations": [[-0.5, 0], [0.5, 0]]}})");
-  ASSERT_TRUE(k.has_panorama);
+  ASSERT_EQ(k.mode, ProjectionMode::Panorama);
   EXPECT_EQ(k.panorama.keyframes.size(), 2u);
   EXPECT_TRUE(k.panorama.occlusion && k.panorama.paper_blend);
   EXPECT_FLOAT_EQ(k.panorama.destinations[1].x, 0.5f);

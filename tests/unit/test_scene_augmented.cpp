@@ -101,7 +101,7 @@ void expect_point(const glm::dvec2& p, double x, double y) {
 
 TEST_F(AugmentedScene, GoodSceneLoadsEveryField) {
   const Scene s = parse(good());
-  EXPECT_TRUE(s.has_augmented);
+  EXPECT_EQ(s.mode, pv::ProjectionMode::Augmented);
   EXPECT_TRUE(s.meshes.empty());
   EXPECT_TRUE(s.lights.empty());
   const pv::AugmentedScene& a = s.augmented;
