@@ -1,6 +1,7 @@
 # Embeds the GLSL sources into the binary at build time (never loaded by path at run time).
 set(shader_entries
   projection_glsl=${CMAKE_CURRENT_SOURCE_DIR}/projection.glsl
+  frame_interface_glsl=${CMAKE_CURRENT_SOURCE_DIR}/frame_interface.glsl
   singh_glsl=${CMAKE_CURRENT_SOURCE_DIR}/singh.glsl
   widgets_glsl=${CMAKE_CURRENT_SOURCE_DIR}/widgets.glsl
   mesh_vert=${CMAKE_CURRENT_SOURCE_DIR}/mesh.vert
@@ -24,5 +25,5 @@ add_custom_command(
   VERBATIM)
 add_library(pv_shaders STATIC ${generated})
 target_include_directories(pv_shaders PUBLIC ${PROJECT_SOURCE_DIR}/lib)
-# The C++ twin (lib/camera/projection.h) #includes projection.glsl directly.
+# The C++ twin (lib/camera/projection.h) #includes projection.glsl and the other shared headers directly.
 target_include_directories(pv_shaders INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -7,13 +7,7 @@
 //   PV_OUT_WEIGHTS   locations 3..6, RGBA32F: the interpolated weights, four cameras each
 // PV_WIDGET_HARD: fragments of triangles that span a clipping widget's cut are discarded.
 
-layout(std140, binding = 0) uniform Frame {
-  PvCamera camera;
-  vec4 light_direction[8];
-  vec4 light_radiance[8];
-  vec4 ambient;
-  ivec4 counts;
-};
+// The block "Frame" (frame.camera, the lights): frame_interface.glsl.
 
 uniform vec4 base_color;  // linear RGB; a unused
 
@@ -50,21 +44,21 @@ void main() {
   if (clip_group.y - clip_group.x * clip_group.x > 1e-4f) discard;
 #endif
   vec3 n = normalize(world_normal);
-  vec3 to_eye = normalize(vec3(camera.eye) - shading_position);
+  vec3 to_eye = normalize(vec3(frame.camera.eye) - shading_position);
   // Two-sided: turn the normal towards the camera that draws this point (mirroring viewports flip
   // the winding; a widget's or Singh's camera may see the side the frame's camera does not).
   // In Singh's blended lighting that is the same test: dot(R n, R (e_b - p)) = dot(n, e_b - p).
   if (dot(n, facing_eye - world_position) < 0.0f) n = -n;
-  vec3 color = vec3(base_color) * vec3(ambient);
-  for (int i = 0; i < counts.x; ++i) {
-    vec3 l = vec3(light_direction[i]);
+  vec3 color = vec3(base_color) * vec3(frame.ambient);
+  for (int i = 0; i < frame.counts.x; ++i) {
+    vec3 l = vec3(frame.light_direction[i]);
     float diffuse = max(dot(n, l), 0.0f);
     float specular = diffuse > 0.0f ? pow(max(dot(n, normalize(l + to_eye)), 0.0f), 48.0f) : 0.0f;
-    color += vec3(light_radiance[i]) * (vec3(base_color) * diffuse + 0.08f * specular);
+    color += vec3(frame.light_radiance[i]) * (vec3(base_color) * diffuse + 0.08f * specular);
   }
   frag_color = vec4(color, 1.0f);
 #if PV_OUT_DEPTH
-  depth_bits = floatBitsToUint(dot(world_position - vec3(camera.eye), vec3(camera.forward)));
+  depth_bits = floatBitsToUint(dot(world_position - vec3(frame.camera.eye), vec3(frame.camera.forward)));
 #endif
 #if PV_OUT_DOMINANT
   dominant = 0;

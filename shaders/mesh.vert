@@ -7,16 +7,10 @@
 //   PV_SINGH_WEIGHTS    1 = pass the weights on (the fragment stage writes them or the dominant camera)
 //   PV_WIDGET_HARD      1 = pass each vertex's clipping group on (mesh.frag cuts mixed triangles)
 
-layout(std140, binding = 0) uniform Frame {
-  PvCamera camera;           // the linear camera of this frame (Singh: the master)
-  vec4 light_direction[8];   // world unit vectors towards each light; w unused
-  vec4 light_radiance[8];    // linear RGB color * intensity; w unused
-  vec4 ambient;              // linear RGB ambient term
-  ivec4 counts;              // x = number of lights in use
-};
+// The block "Frame" (frame.camera, the lights) and the attribute locations: frame_interface.glsl.
 
-layout(location = 0) in vec3 position;  // object space
-layout(location = 1) in vec3 normal;    // object space
+layout(location = PV_ATTRIB_POSITION) in vec3 position;  // object space
+layout(location = PV_ATTRIB_NORMAL) in vec3 normal;      // object space
 
 uniform mat4 model;          // object -> world
 uniform mat3 normal_matrix;  // inverse transpose of model's upper 3x3
@@ -27,20 +21,20 @@ out vec3 world_normal;
 out vec3 facing_eye;        // world: the eye two-sided shading turns the normal towards
 
 #if PV_SINGH  // attributes written by the compute pass
-layout(location = 2) in vec4 singh_clip;      // clip coordinates of Singh's blend
+layout(location = PV_ATTRIB_SINGH_CLIP) in vec4 singh_clip;  // clip coordinates of Singh's blend
 #if PV_SINGH_BLENDED_LIGHTING
-layout(location = 3) in vec4 blend_rotation;  // the vertex's blended rotation (quaternion)
+layout(location = PV_ATTRIB_BLEND_ROTATION) in vec4 blend_rotation;  // the vertex's blended rotation (quaternion)
 #endif
-layout(location = 4) in vec4 blend_eye;       // xyz = its blended eye (world)
+layout(location = PV_ATTRIB_BLEND_EYE) in vec4 blend_eye;  // xyz = its blended eye (world)
 #if PV_WIDGET_HARD
-layout(location = 9) in float hard_group;  // the clipping camera that draws the vertex (0 = none)
+layout(location = PV_ATTRIB_HARD_GROUP) in float hard_group;  // the clipping camera that draws the vertex (0 = none)
 centroid out vec2 clip_group;  // (g, g^2): interpolated, their variance is 0 only where all corners agree
 #endif
 #if PV_SINGH_WEIGHTS
-layout(location = 5) in vec4 weights0;  // w_0..w_3
-layout(location = 6) in vec4 weights1;  // w_4..w_7
-layout(location = 7) in vec4 weights2;  // w_8..w_11
-layout(location = 8) in vec4 weights3;  // w_12..w_15
+layout(location = PV_ATTRIB_WEIGHTS + 0) in vec4 weights0;  // w_0..w_3
+layout(location = PV_ATTRIB_WEIGHTS + 1) in vec4 weights1;  // w_4..w_7
+layout(location = PV_ATTRIB_WEIGHTS + 2) in vec4 weights2;  // w_8..w_11
+layout(location = PV_ATTRIB_WEIGHTS + 3) in vec4 weights3;  // w_12..w_15
 out vec4 singh_weights[4];
 #endif
 #endif
@@ -50,7 +44,7 @@ void main() {
   world_position = vec3(p);
   shading_position = world_position;
   world_normal = normal_matrix * normal;
-  facing_eye = vec3(camera.eye);
+  facing_eye = vec3(frame.camera.eye);
 #if PV_SINGH
   gl_Position = singh_clip;
   facing_eye = vec3(blend_eye);
@@ -60,7 +54,7 @@ void main() {
 #if PV_SINGH_BLENDED_LIGHTING
   // The vertex's frame as its blended camera sees it, moved to where the master sees it that way.
   world_normal = pv_blended_lighting_vector(blend_rotation, world_normal);
-  shading_position = vec3(camera.eye) + pv_blended_lighting_vector(blend_rotation, world_position - vec3(blend_eye));
+  shading_position = vec3(frame.camera.eye) + pv_blended_lighting_vector(blend_rotation, world_position - vec3(blend_eye));
 #endif
 #if PV_SINGH_WEIGHTS
   singh_weights[0] = weights0;
@@ -69,6 +63,6 @@ void main() {
   singh_weights[3] = weights3;
 #endif
 #else
-  gl_Position = pv_clip_from_world(camera, world_position);
+  gl_Position = pv_clip_from_world(frame.camera, world_position);
 #endif
 }

@@ -44,7 +44,7 @@ struct PvSingh {
 #else
 #define PV_SINGH_PARAM
 #define PV_SINGH_ARG
-layout(std140, binding = 1) uniform Singh {
+layout(std140, binding = PV_BINDING_SINGH) uniform Singh {
   PvSingh singh;
 };
 #endif

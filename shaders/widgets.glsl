@@ -26,7 +26,7 @@ struct PvWidgetBlock {
 #define PV_WIDGET_VOLUME(i) widgets.volumes[i]
 #define PV_WIDGET_PARENT(i) widgets.volumes[i].relation.x
 #else
-layout(std140, binding = 2) uniform Widgets {
+layout(std140, binding = PV_BINDING_WIDGETS) uniform Widgets {
   PvVolume volumes[PV_MAX_CAMERAS];
 };
 #define PV_WIDGETS_PARAM

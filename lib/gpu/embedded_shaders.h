@@ -4,8 +4,10 @@
 
 namespace pv::shaders {
 extern const char* const projection_glsl;  // shared projection math (also compiled as C++)
-extern const char* const singh_glsl;       // shared Singh blend math (also compiled as C++)
-extern const char* const widgets_glsl;     // shared widget volumes and weights (also compiled as C++)
+extern const char* const
+    frame_interface_glsl;               // the block Frame, light count, bindings, attribute locations (also C++)
+extern const char* const singh_glsl;    // shared Singh blend math (also compiled as C++)
+extern const char* const widgets_glsl;  // shared widget volumes and weights (also compiled as C++)
 extern const char* const mesh_vert;
 extern const char* const mesh_frag;
 extern const char* const singh_vertices_comp;  // Singh's per-vertex compute pass

@@ -10,15 +10,6 @@
 namespace pv {
 namespace {
 
-// Mirrors the std140 block "Frame" of shaders/mesh.vert and mesh.frag.
-struct FrameUniforms {
-  PvCamera camera;
-  glm::vec4 light_direction[kMaxLights];
-  glm::vec4 light_radiance[kMaxLights];
-  glm::vec4 ambient;
-  glm::ivec4 counts;
-};
-
 void check_gl(const GlApi& gl, const char* stage) {
   const GLenum error = gl.GetError();
   if (error != GL_NO_ERROR) throw RuntimeFailure(std::string("GL error ") + std::to_string(error) + " in " + stage);
@@ -94,7 +85,7 @@ const MeshRenderer::Programs& MeshRenderer::programs(const FrameRequest& request
 MeshRenderer::MeshRenderer(GlContext& context)
     : gl_(context.gl()), target_(context.gl()), feedback_target_(context.gl()) {
   gl_.CreateBuffers(1, &frame_ubo_);
-  gl_.NamedBufferData(frame_ubo_, sizeof(FrameUniforms), nullptr, GL_DYNAMIC_DRAW);
+  gl_.NamedBufferData(frame_ubo_, sizeof(PvFrame), nullptr, GL_DYNAMIC_DRAW);
   gl_.CreateBuffers(1, &singh_ubo_);
   set_singh(PvSingh{});
   check_gl(gl_, "renderer set-up");
@@ -133,9 +124,9 @@ int MeshRenderer::upload(const Mesh& mesh, const std::vector<PvWeights>& painted
   gl_.NamedBufferData(m.normals, mesh.normals.size() * sizeof(glm::vec3), mesh.normals.data(), GL_STATIC_DRAW);
   gl_.NamedBufferData(m.indices, mesh.indices.size() * sizeof(uint32_t), mesh.indices.data(), GL_STATIC_DRAW);
   gl_.CreateVertexArrays(1, &m.vao);
-  const GLuint sources[] = {m.positions, m.normals};
-  for (GLuint attrib = 0; attrib < 2; ++attrib) {
-    gl_.VertexArrayVertexBuffer(m.vao, attrib, sources[attrib], 0, sizeof(glm::vec3));
+  const GLuint sources[][2] = {{PV_ATTRIB_POSITION, m.positions}, {PV_ATTRIB_NORMAL, m.normals}};
+  for (const auto& [attrib, buffer] : sources) {
+    gl_.VertexArrayVertexBuffer(m.vao, attrib, buffer, 0, sizeof(glm::vec3));
     gl_.VertexArrayAttribFormat(m.vao, attrib, 3, GL_FLOAT, GL_FALSE, 0);
     gl_.VertexArrayAttribBinding(m.vao, attrib, attrib);
     gl_.EnableVertexArrayAttrib(m.vao, attrib);
@@ -196,17 +187,20 @@ void ensure_attribute_buffer(const GlApi& gl, GLuint vao, GLuint& buffer, GLsize
 
 void MeshRenderer::run_singh_pass(GpuMesh& m, const glm::mat4& model, GLuint compute, const FrameRequest& request) {
   const GLsizeiptr n = m.vertex_count;
-  ensure_attribute_buffer(gl_, m.vao, m.singh_clip, n * 16, 2, 1);
-  ensure_attribute_buffer(gl_, m.vao, m.singh_lighting, n * 32, 3, 2);  // rotation (blended lighting), facing eye
+  ensure_attribute_buffer(gl_, m.vao, m.singh_clip, n * 16, PV_ATTRIB_SINGH_CLIP, 1);
+  // The blended rotation (blended lighting), then the facing eye.
+  static_assert(PV_ATTRIB_BLEND_EYE == PV_ATTRIB_BLEND_ROTATION + 1, "one buffer holds both, interleaved");
+  ensure_attribute_buffer(gl_, m.vao, m.singh_lighting, n * 32, PV_ATTRIB_BLEND_ROTATION, 2);
   if (request.singh_weights || request.singh_dominant)
-    ensure_attribute_buffer(gl_, m.vao, m.singh_weights, n * 64, 5, 4);
-  if (use_widgets_ && !m.groups) {  // one float per vertex, attribute 9
+    ensure_attribute_buffer(gl_, m.vao, m.singh_weights, n * 64, PV_ATTRIB_WEIGHTS, 4);
+  if (use_widgets_ && !m.groups) {  // one float per vertex
+    constexpr GLuint group = PV_ATTRIB_HARD_GROUP;
     gl_.CreateBuffers(1, &m.groups);
     gl_.NamedBufferData(m.groups, n * 4, nullptr, GL_DYNAMIC_COPY);
-    gl_.VertexArrayVertexBuffer(m.vao, 9, m.groups, 0, sizeof(float));
-    gl_.VertexArrayAttribFormat(m.vao, 9, 1, GL_FLOAT, GL_FALSE, 0);
-    gl_.VertexArrayAttribBinding(m.vao, 9, 9);
-    gl_.EnableVertexArrayAttrib(m.vao, 9);
+    gl_.VertexArrayVertexBuffer(m.vao, group, m.groups, 0, sizeof(float));
+    gl_.VertexArrayAttribFormat(m.vao, group, 1, GL_FLOAT, GL_FALSE, 0);
+    gl_.VertexArrayAttribBinding(m.vao, group, group);
+    gl_.EnableVertexArrayAttrib(m.vao, group);
   }
   if (singh_options_.painted && !m.painted) {  // a mesh uploaded without paint paints 0
     const std::vector<PvWeights> zero(static_cast<size_t>(n), glsl::pv_zero_weights());
@@ -224,7 +218,7 @@ void MeshRenderer::run_singh_pass(GpuMesh& m, const glm::mat4& model, GLuint com
 }
 
 void MeshRenderer::set_frame_uniforms(const PvCamera& camera, const FrameLighting& lighting) {
-  FrameUniforms u{};
+  PvFrame u{};
   u.camera = camera;
   const int n = static_cast<int>(std::min<size_t>(lighting.lights.size(), kMaxLights));
   for (int i = 0; i < n; ++i) {
@@ -234,9 +228,9 @@ void MeshRenderer::set_frame_uniforms(const PvCamera& camera, const FrameLightin
   u.ambient = glm::vec4(lighting.ambient, 0.0f);
   u.counts = glm::ivec4(n, 0, 0, 0);
   gl_.NamedBufferSubData(frame_ubo_, 0, sizeof(u), &u);
-  gl_.BindBufferBase(GL_UNIFORM_BUFFER, 0, frame_ubo_);
-  gl_.BindBufferBase(GL_UNIFORM_BUFFER, 1, singh_ubo_);
-  if (widgets_ubo_) gl_.BindBufferBase(GL_UNIFORM_BUFFER, 2, widgets_ubo_);
+  gl_.BindBufferBase(GL_UNIFORM_BUFFER, PV_BINDING_FRAME, frame_ubo_);
+  gl_.BindBufferBase(GL_UNIFORM_BUFFER, PV_BINDING_SINGH, singh_ubo_);
+  if (widgets_ubo_) gl_.BindBufferBase(GL_UNIFORM_BUFFER, PV_BINDING_WIDGETS, widgets_ubo_);
 }
 
 void MeshRenderer::set_draw_uniforms(GLuint program, const glm::mat4& model, const glm::vec3& color) {

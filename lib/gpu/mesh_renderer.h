@@ -17,7 +17,7 @@
 
 namespace pv {
 
-inline constexpr int kMaxLights = 8;
+inline constexpr int kMaxLights = PV_MAX_LIGHTS;  // shaders/frame_interface.glsl
 
 struct DirectionalLight {
   glm::vec3 direction{0.0f, 0.0f, 1.0f};  // world unit vector towards the light

@@ -1,5 +1,7 @@
 #include "gpu/program.h"
 
+#include <iterator>
+
 #include "core/error.h"
 #include "gpu/embedded_shaders.h"
 
@@ -13,13 +15,15 @@ GLuint compile_stage(const GlApi& gl, GLenum stage, const char* body, const char
                          "\n",
                          shaders::projection_glsl,
                          "\n",
+                         shaders::frame_interface_glsl,
+                         "\n",
                          shaders::singh_glsl,
                          "\n",
                          shaders::widgets_glsl,
                          "\n#line 1 1\n",
                          body};
   const GLuint shader = gl.CreateShader(stage);
-  gl.ShaderSource(shader, 10, parts, nullptr);
+  gl.ShaderSource(shader, static_cast<GLsizei>(std::size(parts)), parts, nullptr);
   gl.CompileShader(shader);
   GLint ok = GL_FALSE;
   gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);

@@ -1,12 +1,17 @@
 // The offscreen GL path: each backend makes a 4.5 core context; the vertex program's positions
-// equal the CPU twin's; frames have the expected coverage, alpha, background and depth.
+// equal the CPU twin's; frames have the expected coverage, alpha, background and depth; the
+// block Frame and the attribute locations the driver reports are the ones C++ fills and binds.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstddef>
+#include <string>
 
 #include "camera/camera.h"
 #include "gpu/context.h"
+#include "gpu/embedded_shaders.h"
 #include "gpu/mesh_renderer.h"
+#include "gpu/program.h"
 #include "mesh/mesh.h"
 
 namespace pv {
@@ -99,6 +104,86 @@ TEST_P(GpuTest, RendersCoverageAlphaAndDepth) {
   EXPECT_GT(partial, 20);
   const double radius_px = 32.0 * (1.0 / std::sqrt(15.0)) / std::tan(glm::radians(22.5));
   EXPECT_NEAR(covered, M_PI * radius_px * radius_px, 0.05 * M_PI * radius_px * radius_px);
+}
+
+// mesh.vert and mesh.frag built with every Singh and widget input on (or all off: the linear camera).
+std::string mesh_defines(bool singh) {
+  const char* names[] = {
+      "PV_SINGH",       "PV_SINGH_BLENDED_LIGHTING", "PV_SINGH_WEIGHTS", "PV_OUT_WEIGHTS", "PV_WIDGETS",
+      "PV_WIDGET_HARD", "PV_SINGH_PAINTED",          "PV_OUT_DEPTH",     "PV_OUT_DOMINANT"};
+  std::string d;
+  for (int i = 0; i < 9; ++i) d += std::string("#define ") + names[i] + (singh && i < 6 ? " 1\n" : " 0\n");
+  return d + "#define PV_SINGH_COUNT 2\n#define PV_SINGH_BLEND 1\n";
+}
+
+// The std140 offsets GL gives the members of the block Frame are PvFrame's (frame_interface.glsl
+// compiled as C++): the buffer mesh_renderer.cpp uploads is read as the shaders declare it.
+TEST_P(GpuTest, FrameBlockLayoutIsPvFrame) {
+  auto context = create_gl_context(GetParam());
+  const GlApi& gl = context->gl();
+  const GLuint program = build_program(gl, shaders::mesh_vert, shaders::mesh_frag, {}, mesh_defines(false));
+  const GLuint block = gl.GetUniformBlockIndex(program, "Frame");
+  ASSERT_NE(block, GL_INVALID_INDEX);
+  GLint size = 0, binding = -1;
+  gl.GetActiveUniformBlockiv(program, block, GL_UNIFORM_BLOCK_DATA_SIZE, &size);
+  gl.GetActiveUniformBlockiv(program, block, GL_UNIFORM_BLOCK_BINDING, &binding);
+  EXPECT_EQ(size, static_cast<GLint>(sizeof(PvFrame)));
+  EXPECT_EQ(binding, PV_BINDING_FRAME);
+  struct Member {
+    const char* name;
+    size_t offset;
+    GLint array_stride;
+  };
+  const Member members[] = {
+      {"frame.camera.eye", offsetof(PvFrame, camera) + offsetof(PvCamera, eye), 0},
+      {"frame.camera.right", offsetof(PvFrame, camera) + offsetof(PvCamera, right), 0},
+      {"frame.camera.up", offsetof(PvFrame, camera) + offsetof(PvCamera, up), 0},
+      {"frame.camera.forward", offsetof(PvFrame, camera) + offsetof(PvCamera, forward), 0},
+      {"frame.camera.lens", offsetof(PvFrame, camera) + offsetof(PvCamera, lens), 0},
+      {"frame.camera.cop", offsetof(PvFrame, camera) + offsetof(PvCamera, cop), 0},
+      {"frame.camera.viewport", offsetof(PvFrame, camera) + offsetof(PvCamera, viewport), 0},
+      {"frame.camera.depth_range", offsetof(PvFrame, camera) + offsetof(PvCamera, depth_range), 0},
+      {"frame.light_direction[0]", offsetof(PvFrame, light_direction), 16},
+      {"frame.light_radiance[0]", offsetof(PvFrame, light_radiance), 16},
+      {"frame.ambient", offsetof(PvFrame, ambient), 0},
+      {"frame.counts", offsetof(PvFrame, counts), 0},
+  };
+  for (const Member& m : members) {
+    SCOPED_TRACE(m.name);
+    GLuint index = GL_INVALID_INDEX;
+    gl.GetUniformIndices(program, 1, &m.name, &index);
+    ASSERT_NE(index, GL_INVALID_INDEX);
+    GLint offset = -1, stride = -1, in_block = -1;
+    gl.GetActiveUniformsiv(program, 1, &index, GL_UNIFORM_OFFSET, &offset);
+    gl.GetActiveUniformsiv(program, 1, &index, GL_UNIFORM_ARRAY_STRIDE, &stride);
+    gl.GetActiveUniformsiv(program, 1, &index, GL_UNIFORM_BLOCK_INDEX, &in_block);
+    EXPECT_EQ(offset, static_cast<GLint>(m.offset));
+    EXPECT_EQ(stride, m.array_stride);
+    EXPECT_EQ(in_block, static_cast<GLint>(block));
+  }
+  GLint lights = 0;
+  const char* radiance = "frame.light_radiance[0]";
+  GLuint index = GL_INVALID_INDEX;
+  gl.GetUniformIndices(program, 1, &radiance, &index);
+  gl.GetActiveUniformsiv(program, 1, &index, GL_UNIFORM_SIZE, &lights);
+  EXPECT_EQ(lights, kMaxLights);
+  gl.DeleteProgram(program);
+}
+
+// The attribute locations GL reports are the ones mesh_renderer.cpp binds its buffers to.
+TEST_P(GpuTest, AttributeLocationsAreTheSharedOnes) {
+  auto context = create_gl_context(GetParam());
+  const GlApi& gl = context->gl();
+  const GLuint program = build_program(gl, shaders::mesh_vert, shaders::mesh_frag, {}, mesh_defines(true));
+  EXPECT_EQ(gl.GetAttribLocation(program, "position"), PV_ATTRIB_POSITION);
+  EXPECT_EQ(gl.GetAttribLocation(program, "normal"), PV_ATTRIB_NORMAL);
+  EXPECT_EQ(gl.GetAttribLocation(program, "singh_clip"), PV_ATTRIB_SINGH_CLIP);
+  EXPECT_EQ(gl.GetAttribLocation(program, "blend_rotation"), PV_ATTRIB_BLEND_ROTATION);
+  EXPECT_EQ(gl.GetAttribLocation(program, "blend_eye"), PV_ATTRIB_BLEND_EYE);
+  for (int k = 0; k < 4; ++k)
+    EXPECT_EQ(gl.GetAttribLocation(program, ("weights" + std::to_string(k)).c_str()), PV_ATTRIB_WEIGHTS + k);
+  EXPECT_EQ(gl.GetAttribLocation(program, "hard_group"), PV_ATTRIB_HARD_GROUP);
+  gl.DeleteProgram(program);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, GpuTest, ::testing::Values(Backend::Egl, Backend::OSMesa),
