@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "camera/lens.h"
+
 namespace pv {
 
 ViewBasis look_at_basis(const LinearCamera& camera) {
@@ -19,7 +21,7 @@ PvCamera make_gpu_camera(const LinearCamera& camera, float aspect, const Viewpor
   gpu.right = glm::vec4(basis.right, 0.0f);
   gpu.up = glm::vec4(basis.up, 0.0f);
   gpu.forward = glm::vec4(basis.forward, 0.0f);
-  const float zoom = 1.0f / std::tan(glm::radians(camera.fov_y) * 0.5f);
+  const float zoom = focal_from_fov(camera.fov_y);  // canonical units: 1 / tan(fov_y / 2)
   gpu.lens = glm::vec4(zoom, aspect, camera.near, camera.far);
   gpu.cop = glm::vec4(camera.cop, 0.0f, 0.0f);
   gpu.viewport = glm::vec4(viewport.sx, viewport.sy, viewport.tx, viewport.ty);

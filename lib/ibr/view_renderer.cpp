@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "camera/lens.h"
 #include "core/error.h"
 #include "core/input_file.h"
 #include "image/image_io.h"
@@ -137,7 +138,7 @@ ViewRenderer::ViewRenderer(const CaptureSettings& s, Backend backend) {
   rho_ = choose_radius(s, object.radius);
   fov_y_ = s.fov_y;
   frame_ = {object.center, kOrfToWorld[0], kOrfToWorld[2]};
-  intrinsics_.fy = intrinsics_.fx = 0.5 * s.height / std::tan(glm::radians(s.fov_y) / 2.0);
+  intrinsics_.fy = intrinsics_.fx = focal_from_fov(s.fov_y, double(s.height));
   intrinsics_.cx = 0.5 * (s.width - 1);
   intrinsics_.cy = 0.5 * (s.height - 1);
   intrinsics_.width = s.width;

@@ -2,6 +2,7 @@
 // centre and four corners mapped by the homography into the dewarped view, then to rays from C_P.
 #include <cmath>
 
+#include "camera/lens.h"
 #include "core/error.h"
 #include "pano/close_up.h"
 #include "pano/pano_mapping.h"
@@ -44,7 +45,7 @@ DewarpedView close_up_view(const CloseUp& c, const glm::dmat3& homography) {
   v.pan = angles.pan;
   v.tilt = angles.tilt;
   v.focal_px = d / mean_tan;
-  v.fov_y = glm::degrees(2.0 * std::atan(0.5 * height / v.focal_px));
+  v.fov_y = fov_from_focal(v.focal_px, double(height));
   v.width = width;
   v.height = height;
   return v;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "camera/lens.h"
 #include "core/error.h"
 #include "pano/pano_mapping.h"
 
@@ -30,7 +31,7 @@ void validate_view(const DewarpedView& v, const std::string& source) {
 
 double focal_length_px(const DewarpedView& v) {
   if (v.focal_px > 0.0) return v.focal_px;
-  return 0.5 * v.height / std::tan(glm::radians(v.fov_y) / 2.0);
+  return focal_from_fov(v.fov_y, double(v.height));
 }
 
 PinholeCamera view_camera(const DewarpedView& v) {

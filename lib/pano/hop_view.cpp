@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "camera/lens.h"
 #include "pano/close_up.h"
 
 namespace pv {
@@ -20,7 +21,7 @@ DewarpedView hop_view(const DewarpedView& from, const DewarpedView& close_up, do
   if (v.pan <= -180.0) v.pan += 360.0;
   v.tilt = (1.0 - t) * from.tilt + t * close_up.tilt;
   v.focal_px = (1.0 - t) * f0 + t * f1;
-  v.fov_y = glm::degrees(2.0 * std::atan(0.5 * from.height / v.focal_px));
+  v.fov_y = fov_from_focal(v.focal_px, double(from.height));
   return v;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "camera/camera.h"
+#include "camera/lens.h"
 
 namespace pv {
 namespace {
@@ -122,6 +123,16 @@ TEST(Projection, WorldToCameraLooksDownMinusZ) {
   const glm::mat4 m = world_to_camera_matrix(cam);
   expect_near(glm::vec3(m * glm::vec4(0, 0, 0, 1)), {0, 0, -5});
   expect_near(glm::vec3(m * glm::vec4(1, 2, 5, 1)), {1, 2, 0});
+}
+
+// One lens formula for every module: canonical zoom (PvCamera::lens.x) and pixels, and back.
+TEST(Lens, FocalLengthFromFovAndBack) {
+  EXPECT_FLOAT_EQ(focal_from_fov(90.0f), 1.0f);
+  EXPECT_NEAR(focal_from_fov(60.0, 480.0), 240.0 / std::tan(glm::radians(30.0)), 1e-9);
+  for (double fov : {5.0, 45.0, 90.0, 170.0}) EXPECT_NEAR(fov_from_focal(focal_from_fov(fov, 480.0), 480.0), fov, 1e-9);
+  LinearCamera c;
+  c.fov_y = 37.0f;
+  EXPECT_FLOAT_EQ(make_gpu_camera(c, 1.5f).lens.x, 1.0f / std::tan(glm::radians(18.5f)));
 }
 
 }  // namespace
