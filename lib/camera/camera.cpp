@@ -33,22 +33,11 @@ glm::vec3 project_point(const PvCamera& camera, glm::vec3 world) {
   return glsl::pv_screen_from_clip(glsl::pv_clip_from_world(camera, world));
 }
 
-glm::mat4 world_to_camera_matrix(const LinearCamera& camera) {
-  const ViewBasis b = look_at_basis(camera);
-  // Rows r, u, -f (camera looks down -z), translated by -eye.
-  glm::mat4 m(1.0f);
-  for (int col = 0; col < 3; ++col) {
-    m[col][0] = b.right[col];
-    m[col][1] = b.up[col];
-    m[col][2] = -b.forward[col];
-  }
-  m[3] = glm::vec4(-glm::dot(b.right, camera.eye), -glm::dot(b.up, camera.eye), glm::dot(b.forward, camera.eye), 1.0f);
-  return m;
-}
+namespace {
 
-glm::mat4 world_to_ndc_matrix(const PvCamera& c) {
-  // The same affine-then-divide steps as pv_clip_from_view, written as a matrix: clip = M * (p, 1).
-  glm::mat4 view(1.0f);
+// pv_view_point as a matrix: view = V * (p, 1), rows r, u, f translated by -eye.
+glm::mat4 view_matrix(const PvCamera& c) {
+  glm::mat4 view(1.0f);  // column-major: view[col][row]
   for (int col = 0; col < 3; ++col) {
     view[col][0] = c.right[col];
     view[col][1] = c.up[col];
@@ -57,18 +46,32 @@ glm::mat4 world_to_ndc_matrix(const PvCamera& c) {
   const glm::vec3 eye(c.eye);
   view[3] = glm::vec4(-glm::dot(glm::vec3(c.right), eye), -glm::dot(glm::vec3(c.up), eye),
                       -glm::dot(glm::vec3(c.forward), eye), 1.0f);
-  glm::mat4 proj(0.0f);  // column-major: proj[col][row]
-  const float n = c.lens.z, f = c.lens.w;
-  const float z0 = c.depth_range.x, dz = c.depth_range.y - c.depth_range.x;
-  proj[0][0] = c.viewport.x * c.lens.x / c.lens.y;
-  proj[1][1] = c.viewport.y * c.lens.x;
-  proj[2][0] = c.viewport.x * c.cop.x + c.viewport.z;
-  proj[2][1] = c.viewport.y * c.cop.y + c.viewport.w;
-  // z_s * w = z0 * w + dz * f/(f-n) * (w - n), as in the shader (there mapped to 2 z_s - 1).
-  proj[2][2] = z0 + dz * f / (f - n);
-  proj[3][2] = -dz * f * n / (f - n);
-  proj[2][3] = 1.0f;
-  return proj * view;
+  return view;
+}
+
+}  // namespace
+
+glm::mat4 world_to_camera_matrix(const LinearCamera& camera) {
+  // OpenEXR's camera looks down -z: pv_view_point's rows r, u and -f.
+  glm::mat4 m = view_matrix(make_gpu_camera(camera, 1.0f));
+  for (int col = 0; col < 4; ++col) m[col][2] = -m[col][2];
+  return m;
+}
+
+glm::mat4 world_to_ndc_matrix(const PvCamera& c) {
+  // pv_clip_from_view, the one projection, is affine in the view point: its matrix has the image
+  // of the view origin as last column and the images of the unit axes, less that, as the others.
+  const glm::vec4 origin = glsl::pv_clip_from_view(c, glm::vec3(0.0f));
+  glm::mat4 proj(0.0f);
+  for (int col = 0; col < 3; ++col) {
+    glm::vec3 axis(0.0f);
+    axis[col] = 1.0f;
+    proj[col] = glsl::pv_clip_from_view(c, axis) - origin;
+  }
+  proj[3] = origin;
+  // Its clip z is (2 z_s - 1) w for GL; the metadata's divide gives z_s itself: z := (z + w) / 2.
+  for (int col = 0; col < 4; ++col) proj[col][2] = 0.5f * (proj[col][2] + proj[col][3]);
+  return proj * view_matrix(c);
 }
 
 }  // namespace pv

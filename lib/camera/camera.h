@@ -39,7 +39,8 @@ PvCamera make_gpu_camera(const LinearCamera& camera, float aspect, const Viewpor
 // Canonical screen position (x_s, y_s in [-1, 1], z_s in [0, 1]) of a world point.
 glm::vec3 project_point(const PvCamera& camera, glm::vec3 world);
 
-// Matrices for image metadata. world_to_camera: OpenEXR's convention (camera looks down -z);
+// Matrices for image metadata, from the projection of projection.glsl (pv_view_point, then
+// pv_clip_from_view). world_to_camera: OpenEXR's convention (camera looks down -z);
 // world_to_ndc: world -> canonical screen x_s, y_s and z_s (after the divide by w).
 glm::mat4 world_to_camera_matrix(const LinearCamera& camera);
 glm::mat4 world_to_ndc_matrix(const PvCamera& camera);
