@@ -11,7 +11,9 @@
 
 #include "core/error.h"
 
-// The same math as shaders/singh.glsl, reorganised for many points: one block of points at a time,
+// The same math as shaders/singh.glsl and projection.glsl, copied by hand and reorganised for many
+// points (the one place outside shaders/ that rewrites their formulas; each copy below names its
+// original): one block of points at a time,
 // each quantity an array over the block (structure of arrays), cameras in the outer loop and points
 // in the inner one, so that every per-camera branch and constant leaves the inner loop and the
 // compiler can vectorise it. Every operation is the GLSL's, in the GLSL's order (GLM's dot sums
@@ -67,6 +69,7 @@ inline float power(float t, float k) {
 }
 
 // w += I * pv_dropoff(d, R, k) over the block; falloff = (I, R, k, on).
+// Copy of pv_dropoff (shaders/singh.glsl), pow as power<P>.
 template <Power P>
 void add_dropoff(float* w, const float* d, glm::vec4 falloff) {
   const float intensity = falloff.x, radius = falloff.y, decay = falloff.z;
@@ -92,14 +95,14 @@ void add_dropoff(float* w, const float* d, glm::vec4 falloff) {
   }
 }
 
-// Raw weight of camera i over the block (pv_raw_weight); painted: the block's first point's
-// painted values, or null.
+// Raw weight of camera i over the block; painted: the block's first point's painted values, or null.
+// Copy of pv_raw_weight and pv_raw_weight_with (shaders/singh.glsl).
 void raw_weights(Block& b, const PvCamera& c, const PvInfluence& f, int i, const PvWeights* painted, int m) {
   float* w = b.w[i];
   const float base = f.center.w;
   for (int j = 0; j < kBlock; ++j) w[j] = base;
   if (f.positional.w > 0.5f) {
-    // length(p - center)
+    // length(p - center): pv_raw_weight_with's positional term (shaders/singh.glsl)
     const float cx = f.center.x, cy = f.center.y, cz = f.center.z;
     for (int j = 0; j < kBlock; ++j) {
       const float dx = b.px[j] - cx, dy = b.py[j] - cy, dz = b.pz[j] - cz;
@@ -108,8 +111,8 @@ void raw_weights(Block& b, const PvCamera& c, const PvInfluence& f, int i, const
     add_dropoff(w, b.d, f.positional);
   }
   if (f.directional.w > 0.5f) {
-    // pv_directional_u of pv_view_point; behind the camera (depth <= 0) no directional weight:
-    // an infinite u gives a drop-off of 0.
+    // pv_directional_u (shaders/singh.glsl) of pv_view_point (shaders/projection.glsl); behind the
+    // camera (depth <= 0) no directional weight, as pv_raw_weight_with: an infinite u gives a drop-off of 0.
     const float ex = c.eye.x, ey = c.eye.y, ez = c.eye.z;
     const float rx = c.right.x, ry = c.right.y, rz = c.right.z;
     const float ux = c.up.x, uy = c.up.y, uz = c.up.z;
@@ -132,7 +135,8 @@ void raw_weights(Block& b, const PvCamera& c, const PvInfluence& f, int i, const
   }
 }
 
-// pv_normalize_weights over the block: w_i / sum, or the master alone when the sum is below 1e-6.
+// w_i / sum over the block, or the master alone when the sum is below 1e-6.
+// Copy of pv_normalize_weights (shaders/singh.glsl).
 void normalize_weights(Block& b, int n, int master) {
   for (int j = 0; j < kBlock; ++j) b.sum[j] = 0.0f;
   for (int i = 0; i < n; ++i)
@@ -146,8 +150,9 @@ void normalize_weights(Block& b, int n, int master) {
   }
 }
 
-// Canonical screen position of the block's points under camera c (pv_screen_from_clip of
-// pv_clip_from_world), times the weight `weight` (null: 1) and added to s (set when add is false).
+// Canonical screen position of the block's points under camera c, times the weight `weight`
+// (null: 1) and added to s (set when add is false). Copy of pv_view_point, pv_clip_from_view and
+// pv_screen_from_clip (shaders/projection.glsl).
 void add_camera_screen(Block& b, const PvCamera& c, const float* weight, bool add) {
   const float ex = c.eye.x, ey = c.eye.y, ez = c.eye.z;
   const float rx = c.right.x, ry = c.right.y, rz = c.right.z;
@@ -178,8 +183,9 @@ void add_camera_screen(Block& b, const PvCamera& c, const float* weight, bool ad
   }
 }
 
-// pv_blend_points: screen positions averaged with the weights, then through the point blend's
-// clip position (w = 1) back to the screen, as the vertex program does.
+// Screen positions averaged with the weights, then through the point blend's clip position (w = 1)
+// back to the screen, as the vertex program does. Copy of pv_blend_points and the points branch of
+// pv_singh_clip_weighted (shaders/singh.glsl).
 void blend_points(Block& b, const PvSingh& singh, glm::vec3* out, int m) {
   for (int j = 0; j < kBlock; ++j) b.sx[j] = b.sy[j] = b.sz[j] = 0.0f;
   for (int i = 0; i < singh.setup.x; ++i) add_camera_screen(b, singh.cameras[i], b.w[i], true);
@@ -187,7 +193,9 @@ void blend_points(Block& b, const PvSingh& singh, glm::vec3* out, int m) {
     out[j] = glsl::pv_screen_from_clip(glm::vec4(b.sx[j], b.sy[j], 2.0f * b.sz[j] - 1.0f, 1.0f));
 }
 
-// pv_blend_cameras' sums over the block, then each point through its blended camera.
+// The blended camera's sums over the block, then each point through its blended camera. Copy of
+// pv_dominant_rotation, pv_blend_rotation and pv_blend_cameras (shaders/singh.glsl); the
+// projection after them calls the shared functions themselves.
 void blend_cameras(Block& b, const PvSingh& singh, glm::vec3* out, int m) {
   float* sums[] = {b.ex,  b.ey,  b.ez,  b.zoom, b.near, b.far, b.copx, b.copy, b.vsx,
                    b.vsy, b.vtx, b.vty, b.z0,   b.z1,   b.qx,  b.qy,   b.qz,   b.qw};
@@ -245,13 +253,24 @@ void blend_cameras(Block& b, const PvSingh& singh, glm::vec3* out, int m) {
 struct Job {
   const PvCamera& linear;
   const PvSingh& singh;
+  const PvWidgetBlock* widgets;  // null: Singh's influences weigh the cameras
   std::span<const glm::vec3> world;
   std::span<const PvWeights> painted;
   std::span<glm::vec3> screen;
   std::span<PvWeights> weights;
 };
 
-// Points [begin, begin + m), m <= kBlock.
+// The widgets' weights of the block's points (padding included): pv_widget_weights itself
+// (shaders/widgets.glsl, through pv::glsl), per point, not copied.
+void widget_weights(Block& b, const PvSingh& singh, const PvWidgetBlock& widgets) {
+  for (int j = 0; j < kBlock; ++j) {
+    const PvWeights w = glsl::pv_widget_weights(singh, widgets, glm::vec3(b.px[j], b.py[j], b.pz[j]));
+    for (int i = 0; i < singh.setup.x; ++i) b.w[i][j] = glsl::pv_weight_at(w, i);
+  }
+}
+
+// Points [begin, begin + m), m <= kBlock. The per-point original is pv_singh_clip (or, with
+// widgets, pv_singh_clip_weighted of pv_widget_weights) and pv_screen_from_clip.
 void project_block(const Job& job, Block& b, std::size_t begin, int m) {
   for (int j = 0; j < kBlock; ++j) {
     const glm::vec3 p = job.world[begin + static_cast<std::size_t>(std::min(j, m - 1))];  // pad: last point
@@ -264,9 +283,13 @@ void project_block(const Job& job, Block& b, std::size_t begin, int m) {
     add_camera_screen(b, job.linear, nullptr, false);
     for (int j = 0; j < m; ++j) out[j] = glm::vec3(b.sx[j], b.sy[j], b.sz[j]);
   } else {
-    const PvWeights* painted = job.painted.empty() ? nullptr : job.painted.data() + begin;
-    for (int i = 0; i < n; ++i) raw_weights(b, job.singh.cameras[i], job.singh.influences[i], i, painted, m);
-    normalize_weights(b, n, master);
+    if (job.widgets != nullptr) {
+      widget_weights(b, job.singh, *job.widgets);
+    } else {  // pv_singh_weights (shaders/singh.glsl)
+      const PvWeights* painted = job.painted.empty() ? nullptr : job.painted.data() + begin;
+      for (int i = 0; i < n; ++i) raw_weights(b, job.singh.cameras[i], job.singh.influences[i], i, painted, m);
+      normalize_weights(b, n, master);
+    }
     if (job.singh.setup.z == 0)
       blend_cameras(b, job.singh, out, m);
     else
@@ -293,16 +316,11 @@ void check_size(std::size_t size, std::size_t points, const char* what) {
                          std::to_string(points) + " points");
 }
 
-}  // namespace
-
-void project_points(const PvCamera& linear, const PvSingh& singh, std::span<const glm::vec3> world,
-                    std::span<const PvWeights> painted, std::span<glm::vec3> screen_out,
-                    std::span<PvWeights> weights_out, unsigned threads) {
-  const std::size_t count = world.size();
-  check_size(screen_out.size(), count, "screen_out");
-  if (!painted.empty()) check_size(painted.size(), count, "painted");
-  if (!weights_out.empty()) check_size(weights_out.size(), count, "weights_out");
-  const Job job{linear, singh, world, painted, screen_out, weights_out};
+void run(const Job& job, unsigned threads) {
+  const std::size_t count = job.world.size();
+  check_size(job.screen.size(), count, "screen_out");
+  if (!job.painted.empty()) check_size(job.painted.size(), count, "painted");
+  if (!job.weights.empty()) check_size(job.weights.size(), count, "weights_out");
 
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t chunks = (count + kChunk - 1) / kChunk;
@@ -320,6 +338,19 @@ void project_points(const PvCamera& linear, const PvSingh& singh, std::span<cons
     for (unsigned t = 1; t < threads; ++t) helpers.emplace_back(work);
     work();
   }
+}
+
+}  // namespace
+
+void project_points(const PvCamera& linear, const PvSingh& singh, std::span<const glm::vec3> world,
+                    std::span<const PvWeights> painted, std::span<glm::vec3> screen_out,
+                    std::span<PvWeights> weights_out, unsigned threads) {
+  run(Job{linear, singh, nullptr, world, painted, screen_out, weights_out}, threads);
+}
+
+void project_points(const PvSingh& singh, const PvWidgetBlock& widgets, std::span<const glm::vec3> world,
+                    std::span<glm::vec3> screen_out, std::span<PvWeights> weights_out, unsigned threads) {
+  run(Job{singh.cameras[0], singh, &widgets, world, {}, screen_out, weights_out}, threads);
 }
 
 }  // namespace pv

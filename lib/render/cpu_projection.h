@@ -1,5 +1,8 @@
-// polyview render: the CPU twin of the vertex program for many points at once — Singh's blend
-// (shaders/singh.glsl) or the linear camera, batched by blocks of points, threaded over chunks.
+// polyview render: the CPU twin of the vertex program for many points at once — the linear camera,
+// Singh's blend (shaders/singh.glsl; keyframe panoramas through its painted values) or the widgets'
+// (shaders/widgets.glsl), batched by blocks of points, threaded over chunks. The batch form is a
+// hand-vectorised copy of the shared GLSL (each copied formula names its original in
+// cpu_projection.cpp); tests/unit/test_cpu_projection.cpp holds it to the shared-source twin.
 #pragma once
 
 #include <span>
@@ -25,5 +28,12 @@ namespace pv {
 void project_points(const PvCamera& linear, const PvSingh& singh, std::span<const glm::vec3> world,
                     std::span<const PvWeights> painted, std::span<glm::vec3> screen_out,
                     std::span<PvWeights> weights_out = {}, unsigned threads = 0);
+
+// The widgets' projection: as above, with each point's weights pv_widget_weights(singh, widgets, p)
+// (shaders/widgets.glsl, taken per point from the shared source) in place of Singh's influences,
+// blended as singh.setup.z says (the widgets' set-up blends points, eq. 4). Agrees with
+// pv_singh_clip_weighted of those weights as project_points does with pv_singh_clip.
+void project_points(const PvSingh& singh, const PvWidgetBlock& widgets, std::span<const glm::vec3> world,
+                    std::span<glm::vec3> screen_out, std::span<PvWeights> weights_out = {}, unsigned threads = 0);
 
 }  // namespace pv

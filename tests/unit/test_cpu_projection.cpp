@@ -1,6 +1,8 @@
-// The batch CPU twin (render/cpu_projection.h) against the per-point twin (shaders/singh.glsl
-// through pv::glsl): random setups of 1..16 cameras in both blend modes, random influences and
-// decays, painted values, points behind cameras, the master fallback, the linear camera, threads.
+// The batch CPU twin (render/cpu_projection.h) against the per-point twin (shaders/singh.glsl and
+// widgets.glsl through pv::glsl), for every projection mode: random Singh setups of 1..16 cameras
+// in both blend modes, random influences and decays, painted values, points behind cameras, the
+// master fallback, the linear camera, threads; random widget rigs (nested, soft and hard spheres
+// and boxes); keyframe panoramas as panorama_setup builds them on a sphere.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,7 +13,10 @@
 
 #include "camera/singh.h"
 #include "core/error.h"
+#include "mesh/mesh.h"
 #include "render/cpu_projection.h"
+#include "render/panorama_setup.h"
+#include "scene/scene.h"
 
 namespace pv {
 namespace {
@@ -105,50 +110,60 @@ float screen_error(glm::vec3 got, glm::vec3 want) {
 
 struct Comparison {
   size_t near_image = 0, off_image = 0, ill_conditioned = 0, fallbacks = 0;
+  size_t blended = 0;  // points no camera has alone (weights of two or more cameras)
   float max_near_error = 0.0f, max_off_error = 0.0f, max_weight_error = 0.0f;
   void add(const Comparison& c) {
     near_image += c.near_image, off_image += c.off_image, ill_conditioned += c.ill_conditioned;
-    fallbacks += c.fallbacks;
+    fallbacks += c.fallbacks, blended += c.blended;
     max_near_error = std::max(max_near_error, c.max_near_error);
     max_off_error = std::max(max_off_error, c.max_off_error);
     max_weight_error = std::max(max_weight_error, c.max_weight_error);
   }
 };
 
-// The smallest |depth| a screen position of p divides by: the blended camera's, or in `points`
-// mode every camera's.
-float smallest_depth(const PvSingh& singh, const PvCamera& linear, glm::vec3 p, const PvWeights& paint) {
+// The smallest |depth| a screen position of p divides by: the blended camera's (weights w), or in
+// `points` mode every camera's.
+float smallest_depth(const PvSingh& singh, const PvCamera& linear, glm::vec3 p, const PvWeights& w) {
   if (singh.setup.x == 0) return std::abs(glsl::pv_clip_from_world(linear, p).w);
-  if (singh.setup.z == 0) return std::abs(glsl::pv_singh_clip(singh, p, paint).w);
+  if (singh.setup.z == 0) return std::abs(glsl::pv_singh_clip_weighted(singh, w, p).w);
   float depth = INFINITY;
   for (int i = 0; i < singh.setup.x; ++i) depth = std::min(depth, std::abs(glsl::pv_view_point(singh.cameras[i], p).z));
   return depth;
 }
 
-// Runs project_points and compares every point with the per-point twin. A point within 1e-3 of
-// a depth-0 plane it is divided by is ill-conditioned (rounding could flip the sign of its
-// depth): counted, not compared.
+// Runs project_points (with `widgets`: their overload) and compares every point with the per-point
+// twin. A point within 1e-3 of a depth-0 plane it is divided by is ill-conditioned (rounding could
+// flip the sign of its depth): counted, not compared.
 Comparison compare(const PvSingh& singh, const std::vector<glm::vec3>& points, const std::vector<PvWeights>& painted,
-                   unsigned threads = 1) {
+                   unsigned threads = 1, const PvWidgetBlock* widgets = nullptr) {
   const PvCamera linear = singh.cameras[0];
   std::vector<glm::vec3> screen(points.size());
   std::vector<PvWeights> weights(points.size());
-  project_points(linear, singh, points, painted, screen, weights, threads);
+  if (widgets != nullptr)
+    project_points(singh, *widgets, points, screen, weights, threads);
+  else
+    project_points(linear, singh, points, painted, screen, weights, threads);
   Comparison c;
   for (size_t j = 0; j < points.size(); ++j) {
     const glm::vec3 p = points[j];
     const PvWeights paint = painted.empty() ? glsl::pv_zero_weights() : painted[j];
-    const glm::vec3 want = singh.setup.x == 0 ? glsl::pv_screen_from_clip(glsl::pv_clip_from_world(linear, p))
-                                              : glsl::pv_screen_from_clip(glsl::pv_singh_clip(singh, p, paint));
-    const PvWeights want_w = glsl::pv_singh_weights(singh, p, paint);
+    // pv_singh_clip is pv_singh_clip_weighted of pv_singh_weights; the widgets' weights replace those.
+    const PvWeights want_w =
+        widgets != nullptr ? glsl::pv_widget_weights(singh, *widgets, p) : glsl::pv_singh_weights(singh, p, paint);
+    const glm::vec3 want = singh.setup.x == 0
+                               ? glsl::pv_screen_from_clip(glsl::pv_clip_from_world(linear, p))
+                               : glsl::pv_screen_from_clip(glsl::pv_singh_clip_weighted(singh, want_w, p));
+    int weighing = 0;
+    for (int i = 0; i < singh.setup.x; ++i) weighing += glsl::pv_weight_at(want_w, i) > 0.0f;
+    if (weighing > 1) ++c.blended;
     for (int i = 0; i < kMaxCameras; ++i)
       c.max_weight_error =
           std::max(c.max_weight_error, std::abs(glsl::pv_weight_at(weights[j], i) - glsl::pv_weight_at(want_w, i)));
     float sum = 0.0f;
     for (int i = 0; i < singh.setup.x; ++i)
       sum += glsl::pv_raw_weight(singh.cameras[i], singh.influences[i], p, glsl::pv_weight_at(paint, i));
-    if (singh.setup.x > 0 && sum < 1e-6f) ++c.fallbacks;
-    if (smallest_depth(singh, linear, p, paint) < 1e-3f) {
+    if (widgets == nullptr && singh.setup.x > 0 && sum < 1e-6f) ++c.fallbacks;
+    if (smallest_depth(singh, linear, p, want_w) < 1e-3f) {
       ++c.ill_conditioned;
       continue;
     }
@@ -171,9 +186,46 @@ Comparison compare(const PvSingh& singh, const std::vector<glm::vec3>& points, c
 void report(const char* what, const Comparison& c) {
   std::printf(
       "%s: %zu points near the image (max error %.3g), %zu off it (max error / M^2 %.3g), %zu ill-conditioned, "
-      "%zu master fallbacks, max weight error %.3g\n",
-      what, c.near_image, c.max_near_error, c.off_image, c.max_off_error, c.ill_conditioned, c.fallbacks,
+      "%zu master fallbacks, %zu blended, max weight error %.3g\n",
+      what, c.near_image, c.max_near_error, c.off_image, c.max_off_error, c.ill_conditioned, c.fallbacks, c.blended,
       c.max_weight_error);
+}
+
+// A random unit vector.
+glm::vec3 random_direction(Random& r) {
+  glm::vec3 v;
+  do v = r.vec3(-1.0f, 1.0f);
+  while (glm::length(v) < 0.2f || glm::length(v) > 1.0f);
+  return glm::normalize(v);
+}
+
+// Random widget volumes over a rig of n cameras, camera 0 the default camera and 1..n-1 the
+// widgets' local cameras, as widget_setup gives them to widgets.glsl: spheres and boxes (soft,
+// or hard: clipping), some nested in an earlier widget (parents come before children).
+PvWidgetBlock random_widgets(Random& r, int n) {
+  PvWidgetBlock block{};
+  for (int i = 1; i < n; ++i) {
+    PvVolume& v = block.volumes[i];
+    const bool box = r.chance(0.5f);
+    v.center = glm::vec4(r.vec3(-2.0f, 2.0f), box ? 2.0f : 1.0f);
+    if (box) {
+      const glm::vec3 x = random_direction(r);
+      glm::vec3 y;
+      do y = glm::cross(x, random_direction(r));
+      while (glm::length(y) < 0.2f);
+      y = glm::normalize(y);
+      v.axis_x = glm::vec4(x, r.uniform(0.2f, 1.2f));
+      v.axis_y = glm::vec4(y, r.uniform(0.2f, 1.2f));
+      v.axis_z = glm::vec4(glm::cross(x, y), r.uniform(0.2f, 1.2f));
+      const bool hard = r.chance(0.3f);
+      v.radii = glm::vec4(0.0f, 0.0f, hard ? 0.0f : r.uniform(0.05f, 1.0f), hard ? 1.0f : 0.0f);
+    } else {
+      const float inner = r.uniform(0.0f, 1.0f);
+      v.radii = glm::vec4(inner, inner + r.uniform(0.1f, 1.5f), 0.0f, 0.0f);
+    }
+    v.relation = glm::ivec4(r.chance(0.4f) ? r.integer(0, i - 1) : 0, 0, 0, 0);
+  }
+  return block;
 }
 
 TEST(CpuProjection, MatchesThePerPointTwinOnRandomSetups) {
@@ -250,6 +302,87 @@ TEST(CpuProjection, ThreadsGiveTheSameResult) {
     for (size_t j = 0; j < points.size(); ++j) ASSERT_EQ(one[j], four[j]) << "point " << j;
     report("threads", compare(singh, points, painted, 3));
   }
+}
+
+// The widgets' overload: random rigs of 2..16 cameras (the widgets' set-up blends points; the
+// camera blend is checked too), their weights exactly pv_widget_weights', the positions within the
+// tolerance of pv_singh_clip_weighted's.
+TEST(CpuProjection, WidgetsMatchThePerPointTwinOnRandomRigs) {
+  Random r(20261221);
+  Comparison total;
+  for (int blend = 0; blend <= 1; ++blend) {
+    for (int n = 2; n <= kMaxCameras; ++n) {
+      for (int trial = 0; trial < 4; ++trial) {
+        SCOPED_TRACE(testing::Message() << "blend " << blend << ", " << n << " cameras, trial " << trial);
+        PvSingh singh = random_setup(r, n, blend);
+        singh.setup.y = 0;  // the default camera is the master
+        const PvWidgetBlock widgets = random_widgets(r, n);
+        const std::vector<glm::vec3> points = random_points(r, 500 + static_cast<size_t>(r.integer(0, 63)));
+        const Comparison c = compare(singh, points, {}, 1, &widgets);
+        EXPECT_EQ(c.max_weight_error, 0.0f);  // the shared source's own weights
+        total.add(c);
+      }
+    }
+  }
+  report("widget rigs", total);
+  EXPECT_GT(total.near_image, 10000u);
+  EXPECT_GT(total.blended, total.near_image / 20);  // the volumes' fall-offs are crossed
+  EXPECT_LT(total.ill_conditioned, (total.near_image + total.off_image) / 100);
+  // Threads and chunks give the one-thread result.
+  PvSingh singh = random_setup(r, 6, 1);
+  singh.setup.y = 0;
+  const PvWidgetBlock widgets = random_widgets(r, 6);
+  const std::vector<glm::vec3> points = random_points(r, 50003);
+  std::vector<glm::vec3> one(points.size()), four(points.size());
+  project_points(singh, widgets, points, one, {}, 1);
+  project_points(singh, widgets, points, four, {}, 4);
+  for (size_t j = 0; j < points.size(); ++j) ASSERT_EQ(one[j], four[j]) << "point " << j;
+}
+
+// Keyframe panoramas as the renderer projects them: panorama_setup's shifted keyframe cameras and
+// per-vertex weights (Singh's painted values) for random rigs of 2..16 keyframes round a sphere,
+// continuous or paper blend, occlusion check on or off; the points blend the panorama draws with,
+// and the camera blend.
+TEST(CpuProjection, KeyframePanoramasMatchThePerPointTwin) {
+  Random r(5021);
+  const Mesh sphere = make_sphere(40, 20);
+  Comparison total;
+  for (int n = 2; n <= kMaxCameras; ++n) {
+    for (int trial = 0; trial < 2; ++trial) {
+      SCOPED_TRACE(testing::Message() << n << " keyframes, trial " << trial);
+      Scene scene;
+      scene.file = "random_panorama.json";
+      scene.output.width = 320;
+      scene.output.height = 200;
+      scene.meshes.push_back(MeshItem{});
+      for (int k = 0; k < n; ++k) {  // along an arc of 150 degrees, looking at the sphere
+        const float azimuth =
+            glm::radians(-75.0f + 150.0f * static_cast<float>(k) / static_cast<float>(n - 1) + r.uniform(-2.0f, 2.0f));
+        const float elevation = glm::radians(r.uniform(-25.0f, 25.0f));
+        LinearCamera c;
+        c.eye = r.uniform(3.0f, 5.0f) * glm::vec3(std::sin(azimuth) * std::cos(elevation), std::sin(elevation),
+                                                  std::cos(azimuth) * std::cos(elevation));
+        c.center = r.vec3(-0.3f, 0.3f);
+        c.fov_y = r.uniform(20.0f, 60.0f);
+        scene.panorama.keyframes.push_back(c);
+      }
+      scene.panorama.occlusion = r.chance(0.5f);
+      scene.panorama.paper_blend = r.chance(0.5f);
+      const PanoramaSetup setup = panorama_setup(scene, {sphere});
+      ASSERT_EQ(setup.singh.setup.z, 1);  // eq. 5c: a blend of points
+      for (int blend = 1; blend >= 0; --blend) {
+        PvSingh singh = setup.singh;
+        singh.setup.z = blend;
+        const Comparison c = compare(singh, sphere.positions, setup.weights[0]);
+        EXPECT_LE(c.max_weight_error, 1e-6f);
+        total.add(c);
+      }
+    }
+  }
+  report("keyframe panoramas", total);
+  EXPECT_GT(total.near_image, 20000u);
+  EXPECT_GT(total.blended, total.near_image / 20);  // vertices between two regions of interest
+  EXPECT_EQ(total.fallbacks, 0u);                   // every vertex's weights sum to 1
 }
 
 TEST(CpuProjection, SpanSizesMustMatch) {
