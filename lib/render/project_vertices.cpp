@@ -32,16 +32,6 @@ SceneProjection scene_projection(const Scene& scene, const std::vector<Mesh>& me
   return {w.singh.cameras[0], w.singh, true, w.widgets};
 }
 
-// The widgets' CPU twin, per point (widgets.glsl's weights, then eq. 4's blend of points).
-void project_widget_points(const SceneProjection& p, const std::vector<glm::vec3>& world,
-                           std::vector<glm::vec3>& screen, std::span<PvWeights> weights) {
-  for (size_t v = 0; v < world.size(); ++v) {
-    const PvWeights w = glsl::pv_widget_weights(p.singh, p.volumes, world[v]);
-    screen[v] = glsl::pv_screen_from_clip(glsl::pv_singh_clip_weighted(p.singh, w, world[v]));
-    if (!weights.empty()) weights[v] = w;
-  }
-}
-
 // Mesh m's vertices in world space and through the CPU twin (the vertex program's math, batched:
 // the linear camera, or Singh's blend; the widgets'), and each vertex's weights when asked for.
 ProjectedMesh project_mesh(const Scene& scene, const std::vector<Mesh>& meshes, size_t m,
@@ -59,7 +49,7 @@ ProjectedMesh project_mesh(const Scene& scene, const std::vector<Mesh>& meshes, 
     weights_out = *weights;
   }
   if (projection.widgets)
-    project_widget_points(projection, out.world, out.screen, weights_out);
+    project_points(projection.singh, projection.volumes, out.world, out.screen, weights_out);
   else
     project_points(projection.camera, projection.singh, out.world, painted, out.screen, weights_out);
   return out;
