@@ -35,7 +35,7 @@ int validate_augmented(const ValidateParams& p, const Scene& scene) {
       result = solve_srf(view_camera(dewarped_view(s.view)), {s.points[0], s.points[1], s.points[2], s.points[3]},
                          scene.file);
     } catch (const InputError& e) {
-      throw InputError(scene.file, at + "/points", e.message());
+      throw with_context(e, scene.file, at + "/points");
     }
     lines.push_back("  " + at + " \"" + s.id + "\": " + std::to_string(result.solutions.size()) +
                     " Necker solution(s)");

@@ -26,7 +26,7 @@ auto for_placement(const std::string& where, const std::string& scene_file, F f)
   try {
     return f();
   } catch (const InputError& e) {
-    throw InputError(e.file(), e.where(), e.message() + " (placement " + where + " of " + scene_file + ")");
+    throw with_context(e, "placement " + where + " of " + scene_file);
   }
 }
 
@@ -91,7 +91,7 @@ void AugmentedRenderer::set_scene(const Scene& scene) {
     try {
       result = solve_srf(view_camera(dewarped_view(s.view)), clicks, scene_.file);
     } catch (const InputError& e) {
-      throw InputError(scene_.file, at + "/points", e.message() + (e.where().empty() ? "" : " (" + e.where() + ")"));
+      throw with_context(e, scene_.file, at + "/points");
     }
     const auto chosen = std::find_if(result.solutions.begin(), result.solutions.end(),
                                      [&](const SrfSolution& x) { return x.right_handed != s.left_handed; });
@@ -121,7 +121,7 @@ void AugmentedRenderer::set_scene(const Scene& scene) {
     try {
       close_up_views_.push_back(close_up_view(close_ups_[i], close_up_homography(close_ups_[i], scene_.file)));
     } catch (const InputError& e) {
-      throw InputError(scene_.file, at + e.where(), e.message());
+      throw with_context(e, scene_.file, at);
     }
   }
   info_.view = dewarped_view(a.view);

@@ -67,6 +67,16 @@ InputError::InputError(std::string file, std::string where, std::string message)
       where_(std::move(where)),
       message_(std::move(message)) {}
 
+InputError with_context(const InputError& e, const std::string& context) {
+  return InputError(e.file(), e.where(), e.message() + " (" + context + ")");
+}
+
+InputError with_context(const InputError& e, const std::string& file, const std::string& where) {
+  if (!e.file().empty() && e.file() != file) return InputError(file, where, e.what());
+  if (!e.where().empty() && e.where().front() == '/') return InputError(file, where + e.where(), e.message());
+  return InputError(file, where, e.message() + (e.where().empty() ? "" : " (" + e.where() + ")"));
+}
+
 RuntimeFailure::RuntimeFailure(const std::string& message) : std::runtime_error(one_line(message)) {}
 
 }  // namespace pv

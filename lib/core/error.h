@@ -22,7 +22,20 @@ class InputError : public std::runtime_error {
   std::string file_, where_, message_;
 };
 
-// A failure that is not the input's fault (no GL context, disk full): retryable, exit code 1.
+// An error found deeper down, told with where it was reached from (pbrt-v4's Error(loc, ...)),
+// the one way every reader adds context. Two forms:
+// with_context(e, "mesh /meshes/0 of scene.json"): the error keeps its own file and place (they
+// say what is wrong) and gains what pulled that file in, in parentheses after the message.
+InputError with_context(const InputError& e, const std::string& context);
+// with_context(e, FILE, WHERE): the error is told at FILE's WHERE (the field that holds the data
+// it is about), its own place kept: a JSON pointer continues WHERE ("/view_points/2" ->
+// WHERE/view_points/2); another place (a click "OX") follows the message in parentheses; an
+// error of another file keeps its whole diagnostic ("view.png: header: ...") as the message.
+InputError with_context(const InputError& e, const std::string& file, const std::string& where);
+
+// A failure that is not the input's fault, exit code 1: the system's (no GL context, disk full:
+// retryable) or the program's, a broken invariant (a caller's sizes that disagree: pbrt-v4's
+// CHECK, where InputError is its Error(loc, ...)).
 // what() is `message` on one line (one_line): libraries' reasons come with line breaks.
 class RuntimeFailure : public std::runtime_error {
  public:

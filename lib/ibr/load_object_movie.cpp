@@ -135,7 +135,7 @@ void check_images(const ObjectMovie& om) {
     try {
       h = read_image_header(path);
     } catch (const InputError& e) {
-      throw InputError(om.manifest, at, e.what());
+      throw with_context(e, om.manifest, at);
     }
     const std::string size = std::to_string(h.width) + "x" + std::to_string(h.height);
     if (i == 0)

@@ -123,7 +123,7 @@ Mesh load_assimp_bytes(const std::vector<unsigned char>& bytes, const std::strin
     // Assimp's messages do not say where: name the first line that cannot be right, if any.
     const std::string where = e.where().empty() ? locate_text_mesh_problem(bytes, extension) : "";
     if (where.empty()) throw;
-    throw InputError(file, where, e.message());
+    throw with_context(e, file, where);
   }
 }
 

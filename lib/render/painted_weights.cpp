@@ -41,8 +41,7 @@ void attach_painted_files(const Scene& scene, std::vector<Mesh>& meshes) {
     try {
       values = load_weights_file(p.file, total);
     } catch (const InputError& e) {
-      throw InputError(e.file(), e.where(),
-                       e.message() + " (" + painted_pointer(i, "file") + " of " + scene.file + ")");
+      throw with_context(e, painted_pointer(i, "file") + " of " + scene.file);
     }
     size_t offset = 0;
     for (Mesh& m : meshes) {

@@ -74,7 +74,7 @@ std::vector<Mesh> load_scene_meshes(const Scene& scene) {
         meshes.push_back(load_mesh_file(item.file));
       } catch (const InputError& e) {
         // Say which scene entry pulled the file in, as well as what is wrong with the file.
-        throw InputError(e.file(), e.where(), e.message() + " (mesh " + where + " of " + scene.file + ")");
+        throw with_context(e, "mesh " + where + " of " + scene.file);
       }
     }
     add_mesh(loaded, meshes.back());

@@ -91,12 +91,10 @@ namespace {
 [[noreturn]] void attribute(const InputError& e, const SceneSource& source, int frame) {
   const std::string& where = e.where();
   for (auto o = source.overrides.rbegin(); o != source.overrides.rend(); ++o)
-    if (pointer_within(where, o->pointer))
-      throw InputError(e.file(), where, e.message() + " (set by " + o->origin + ")");
+    if (pointer_within(where, o->pointer)) throw with_context(e, "set by " + o->origin);
   if (const std::string track = animation_source_at(source.animation, where);
       !track.empty() && where.rfind("/animation", 0) != 0)
-    throw InputError(e.file(), where,
-                     e.message() + " (animated by " + track + " at frame " + std::to_string(frame) + ")");
+    throw with_context(e, "animated by " + track + " at frame " + std::to_string(frame));
   throw e;
 }
 

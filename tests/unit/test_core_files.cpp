@@ -58,6 +58,32 @@ TEST(Diagnostics, FoldLibraryMessagesIntoOneLine) {
   EXPECT_EQ(std::string(pv::RuntimeFailure("cannot write x: a\nb\n").what()), "cannot write x: a; b");
 }
 
+// The three shapes the readers used to write by hand, each now one call (issue 19).
+TEST(Diagnostics, ContextIsAddedOneWay) {
+  const pv::InputError mesh("dragon.ply", "line 3", "bad vertex; expected 3 numbers");
+  const pv::InputError kept = pv::with_context(mesh, "mesh /meshes/0 of scene.json");
+  EXPECT_EQ(kept.file(), "dragon.ply");
+  EXPECT_EQ(kept.where(), "line 3");
+  EXPECT_STREQ(kept.what(), "dragon.ply: line 3: bad vertex; expected 3 numbers (mesh /meshes/0 of scene.json)");
+
+  // Told at the scene's field: a relative pointer continues it, another place is kept after the
+  // message, and an error of another file keeps its whole diagnostic.
+  const pv::InputError pointer("scene.json", "/view_points/2", "is outside the view");
+  EXPECT_STREQ(pv::with_context(pointer, "scene.json", "/a/close_ups/0").what(),
+               "scene.json: /a/close_ups/0/view_points/2: is outside the view");
+  const pv::InputError click("scene.json", "OX", "repeated point");
+  EXPECT_STREQ(pv::with_context(click, "scene.json", "/a/srfs/0/points").what(),
+               "scene.json: /a/srfs/0/points: repeated point (OX)");
+  const pv::InputError unplaced("scene.json", "", "no cuboid");
+  EXPECT_STREQ(pv::with_context(unplaced, "scene.json", "/a/srfs/0/points").what(),
+               "scene.json: /a/srfs/0/points: no cuboid");
+  const pv::InputError image("view.png", "header", "cannot read the image");
+  const pv::InputError told = pv::with_context(image, "om.json", "/views/0/image");
+  EXPECT_EQ(told.file(), "om.json");
+  EXPECT_EQ(told.where(), "/views/0/image");
+  EXPECT_EQ(told.message(), "view.png: header: cannot read the image");
+}
+
 TEST_F(CoreFiles, InputPathsSayWhatTheyAre) {
   std::ofstream(dir_ / "file.txt") << "x";
   EXPECT_EQ(pv::not_a_regular_file(dir_ / "file.txt"), "");
