@@ -51,10 +51,14 @@ void parse_size(const std::string& text, CaptureSettings& s) {
   s.height = h;
 }
 
+// The flag that sets each capture setting, for the library's messages ("--tilt: has 95; ...").
+const CaptureNames kCaptureFlags{"--pan", "--tilt", "--jitter", "--size", "--fov", "--radius"};
+
 int run_capture(const CaptureParams& p) {
   CaptureSettings s = p.settings;
-  s.pan = parse_angle_steps(p.pan, "--pan");
-  s.tilt = parse_angle_steps(p.tilt, "--tilt");
+  s.names = kCaptureFlags;
+  s.pan = parse_angle_steps(p.pan, s.names.pan);
+  s.tilt = parse_angle_steps(p.tilt, s.names.tilt);
   parse_size(p.size, s);
   s.output = p.output;
   const ObjectMovie om = capture_object_movie(

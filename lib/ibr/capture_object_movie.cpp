@@ -10,7 +10,7 @@ namespace pv {
 ObjectMovie capture_object_movie(const CaptureSettings& s, Backend backend,
                                  const std::function<void(int, int)>& on_view) {
   check_view_settings(s);  // the size first, then the directions, then the source
-  const std::vector<PanTilt> directions = plan_directions(s.pan, s.tilt, s.jitter, s.seed);
+  const std::vector<PanTilt> directions = plan_directions(s.pan, s.tilt, s.jitter, s.seed, s.names);
   ViewRenderer renderer(s, backend);
   ObjectMovie om = renderer.object_movie(s);
   for (size_t i = 0; i < directions.size(); ++i) {

@@ -62,7 +62,8 @@ AngleSteps parse_angle_steps(const std::string& text, const std::string& option)
   return s;
 }
 
-std::vector<PanTilt> plan_directions(const AngleSteps& pan, const AngleSteps& tilt, double jitter, uint32_t seed) {
+std::vector<PanTilt> plan_directions(const AngleSteps& pan, const AngleSteps& tilt, double jitter, uint32_t seed,
+                                     const CaptureNames& names) {
   std::vector<double> pans;
   for (double p : expand(pan)) {
     bool repeat = false;
@@ -72,17 +73,17 @@ std::vector<PanTilt> plan_directions(const AngleSteps& pan, const AngleSteps& ti
   const std::vector<double> tilts = expand(tilt);
   for (double t : tilts)
     if (t < -90.0 - kAngleEpsilon || t > 90.0 + kAngleEpsilon)
-      throw InputError("--tilt", "", "has " + std::to_string(t) + "; expected tilts in [-90, 90]");
+      throw InputError(names.tilt, "", "has " + std::to_string(t) + "; expected tilts in [-90, 90]");
   if (static_cast<double>(pans.size()) * tilts.size() > kMaxObjectMovieViews)
-    throw InputError(
-        "--pan", "",
-        "with --tilt makes more than " + std::to_string(kMaxObjectMovieViews) + " views; expected at most that many");
-  if (!(jitter >= 0.0) || !std::isfinite(jitter)) throw InputError("--jitter", "", "expected degrees >= 0");
-  for (const auto& [steps, option] : {std::pair{pan, "--pan"}, std::pair{tilt, "--tilt"}})
+    throw InputError(names.pan, "",
+                     "with " + names.tilt + " makes more than " + std::to_string(kMaxObjectMovieViews) +
+                         " views; expected at most that many");
+  if (!(jitter >= 0.0) || !std::isfinite(jitter)) throw InputError(names.jitter, "", "expected degrees >= 0");
+  for (const auto& [steps, option] : {std::pair{pan, &names.pan}, std::pair{tilt, &names.tilt}})
     if (steps.step > 0.0 && steps.last > steps.first && jitter >= 0.5 * steps.step)
-      throw InputError("--jitter", "",
-                       "is " + std::to_string(jitter) + " degrees; expected less than half of " + option + "'s step (" +
-                           std::to_string(steps.step) + ") so views cannot swap or meet");
+      throw InputError(names.jitter, "",
+                       "is " + std::to_string(jitter) + " degrees; expected less than half of " + *option +
+                           "'s step (" + std::to_string(steps.step) + ") so views cannot swap or meet");
   std::vector<PanTilt> out;
   for (double t : tilts) {
     const double clamped = std::max(-90.0, std::min(90.0, t));

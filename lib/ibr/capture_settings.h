@@ -20,6 +20,7 @@ struct CaptureSettings {
   uint32_t seed = 0;
   int samples = 4;               // MSAA
   std::filesystem::path output;  // the OM's folder
+  CaptureNames names;            // how errors name the settings above (om capture: its flags)
 };
 
 }  // namespace pv

@@ -20,13 +20,18 @@ namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
+// Sizes that disagree are the caller's broken invariant (a rectified pair is made the same size,
+// a mask for its image), not bad input: RuntimeFailure, as pbrt-v4 CHECKs them.
+[[noreturn]] void broken(const std::string& name, const std::string& message) {
+  throw RuntimeFailure("disparity: broken invariant: " + format_diagnostic("", name, message));
+}
+
 void check_gray(const GrayImage& image, const char* name) {
   if (image.width <= 0 || image.height <= 0)
     throw InputError("", name, "empty image; expected a width and height of at least 1 pixel");
   if (image.values.size() != size_t(image.width) * size_t(image.height))
-    throw InputError("", name,
-                     "has " + std::to_string(image.values.size()) + " values; expected width*height = " +
-                         std::to_string(size_t(image.width) * size_t(image.height)));
+    broken(name, "has " + std::to_string(image.values.size()) +
+                     " values; expected width*height = " + std::to_string(size_t(image.width) * size_t(image.height)));
 }
 
 void check_inputs(const GrayImage& left, const GrayImage& right, const DisparityOptions& o, const Mask& left_mask,
@@ -34,17 +39,14 @@ void check_inputs(const GrayImage& left, const GrayImage& right, const Disparity
   check_gray(left, "left image");
   check_gray(right, "right image");
   if (left.width != right.width || left.height != right.height)
-    throw InputError("", "right image",
-                     "is " + std::to_string(right.width) + "x" + std::to_string(right.height) +
-                         "; expected the left image's size " + std::to_string(left.width) + "x" +
-                         std::to_string(left.height) + " (a rectified pair)");
+    broken("right image", "is " + std::to_string(right.width) + "x" + std::to_string(right.height) +
+                              "; expected the left image's size " + std::to_string(left.width) + "x" +
+                              std::to_string(left.height) + " (a rectified pair)");
   const size_t n = left.values.size();
   if (!left_mask.empty() && left_mask.size() != n)
-    throw InputError("", "left mask",
-                     "has " + std::to_string(left_mask.size()) + " values; expected " + std::to_string(n));
+    broken("left mask", "has " + std::to_string(left_mask.size()) + " values; expected " + std::to_string(n));
   if (!right_mask.empty() && right_mask.size() != n)
-    throw InputError("", "right mask",
-                     "has " + std::to_string(right_mask.size()) + " values; expected " + std::to_string(n));
+    broken("right mask", "has " + std::to_string(right_mask.size()) + " values; expected " + std::to_string(n));
   if (o.num_disparities <= 0) throw InputError("", "num_disparities", "is not positive; expected > 0");
   if (o.block_size < 1 || o.block_size % 2 == 0)
     throw InputError("", "block_size", "is even or not positive; expected an odd size > 0");
@@ -316,8 +318,10 @@ GrayImage gray_from_u8(const std::uint8_t* pixels, int width, int height, int ch
 }
 
 GrayImage gray_from_image(const Image& image) {
-  if (image.width <= 0 || image.height <= 0 || image.rgba.size() != size_t(image.width) * size_t(image.height) * 4)
-    throw InputError("", "image", "empty image or wrong pixel count; expected width*height RGBA pixels");
+  if (image.width <= 0 || image.height <= 0)
+    throw InputError("", "image", "empty image; expected a width and height of at least 1 pixel");
+  if (image.rgba.size() != size_t(image.width) * size_t(image.height) * 4)
+    broken("image", "has " + std::to_string(image.rgba.size()) + " values; expected width*height*4 RGBA values");
   GrayImage g{image.width, image.height, std::vector<float>(size_t(image.width) * size_t(image.height))};
   for (size_t i = 0; i < g.values.size(); ++i) {
     const float* p = &image.rgba[i * 4];

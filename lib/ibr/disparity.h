@@ -76,8 +76,9 @@ struct DisparityResult {
 };
 
 // Disparity of the left view of a rectified pair (same size, rows are epipolar
-// lines). Throws InputError for empty images, different sizes or masks of the
-// wrong size.
+// lines). Throws InputError for empty images or bad options; RuntimeFailure (a
+// broken invariant) for images of different sizes, or values or masks that are
+// not width*height.
 DisparityResult compute_disparity(const GrayImage& left, const GrayImage& right, const DisparityOptions& options = {},
                                   const Mask& left_mask = {}, const Mask& right_mask = {});
 
@@ -103,6 +104,7 @@ std::vector<float> plain_sgbm_disparity(const GrayImage& left, const GrayImage& 
 // RGB(A) -> luma).
 GrayImage gray_from_u8(const std::uint8_t* pixels, int width, int height, int channels);
 // Grey (luma of the straight, not premultiplied, colour) of a polyview image.
+// InputError when it is empty; RuntimeFailure when rgba is not width*height*4.
 GrayImage gray_from_image(const Image& image);
 // The mask of a polyview image: alpha > 0.5.
 Mask mask_from_alpha(const Image& image);

@@ -96,7 +96,7 @@ double choose_radius(const CaptureSettings& s, double object_radius) {
   const double half_x = std::atan(std::tan(half_y) * s.width / s.height);
   if (s.radius == 0.0) return 1.15 * object_radius / std::sin(std::min(half_x, half_y));
   if (!(s.radius > object_radius))
-    throw InputError("--radius", "",
+    throw InputError(s.names.radius, "",
                      "is " + std::to_string(s.radius) +
                          "; expected more than the object's "
                          "bounding sphere radius (" +
@@ -122,8 +122,8 @@ LinearCamera view_camera(const PanTilt& d, const glm::dvec3& center, double obje
 
 void check_view_settings(const CaptureSettings& s) {
   if (s.width < 1 || s.height < 1 || s.width > kMaxImageSize || s.height > kMaxImageSize)
-    throw InputError("--size", "", "expected WxH with sides in 1..16384");
-  if (!(s.fov_y > 0.0 && s.fov_y < 180.0)) throw InputError("--fov", "", "expected degrees in (0, 180)");
+    throw InputError(s.names.size, "", "expected WxH with sides in 1..16384");
+  if (!(s.fov_y > 0.0 && s.fov_y < 180.0)) throw InputError(s.names.fov_y, "", "expected degrees in (0, 180)");
 }
 
 ViewRenderer::ViewRenderer(const CaptureSettings& s, Backend backend) {

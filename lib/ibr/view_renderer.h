@@ -18,7 +18,8 @@ namespace pv {
 
 class SceneRenderer;
 
-// Throws InputError unless the size (1..16384 per side) and vertical field of view (0..180) are valid.
+// Throws InputError unless the size (1..16384 per side) and vertical field of view (0..180) are
+// valid, naming the setting by settings.names.
 void check_view_settings(const CaptureSettings& settings);
 
 class ViewRenderer {

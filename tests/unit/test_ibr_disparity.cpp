@@ -106,18 +106,32 @@ TEST(IbrDisparity, AnchorsMatchTheSyntheticPair) {
 
 TEST(IbrDisparity, BadInputThrowsInputError) {
   const SyntheticPair p = make_pair(500.0, 0.25, 10.0);
-  pv::GrayImage small{kW / 2, kH, std::vector<float>(size_t(kW / 2) * kH, 0.5f)};
-  EXPECT_THROW(pv::compute_disparity(p.left, small), pv::InputError);
   EXPECT_THROW(pv::compute_disparity(pv::GrayImage{}, p.right), pv::InputError);
   EXPECT_THROW(pv::compute_disparity(p.left, pv::GrayImage{}), pv::InputError);
-  EXPECT_THROW(pv::match_anchors(p.left, small), pv::InputError);
+  pv::DisparityOptions even_block;
+  even_block.block_size = 4;
+  EXPECT_THROW(pv::compute_disparity(p.left, p.right, even_block), pv::InputError);
+  EXPECT_THROW(pv::gray_from_image(pv::Image{}), pv::InputError);
+}
+
+// Sizes that disagree are the caller's bug, not the user's input (issue 19: pbrt-v4's CHECK).
+TEST(IbrDisparity, SizesThatDisagreeAreABrokenInvariant) {
+  const SyntheticPair p = make_pair(500.0, 0.25, 10.0);
+  pv::GrayImage small{kW / 2, kH, std::vector<float>(size_t(kW / 2) * kH, 0.5f)};
+  EXPECT_THROW(pv::compute_disparity(p.left, small), pv::RuntimeFailure);
+  EXPECT_THROW(pv::match_anchors(p.left, small), pv::RuntimeFailure);
   pv::GrayImage short_values = p.left;
   short_values.values.pop_back();
-  EXPECT_THROW(pv::compute_disparity(short_values, p.right), pv::InputError);
-  EXPECT_THROW(pv::compute_disparity(p.left, p.right, {}, pv::Mask(10, 1)), pv::InputError);
+  EXPECT_THROW(pv::compute_disparity(short_values, p.right), pv::RuntimeFailure);
+  EXPECT_THROW(pv::compute_disparity(p.left, p.right, {}, pv::Mask(10, 1)), pv::RuntimeFailure);
+  pv::Image short_rgba;
+  short_rgba.width = short_rgba.height = 2;
+  short_rgba.rgba.assign(15, 0.0f);
+  EXPECT_THROW(pv::gray_from_image(short_rgba), pv::RuntimeFailure);
   try {
     pv::compute_disparity(p.left, small);
-  } catch (const pv::InputError& e) {
+    ADD_FAILURE() << "no exception";
+  } catch (const pv::RuntimeFailure& e) {
     EXPECT_NE(std::string(e.what()).find("160x240"), std::string::npos) << e.what();
   }
 }

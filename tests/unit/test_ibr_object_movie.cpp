@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 
 #include <opencv2/imgcodecs.hpp>
@@ -213,6 +214,35 @@ TEST(CapturePlan, RangesExpandAndWrap) {
     EXPECT_THROW(pv::parse_angle_steps(bad, "--pan"), pv::InputError) << bad;
   EXPECT_THROW(pv::plan_directions({0, 90, 30}, {0, 120, 30}, 0, 0), pv::InputError);  // tilt past 90
   EXPECT_THROW(pv::plan_directions({0, 90, 30}, {0, 60, 30}, 15, 0), pv::InputError);  // jitter >= step / 2
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const pv::InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// The library names its settings; om capture names its flags (issue 19: no flags in lib/ibr).
+TEST(CapturePlan, ErrorsNameTheSettingAsTheCallerCallsIt) {
+  EXPECT_EQ(error_of([] { pv::plan_directions({0, 90, 30}, {0, 120, 30}, 0, 0); }).rfind("tilt: has 120", 0), 0u);
+  const pv::CaptureNames flags{"--pan", "--tilt", "--jitter", "--size", "--fov", "--radius"};
+  EXPECT_EQ(error_of([&] {
+              pv::plan_directions({0, 90, 30}, {0, 60, 30}, 15, 0, flags);
+            }),
+            "--jitter: is 15.000000 degrees; expected less than half of --pan's step (30.000000) so views cannot "
+            "swap or meet");
+  const fs::path om = fs::temp_directory_path() / ("polyview_capture_names_" + std::to_string(::getpid()));
+  const std::string options = " --size 32x24 -o " + om.string();
+  pv_test::RunResult r = pv_test::run("om capture sphere --pan 0:90:30 --tilt 0:120:30" + options);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--tilt: has 120.000000; expected tilts in [-90, 90]"), std::string::npos) << r.output;
+  r = pv_test::run("om capture sphere --pan 0:90:30 --tilt 0 --fov 200" + options);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--fov: expected degrees in (0, 180)"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(om));
 }
 
 TEST(CapturePlan, JitterIsSeededAndBounded) {
