@@ -6,6 +6,7 @@
 
 #include "cli/backend_option.h"
 #include "core/error.h"
+#include "core/resource_limits.h"
 
 namespace pv::cli {
 namespace {
@@ -86,8 +87,9 @@ DewarpedView parse_view(const std::string& view, const std::string& size) {
   char x = 0, extra = 0;
   if (std::sscanf(size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
     throw InputError("--size", "", quoted(size) + " is not WxH; expected e.g. 640x480");
-  if (w < 1 || h < 1 || w > 16384 || h > 16384)
-    throw InputError("--size", "", quoted(size) + ": expected 1..16384 pixels each way");
+  if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
+    throw InputError("--size", "",
+                     quoted(size) + ": expected 1.." + std::to_string(kMaxImageSide) + " pixels each way");
   v.width = w;
   v.height = h;
   validate_view(v, "--view");

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "augment/scene_view.h"
+#include "pano/dewarped_view.h"
 #include "batch/job_plan.h"
 #include "cli/commands.h"
 #include "cli/job_options.h"
@@ -32,8 +32,7 @@ int validate_augmented(const ValidateParams& p, const Scene& scene) {
     const std::string at = "/augmented_panorama/srfs/" + std::to_string(i);
     SrfResult result;
     try {
-      result = solve_srf(view_camera(dewarped_view(s.view)), {s.points[0], s.points[1], s.points[2], s.points[3]},
-                         scene.file);
+      result = solve_srf(view_camera(s.view), {s.points[0], s.points[1], s.points[2], s.points[3]}, scene.file);
     } catch (const InputError& e) {
       throw with_context(e, scene.file, at + "/points");
     }

@@ -7,7 +7,7 @@
 #include "core/event_log.h"
 #include "augment/layer_homography.h"
 #include "augment/layer_warp.h"
-#include "augment/scene_view.h"
+#include "pano/dewarped_view.h"
 #include "core/error.h"
 #include "ibr/object_movie.h"
 #include "image/image_io.h"
@@ -55,7 +55,7 @@ AugmentedRenderer::AugmentedRenderer(const Scene& scene, std::unique_ptr<GlConte
     close_up.image = read_image(c.image);
     close_up_raw_.push_back(close_up.image);
     close_up.image_points = c.image_points;
-    close_up.view = dewarped_view(c.view);
+    close_up.view = c.view;
     close_up.view_points = c.view_points;
     close_ups_.push_back(std::move(close_up));
   }
@@ -89,7 +89,7 @@ void AugmentedRenderer::set_scene(const Scene& scene) {
     const SrfClicks clicks{s.points[0], s.points[1], s.points[2], s.points[3]};
     SrfResult result;
     try {
-      result = solve_srf(view_camera(dewarped_view(s.view)), clicks, scene_.file);
+      result = solve_srf(view_camera(s.view), clicks, scene_.file);
     } catch (const InputError& e) {
       throw with_context(e, scene_.file, at + "/points");
     }
@@ -124,7 +124,7 @@ void AugmentedRenderer::set_scene(const Scene& scene) {
       throw with_context(e, scene_.file, at);
     }
   }
-  info_.view = dewarped_view(a.view);
+  info_.view = a.view;
   if (a.hop.close_up >= 0) {
     info_.view = hop_view(info_.view, close_up_views_[size_t(a.hop.close_up)], a.hop.progress);
     info_.close_up_alpha = a.hop.progress;

@@ -7,21 +7,10 @@
 #include <limits>
 
 #include "camera/camera.h"
+#include "core/enum_names.h"
 #include "core/error.h"
 
 namespace pv {
-
-const char* widget_kind_name(WidgetKind kind) {
-  switch (kind) {
-    case WidgetKind::Unwrap:
-      return "unwrap";
-    case WidgetKind::Clip:
-      return "clip";
-    case WidgetKind::Fisheye:
-      return "fisheye";
-  }
-  return "unknown";
-}
 
 const char* placement_name(Placement placement) {
   switch (placement) {
@@ -110,7 +99,7 @@ glm::vec2 cop_placing(PvCamera c, glm::vec3 p, glm::vec2 target) {
 }
 
 std::string widget_name(const std::vector<LayoutWidget>& widgets, int k) {
-  return "widget " + std::to_string(k) + " (" + widget_kind_name(widgets[k].kind) + ")";
+  return "widget " + std::to_string(k) + " (" + enum_name(widgets[k].kind) + ")";
 }
 std::string widget_pointer(int k, const char* key) { return "/widgets/" + std::to_string(k) + "/" + key; }
 
@@ -672,7 +661,7 @@ std::string layout_report(const LayoutResult& r) {
                     ", \"widgets\": [";
   for (size_t k = 0; k < r.widgets.size(); ++k) {
     const WidgetDestination& w = r.widgets[k];
-    out += std::string(k ? ", " : "") + "{\"kind\": \"" + widget_kind_name(w.kind) + "\", \"placement\": \"" +
+    out += std::string(k ? ", " : "") + "{\"kind\": \"" + enum_name(w.kind) + "\", \"placement\": \"" +
            placement_name(w.placement) + "\", \"box\": " + json_box(w.box) +
            ", \"cop\": " + json_vec2(cop_of(w.local)) + ", \"zoom\": " + json_number(w.local.lens.x) +
            ", \"fits\": " + (w.fits ? "true" : "false") + "}";

@@ -8,11 +8,9 @@
 #include <glm/glm.hpp>
 
 #include "camera/projection.h"
+#include "camera/widget_kind.h"
 
 namespace pv {
-
-enum class WidgetKind { Unwrap, Clip, Fisheye };
-const char* widget_kind_name(WidgetKind kind);  // "unwrap", "clip", "fisheye"
 
 // How a widget's destination was chosen (names: placement_name).
 enum class Placement {

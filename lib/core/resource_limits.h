@@ -12,6 +12,11 @@
 
 namespace pv {
 
+// The largest image side polyview renders, reads at full size or is told of (an output, a view, an
+// object movie's frames, a panorama kept on load): GL 4.5's least GL_MAX_TEXTURE_SIZE, so every
+// image fits a texture and a framebuffer. Fixed, not a limit --limit changes.
+inline constexpr int kMaxImageSide = 16384;
+
 struct ResourceLimits {
   long long json_bytes = 64LL << 20;             // a scene file or object-movie manifest
   long long image_pixels = 16384LL * 16384LL;    // width x height an image file may claim (RGBA float: 4 GiB)

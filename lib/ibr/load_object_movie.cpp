@@ -16,7 +16,6 @@
 namespace pv {
 namespace {
 
-constexpr int kMaxImageSide = 16384;
 // Two views closer than this (degrees between their directions) are the same direction.
 constexpr double kSameDirectionDegrees = 1e-4;
 

@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <limits>
 
+#include "camera/field_of_view.h"
 #include "core/error.h"
+#include "core/file_name.h"
 #include "core/input_file.h"
 #include "image/image_io.h"
 #include "image/oiio_module.h"
@@ -21,11 +23,7 @@ namespace {
 // ORF axes in world coordinates (columns): x = world +z, y = world +x, z = world +y.
 const glm::dmat3 kOrfToWorld(glm::dvec3(0, 0, 1), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0));
 
-bool is_scene_file(const std::string& source) {
-  std::string ext = std::filesystem::path(source).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".json";
-}
+bool is_scene_file(const std::string& source) { return lower_extension(source) == ".json"; }
 
 // The scene to render: the given scene's meshes and lights, or the mesh with fixed lights.
 Scene capture_scene(const CaptureSettings& s) {
@@ -121,9 +119,9 @@ LinearCamera view_camera(const PanTilt& d, const glm::dvec3& center, double obje
 }  // namespace
 
 void check_view_settings(const CaptureSettings& s) {
-  if (s.width < 1 || s.height < 1 || s.width > kMaxImageSize || s.height > kMaxImageSize)
-    throw InputError(s.names.size, "", "expected WxH with sides in 1..16384");
-  if (!(s.fov_y > 0.0 && s.fov_y < 180.0)) throw InputError(s.names.fov_y, "", "expected degrees in (0, 180)");
+  if (s.width < 1 || s.height < 1 || s.width > kMaxImageSide || s.height > kMaxImageSide)
+    throw InputError(s.names.size, "", "expected WxH with sides in 1.." + std::to_string(kMaxImageSide));
+  if (!is_field_of_view(s.fov_y)) throw InputError(s.names.fov_y, "", "expected degrees in (0, 180)");
 }
 
 ViewRenderer::ViewRenderer(const CaptureSettings& s, Backend backend) {

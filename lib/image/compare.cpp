@@ -21,6 +21,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/file_name.h"
 #include "core/input_file.h"
 
 #include "image/magma.h"
@@ -144,9 +145,7 @@ CompareVerdict decide(const CompareResult& r, const CompareThresholds& t) {
 
 // The FLIP map in magma colours, RGB; linear in a float format (EXR), so that it shows the same.
 OIIO::ImageBuf flip_diff_image(const FloatImage& map, const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = lower_extension(path);
   const bool linear = ext == ".exr" || ext == ".hdr";
   OIIO::ImageBuf out(OIIO::ImageSpec(map.width, map.height, 3, OIIO::TypeDesc::FLOAT));
   std::vector<float> rgb(map.values.size() * 3);

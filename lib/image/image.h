@@ -8,6 +8,8 @@
 namespace pv {
 
 enum class ImageFormat { Png, Exr };
+inline constexpr const char* kImageFormatNames[] = {"png", "exr"};
+constexpr const auto& enum_names(ImageFormat) { return kImageFormatNames; }
 
 // A named extra channel of an image, one value per pixel, top row first.
 struct ImageChannel {

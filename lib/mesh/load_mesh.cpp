@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "core/error.h"
+#include "core/file_name.h"
 #include "core/input_file.h"
 #include "core/resource_limits.h"
 #include "mesh/mesh_loaders.h"
@@ -12,15 +13,10 @@ namespace pv {
 
 namespace {
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
 // The format's extension, lower case, a .gz suffix undone: dragon.PLY.gz -> .ply.
 std::string inner_extension(const std::filesystem::path& path) {
-  const std::string ext = lower(path.extension().string());
-  return ext == ".gz" ? lower(path.stem().extension().string()) : ext;
+  const std::string ext = lower_extension(path);
+  return ext == ".gz" ? lower_extension(path.stem()) : ext;
 }
 
 bool known_extension(const std::string& ext) {
@@ -31,7 +27,7 @@ bool known_extension(const std::string& ext) {
 
 Mesh load_checked_mesh_file(const std::filesystem::path& path, const std::string& file) {
   require_regular_file(path, "a mesh file");  // a directory or a FIFO would fail obscurely or block
-  const bool gzipped = lower(path.extension().string()) == ".gz";
+  const bool gzipped = lower_extension(path) == ".gz";
   const std::string ext = inner_extension(path);
 
   const bool gltf = ext == ".gltf" || ext == ".glb";

@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "camera/field_of_view.h"
 #include "core/error.h"
+#include "core/resource_limits.h"
 #include "pano/pano_mapping.h"
 
 namespace pv {
@@ -19,13 +21,13 @@ void validate_view(const DewarpedView& v, const std::string& source) {
   if (v.focal_px > 0.0) {
     if (!std::isfinite(v.focal_px))
       throw InputError(source, "focal", "is not finite; expected a finite number of pixels");
-  } else if (!(v.fov_y > 0.0 && v.fov_y < 180.0)) {
+  } else if (!is_field_of_view(v.fov_y)) {
     throw InputError(source, "fov", "is " + text(v.fov_y) + "; expected a vertical field of view in (0, 180) degrees");
   }
-  if (v.width < 1 || v.height < 1 || v.width > 16384 || v.height > 16384)
-    throw InputError(
-        source, "size",
-        "is " + std::to_string(v.width) + "x" + std::to_string(v.height) + "; expected 1..16384 pixels each way");
+  if (v.width < 1 || v.height < 1 || v.width > kMaxImageSide || v.height > kMaxImageSide)
+    throw InputError(source, "size",
+                     "is " + std::to_string(v.width) + "x" + std::to_string(v.height) + "; expected 1.." +
+                         std::to_string(kMaxImageSide) + " pixels each way");
 }
 
 double focal_length_px(const DewarpedView& v) {

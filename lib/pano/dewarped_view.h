@@ -6,16 +6,9 @@
 #include <optional>
 #include <string>
 
-namespace pv {
+#include "camera/panorama_view.h"  // DewarpedView
 
-struct DewarpedView {
-  double pan = 0.0;       // degrees, right positive; 0 = the panorama's center column
-  double tilt = 0.0;      // degrees, up positive, in [-90, 90]
-  double fov_y = 60.0;    // vertical field of view, degrees, top edge to bottom edge of the image
-  double focal_px = 0.0;  // focal length in pixels; > 0 replaces fov_y
-  int width = 640;
-  int height = 480;
-};
+namespace pv {
 
 // Camera coordinates are OpenCV's (x right, y down, z forward); pixel (0, 0)'s center is at
 // (0, 0). A PRF point P (C_P = origin) is seen at K R P.

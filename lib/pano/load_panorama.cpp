@@ -2,16 +2,17 @@
 #include <cstdio>
 #include <string>
 
+#include "camera/field_of_view.h"
+#include "core/enum_names.h"
 #include "core/error.h"
+#include "core/resource_limits.h"
 #include "image/image_io.h"
 #include "image/image_read.h"
 #include "pano/panorama.h"
 
 namespace pv {
 
-std::string_view projection_name(PanoProjection projection) {
-  return projection == PanoProjection::Cylindrical ? "cylindrical" : "equirectangular";
-}
+std::string_view projection_name(PanoProjection projection) { return enum_name(projection); }
 
 bool parse_projection(std::string_view name, PanoProjection& projection) {
   for (PanoProjection p : {PanoProjection::Equirectangular, PanoProjection::Cylindrical})
@@ -42,14 +43,14 @@ Panorama load_panorama(const std::filesystem::path& path, PanoProjection project
                            "); expected width = 2 x height, or --projection cylindrical");
     }
   } else {
-    if (!(vfov >= 0.0 && vfov < 180.0))
+    if (!(vfov == 0.0 || is_field_of_view(vfov)))
       throw InputError(
           p.file, "vfov",
           "is " + std::to_string(vfov) + "; expected a cylinder's vertical field of view in (0, 180) degrees");
     p.vfov = vfov > 0.0 ? vfov : 360.0 / M_PI * std::atan(M_PI * h / w);  // the file's aspect, not a resampled one
   }
   // Larger than every GL 4.5 texture may be: resampled on load, never decoded at full size.
-  p.image = read_image_fitted(path, kMaxPanoramaSide, kMaxPanoramaSide);
+  p.image = read_image_fitted(path, kMaxImageSide, kMaxImageSide);
   if (p.image.width <= 0 || p.image.height <= 0 ||
       p.image.rgba.size() != static_cast<size_t>(p.image.width) * p.image.height * 4)
     throw InputError(p.file, "", "the image is empty (" + size + "); expected a panorama");

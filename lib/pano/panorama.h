@@ -11,9 +11,11 @@
 namespace pv {
 
 enum class PanoProjection { Equirectangular, Cylindrical };
+// The one name table for projections, shared by the CLI and messages (core/enum_names.h).
+inline constexpr const char* kPanoProjectionNames[] = {"equirectangular", "cylindrical"};
+constexpr const auto& enum_names(PanoProjection) { return kPanoProjectionNames; }
 
-// The one name table for projections, shared by the CLI and messages.
-std::string_view projection_name(PanoProjection projection);
+std::string_view projection_name(PanoProjection projection);               // enum_name
 bool parse_projection(std::string_view name, PanoProjection& projection);  // "equirectangular" | "cylindrical"
 
 struct Panorama {
@@ -26,13 +28,10 @@ struct Panorama {
   std::string file;  // as given, for messages
 };
 
-// The largest panorama side kept on load: GL 4.5's least GL_MAX_TEXTURE_SIZE. A larger file is
-// resampled to fit as it is decoded (pv::read_image_fitted).
-inline constexpr int kMaxPanoramaSide = 16384;
-
 // Checks the header of `path` (equirectangular is 2:1: width = 2 height, one pixel either way
 // allowed; a cylinder's vfov in (0, 180), 0 = from the aspect), then reads it with
-// pv::read_image_fitted to at most kMaxPanoramaSide a side. Throws InputError naming the file and
+// pv::read_image_fitted to at most kMaxImageSide (core/resource_limits.h) a side: a larger file
+// is resampled to fit as it is decoded. Throws InputError naming the file and
 // what was found, before any pixel is decoded.
 Panorama load_panorama(const std::filesystem::path& path, PanoProjection projection, double vfov = 0.0);
 

@@ -84,10 +84,6 @@ PvVolume gpu_volume(const WidgetVolume& v, bool hard, int parent_camera) {
   return g;
 }
 
-WidgetKind layout_kind(WidgetType t) {
-  return t == WidgetType::Unwrap ? WidgetKind::Unwrap : t == WidgetType::Clip ? WidgetKind::Clip : WidgetKind::Fisheye;
-}
-
 }  // namespace
 
 WidgetSetup widget_program_setup(const Scene& scene) {
@@ -98,7 +94,7 @@ WidgetSetup widget_program_setup(const Scene& scene) {
   for (size_t k = 0; k < s.order.size(); ++k) {
     const Widget& w = scene.widgets[static_cast<size_t>(s.order[k])];
     const int parent_camera = w.parent < 0 ? 0 : camera_of[static_cast<size_t>(w.parent)];
-    s.widgets.volumes[k + 1] = gpu_volume(w.volume, w.type == WidgetType::Clip, parent_camera);
+    s.widgets.volumes[k + 1] = gpu_volume(w.volume, w.type == WidgetKind::Clip, parent_camera);
   }
   s.singh.setup = glm::ivec4(static_cast<int>(scene.widgets.size()) + 1, 0, 1, 0);  // eq. 4: a blend of points
   for (size_t k = 0; k <= s.order.size(); ++k) s.singh.cameras[k] = scene_gpu_camera(scene);  // until the layout
@@ -115,21 +111,21 @@ WidgetSetup widget_setup(const Scene& scene, const std::vector<Mesh>& meshes) {
     const Widget& w = scene.widgets[static_cast<size_t>(i)];
     LayoutWidget& l = layout[static_cast<size_t>(i)];
     const PvCamera& base = w.parent < 0 ? given : layout[static_cast<size_t>(w.parent)].local;
-    l.kind = layout_kind(w.type);
+    l.kind = w.type;
     l.automatic = w.auto_destination;
     l.fixed_center = w.destination_center;
     l.fixed_scale = w.destination_scale;
     l.parent = w.parent;
     l.chain = w.chain;
     l.volume_points = volume_corners(w.volume);
-    if (w.type == WidgetType::Unwrap) {
+    if (w.type == WidgetKind::Unwrap) {
       const float near_radius =
           w.volume.box ? glm::length(w.volume.half_size) : std::max(w.volume.r_in, 0.25f * w.volume.r_out);
       const glm::vec3 normal =
           w.has_normal ? w.normal
                        : mesh_normal_near(scene, meshes, w.volume.center, near_radius, static_cast<size_t>(i));
       l.local = unwrap_camera(base, w.volume.center, normal);
-    } else if (w.type == WidgetType::Clip) {
+    } else if (w.type == WidgetKind::Clip) {
       l.local = base;
       l.local.cop = glm::vec4(0.0f);
     } else {
@@ -144,7 +140,7 @@ WidgetSetup widget_setup(const Scene& scene, const std::vector<Mesh>& meshes) {
     const Widget& w = scene.widgets[static_cast<size_t>(i)];
     const PvCamera& base = w.parent < 0 ? s.layout.default_camera : local[static_cast<size_t>(w.parent)];
     WidgetDestination& d = s.layout.widgets[static_cast<size_t>(i)];
-    if (w.type == WidgetType::Fisheye)
+    if (w.type == WidgetKind::Fisheye)
       d.local = fisheye_camera(base, w.volume.center, w.magnification);  // the report says what is drawn
     local[static_cast<size_t>(i)] = d.local;
   }

@@ -12,6 +12,8 @@
 namespace pv {
 
 enum class Interpolation { Step, Linear, Smooth };
+inline constexpr const char* kInterpolationNames[] = {"step", "linear", "smooth"};
+constexpr const auto& enum_names(Interpolation) { return kInterpolationNames; }
 
 struct TrackKey {
   int frame = 0;

@@ -9,27 +9,22 @@
 
 #include <glm/glm.hpp>
 
-namespace pv {
+#include "camera/panorama_view.h"  // DewarpedView: the views below
 
-// A pinhole view from the panorama's center (lib/pano/dewarped_view.h has the conventions).
-struct AugmentedView {
-  double pan = 0.0;           // degrees, right positive; 0 = the panorama's center column
-  double tilt = 0.0;          // degrees, up positive, in [-90, 90]
-  double fov_y = 60.0;        // degrees, vertical, in (0, 180)
-  double focal_px = 0.0;      // > 0 replaces fov_y
-  int width = 0, height = 0;  // the view's size: the output's for the browsing view, given for clicks
-};
+namespace pv {
 
 // A shadow reference frame: the four clicked vertices (O, then the ends of the edges x, y, z) of a
 // cuboid in a dewarped view, and which of the two Necker solutions to use.
 struct SrfSpec {
   std::string id;
-  AugmentedView view;                // the view the points were clicked in (width, height required)
+  DewarpedView view;                 // the view the points were clicked in (width, height required)
   std::array<glm::dvec2, 4> points;  // pixels: O, X, Y, Z
   bool left_handed = false;          // which of the Necker pair: the right-handed one unless asked
 };
 
 enum class ShadowPlane { XY, YZ, XZ };
+inline constexpr const char* kShadowPlaneNames[] = {"x-y", "y-z", "x-z"};
+constexpr const auto& enum_names(ShadowPlane) { return kShadowPlaneNames; }
 
 // The shadow of a placement: parallel light, the OM's view from the light's direction, its alpha
 // projected onto one plane of the SRF, darkening the background.
@@ -42,6 +37,8 @@ struct ShadowSpec {
 };
 
 enum class OmViewChoice { Morph, Nearest };
+inline constexpr const char* kOmViewChoiceNames[] = {"morph", "nearest"};
+constexpr const auto& enum_names(OmViewChoice) { return kOmViewChoiceNames; }
 
 // An object movie placed on an SRF's x-y plane.
 struct OmPlacement {
@@ -63,7 +60,7 @@ struct CloseUpSpec {
   std::string id;
   std::string image;  // resolved path
   std::array<glm::dvec2, 4> image_points;
-  AugmentedView view;  // the view view_points were clicked in (width, height required)
+  DewarpedView view;  // the view view_points were clicked in (width, height required)
   std::array<glm::dvec2, 4> view_points;
 };
 
@@ -78,7 +75,7 @@ struct AugmentedScene {
   bool cylindrical = false;
   double vfov = 0.0;      // cylindrical only: degrees, 0 = from the aspect
   double exposure = 0.0;  // EV for PNG output (EXR stays linear)
-  AugmentedView view;     // width and height are the output's
+  DewarpedView view;      // width and height are the output's
   std::vector<SrfSpec> srfs;
   std::vector<OmPlacement> placements;
   std::vector<CloseUpSpec> close_ups;

@@ -2,15 +2,18 @@
 // its key; finish() rejects keys nobody asked for and suggests the nearest valid one.
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "core/enum_names.h"    // the name tables choice<Enum>() reads
 #include "core/nearest_name.h"  // nearest_name, for the unknown-key suggestions
 
 namespace pv {
@@ -43,6 +46,16 @@ class JsonFields {
   std::string path(std::string_view key, const std::string& fallback);
   // One of `names`; the error lists them.
   std::string choice(std::string_view key, const std::string& fallback, const std::vector<std::string>& names);
+  // One of an enum's names (its table, core/enum_names.h), as the enum; absent -> fallback.
+  template <typename Enum, typename = std::enable_if_t<std::is_enum_v<Enum>>>
+  Enum choice(std::string_view key, Enum fallback) {
+    return choice_of<Enum>(key, enum_name(fallback));
+  }
+  // The same for a required key: absent is refused as "", listing the names.
+  template <typename Enum, typename = std::enable_if_t<std::is_enum_v<Enum>>>
+  Enum choice(std::string_view key) {
+    return choice_of<Enum>(key, "");
+  }
   glm::vec2 vec2(std::string_view key, glm::vec2 fallback);
   glm::vec3 vec3(std::string_view key, glm::vec3 fallback);
   glm::vec4 vec4(std::string_view key, glm::vec4 fallback);
@@ -62,6 +75,12 @@ class JsonFields {
 
  private:
   std::vector<double> numbers(std::string_view key, size_t count);
+  template <typename Enum>
+  Enum choice_of(std::string_view key, const std::string& fallback) {
+    const std::vector<std::string> names = enum_name_list<Enum>();
+    const std::string name = choice(key, fallback, names);
+    return static_cast<Enum>(std::find(names.begin(), names.end(), name) - names.begin());
+  }
   const Json& value_;
   std::string pointer_, file_;
   std::set<std::string, std::less<>> known_;

@@ -63,10 +63,7 @@ Track read_track(JsonFields& f, const Json& document) {
   track.where = f.pointer();
   if (!f.has("target")) f.fail("target", "is missing; expected the JSON pointer of the animated value");
   track.target = read_target(f, "target", document).to_string();
-  const std::string mode = f.choice("interpolation", "linear", {"step", "linear", "smooth"});
-  track.interpolation = mode == "step"     ? Interpolation::Step
-                        : mode == "smooth" ? Interpolation::Smooth
-                                           : Interpolation::Linear;
+  track.interpolation = f.choice("interpolation", Interpolation::Linear);
   const Json* keys = f.get("keys");
   if (!keys || !keys->is_array() || keys->empty())
     f.fail("keys", "expected an array of at least one {\"frame\": N, \"value\": V}");

@@ -5,6 +5,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "camera/field_of_view.h"
 #include "core/error.h"
 #include "scene/scene_readers.h"
 
@@ -14,8 +15,8 @@ namespace {
 constexpr size_t kMaxPlacements = 64;
 
 // pan, tilt, fov_y | focal_px; width and height when `sized` (a view points were clicked in).
-AugmentedView read_view(JsonFields& f, bool sized) {
-  AugmentedView v;
+DewarpedView read_view(JsonFields& f, bool sized) {
+  DewarpedView v;
   v.pan = f.number("pan", v.pan);
   v.tilt = f.number("tilt", v.tilt);
   if (f.has("fov_y") && f.has("focal_px")) f.fail("focal_px", "cannot be combined with fov_y; expected one of them");
@@ -23,21 +24,20 @@ AugmentedView read_view(JsonFields& f, bool sized) {
   v.focal_px = f.number("focal_px", v.focal_px);
   if (!(std::abs(v.pan) <= 360.0)) f.fail("pan", "is " + std::to_string(v.pan) + "; expected degrees in [-360, 360]");
   if (!(std::abs(v.tilt) <= 90.0)) f.fail("tilt", "is " + std::to_string(v.tilt) + "; expected degrees in [-90, 90]");
-  if (!(v.fov_y > 0.0 && v.fov_y < 180.0))
-    f.fail("fov_y", "is " + std::to_string(v.fov_y) + "; expected degrees in (0, 180)");
+  if (!is_field_of_view(v.fov_y)) f.fail("fov_y", "is " + std::to_string(v.fov_y) + "; expected degrees in (0, 180)");
   if (!(v.focal_px >= 0.0 && v.focal_px < 1e7) || (f.has("focal_px") && v.focal_px == 0.0))
     f.fail("focal_px", "is " + std::to_string(v.focal_px) + "; expected a focal length in pixels > 0");
   if (sized) {
     if (!f.has("width") || !f.has("height"))
       f.fail(f.has("width") ? "height" : "width", "is missing; expected the size the points were clicked at");
-    v.width = f.integer("width", 0, 1, kMaxImageSize);
-    v.height = f.integer("height", 0, 1, kMaxImageSize);
+    v.width = f.integer("width", 0, 1, kMaxImageSide);
+    v.height = f.integer("height", 0, 1, kMaxImageSide);
   }
   f.finish();
   return v;
 }
 
-AugmentedView read_view_at(JsonFields& f, std::string_view key, bool sized) {
+DewarpedView read_view_at(JsonFields& f, std::string_view key, bool sized) {
   const Json* value = f.get(key);
   if (!value) f.fail(key, "is missing; expected a view {pan, tilt, fov_y, width, height}");
   JsonFields vf(*value, f.pointer(key), f.file());
@@ -45,7 +45,7 @@ AugmentedView read_view_at(JsonFields& f, std::string_view key, bool sized) {
 }
 
 // Four pixel positions [[x, y], ...] inside a width x height view.
-std::array<glm::dvec2, 4> read_points(JsonFields& f, std::string_view key, const AugmentedView& view) {
+std::array<glm::dvec2, 4> read_points(JsonFields& f, std::string_view key, const DewarpedView& view) {
   const Json* list = f.get(key);
   if (!list || !list->is_array() || list->size() != 4) f.fail(key, "expected four points [[x, y], ...] in pixels");
   std::array<glm::dvec2, 4> out;
@@ -84,11 +84,11 @@ ShadowSpec read_shadow(JsonFields& f) {
   s.light = to_dvec3(f.vec3("light", glm::vec3(s.light)));
   if (glm::length(s.light) < 1e-9) f.fail("light", "is the zero vector; expected a direction towards the light");
   s.light = glm::normalize(s.light);
-  const std::string plane = f.choice("plane", "x-y", {"x-y", "y-z", "x-z"});
-  s.plane = plane == "y-z" ? ShadowPlane::YZ : plane == "x-z" ? ShadowPlane::XZ : ShadowPlane::XY;
-  const int axis = plane == "y-z" ? 0 : plane == "x-z" ? 1 : 2;
+  s.plane = f.choice("plane", ShadowPlane::XY);
+  const int axis = s.plane == ShadowPlane::YZ ? 0 : s.plane == ShadowPlane::XZ ? 1 : 2;
   if (std::abs(s.light[axis]) < 0.05)
-    f.fail("light", "is nearly parallel to the " + plane + " plane; expected a light that casts onto it");
+    f.fail("light", "is nearly parallel to the " + std::string(enum_name(s.plane)) +
+                        " plane; expected a light that casts onto it");
   s.opacity = f.number("opacity", s.opacity);
   if (!(s.opacity >= 0.0 && s.opacity <= 1.0)) f.fail("opacity", "expected a value in [0, 1]");
   s.softness = f.number("softness", s.softness);
@@ -125,7 +125,7 @@ OmPlacement read_placement(JsonFields& f, const std::vector<std::string>& srf_id
   p.rotation = glm::dmat3(read_rotation(f, "rotation"));
   p.has_base_z = f.has("base_z");
   p.base_z = f.number("base_z", 0.0);
-  p.views = f.choice("views", "morph", {"morph", "nearest"}) == "nearest" ? OmViewChoice::Nearest : OmViewChoice::Morph;
+  p.views = f.choice("views", OmViewChoice::Morph);
   if (const Json* shadow = f.get("shadow")) {
     JsonFields sf(*shadow, f.pointer("shadow"), f.file());
     p.shadow = read_shadow(sf);
@@ -140,8 +140,8 @@ CloseUpSpec read_close_up(JsonFields& f, const std::filesystem::path& base_dir) 
   if (c.id.empty()) f.fail("id", "is missing; expected a name the hop refers to");
   c.image = read_input_file(f, "image", base_dir);
   // The close-up's own size is only known once it is read: its points are checked then.
-  AugmentedView unbounded;
-  unbounded.width = unbounded.height = kMaxImageSize;
+  DewarpedView unbounded;
+  unbounded.width = unbounded.height = kMaxImageSide;
   c.image_points = read_points(f, "image_points", unbounded);
   c.view = read_view_at(f, "view", true);
   c.view_points = read_points(f, "view_points", c.view);
@@ -180,7 +180,8 @@ void read_augmented(JsonFields& root, Scene& scene, const std::filesystem::path&
   a.panorama = read_input_file(f, "panorama", base_dir);
   a.cylindrical = f.choice("projection", "equirectangular", {"equirectangular", "cylindrical"}) == "cylindrical";
   a.vfov = f.number("vfov", 0.0);
-  if (!(a.vfov >= 0.0 && a.vfov < 180.0)) f.fail("vfov", "expected degrees in (0, 180), or 0 for the aspect's");
+  if (!(a.vfov == 0.0 || is_field_of_view(a.vfov)))
+    f.fail("vfov", "expected degrees in (0, 180), or 0 for the aspect's");
   if (a.vfov != 0.0 && !a.cylindrical)
     f.fail("vfov", "applies to a cylindrical panorama only; expected it with \"projection\": \"cylindrical\"");
   a.exposure = f.number("exposure", 0.0);

@@ -4,7 +4,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "camera/field_of_view.h"
 #include "core/error.h"
+#include "core/file_name.h"
 #include "core/input_file.h"
 #include "mesh/mesh.h"
 #include "scene/data_folder.h"
@@ -17,25 +19,19 @@
 namespace pv {
 namespace {
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
 // `output_option` (-o), when given, replaces /output/path and decides the format by its
 // extension; what the scene sets must then fit that format (a PNG holds 8 or 16 bits).
 OutputSettings read_output(JsonFields& f, const std::string& output_option) {
   OutputSettings o;
-  o.width = f.integer("width", o.width, 1, kMaxImageSize);
-  o.height = f.integer("height", o.height, 1, kMaxImageSize);
+  o.width = f.integer("width", o.width, 1, kMaxImageSide);
+  o.height = f.integer("height", o.height, 1, kMaxImageSide);
   o.samples = f.integer("samples", o.samples, 1, 64);
   o.background = f.vec4("background", o.background);
   o.path = f.path("path", o.path);
   const bool from_option = !output_option.empty();
   if (from_option) o.path = output_option;
   const bool format_given = f.has("format") && !from_option;
-  o.format = f.choice("format", "png", {"png", "exr"}) == "exr" ? ImageFormat::Exr : ImageFormat::Png;
+  o.format = f.choice("format", ImageFormat::Png);
   if (const Json* aovs = f.get("aovs")) {
     if (!aovs->is_array()) f.fail("aovs", "expected an array of \"weights\" and/or \"dominant\"");
     for (size_t i = 0; i < aovs->size(); ++i) {
@@ -78,8 +74,7 @@ LinearCamera read_camera(JsonFields& f) {
   c.near = static_cast<float>(f.number("near", c.near));
   c.far = static_cast<float>(f.number("far", c.far));
   c.cop = f.vec2("cop", c.cop);
-  if (!(c.fov_y > 0.0f && c.fov_y < 180.0f))
-    f.fail("fov_y", "is " + std::to_string(c.fov_y) + "; expected degrees in (0, 180)");
+  if (!is_field_of_view(c.fov_y)) f.fail("fov_y", "is " + std::to_string(c.fov_y) + "; expected degrees in (0, 180)");
   if (!(c.near > 0.0f)) f.fail("near", "is " + std::to_string(c.near) + "; expected a distance > 0");
   if (!(c.far > c.near))
     f.fail("far", "is " + std::to_string(c.far) + "; expected a distance > near (" + std::to_string(c.near) + ")");
@@ -219,8 +214,7 @@ MeshItem read_mesh(JsonFields& f, const std::filesystem::path& base_dir) {
 
 Light read_light(JsonFields& f) {
   Light l;
-  l.type = f.choice("type", "directional", {"directional", "headlight"}) == "headlight" ? LightType::Headlight
-                                                                                        : LightType::Directional;
+  l.type = f.choice("type", LightType::Directional);
   l.direction = f.vec3("direction", l.direction);
   l.color = f.vec3("color", l.color);
   l.intensity = static_cast<float>(f.number("intensity", l.intensity));

@@ -87,8 +87,7 @@ void read_singh_cameras(JsonFields& root, Scene& scene, const std::filesystem::p
       if (root.has(key)) root.fail(key, "needs \"cameras\"; expected it only with Singh's cameras");
     if (root.has("lighting") && !root.has("widgets") && !root.has("panorama"))
       root.fail("lighting", "needs \"cameras\", \"widgets\" or \"panorama\"; expected it only with one of them");
-    scene.lighting = root.choice("lighting", "world", {"world", "blended"}) == "blended" ? SinghLighting::Blended
-                                                                                         : SinghLighting::World;
+    scene.lighting = root.choice("lighting", SinghLighting::World);
     const bool aovs = scene.output.aov_weights || scene.output.aov_dominant;
     if (aovs && !root.has("widgets"))
       root.fail("output", "has \"aovs\", which need \"cameras\" or \"widgets\"; expected one of them, or no aovs");
@@ -104,10 +103,8 @@ void read_singh_cameras(JsonFields& root, Scene& scene, const std::filesystem::p
     scene.cameras.push_back(read_exploratory_camera(f, base_dir));
   }
   scene.master = root.integer("master", 0, 0, static_cast<int>(scene.cameras.size()) - 1);
-  scene.blend =
-      root.choice("blend", "camera", {"camera", "points"}) == "points" ? BlendMode::Points : BlendMode::Camera;
-  scene.lighting = root.choice("lighting", "world", {"world", "blended"}) == "blended" ? SinghLighting::Blended
-                                                                                       : SinghLighting::World;
+  scene.blend = root.choice("blend", BlendMode::Camera);
+  scene.lighting = root.choice("lighting", SinghLighting::World);
   scene.camera = scene.cameras[static_cast<size_t>(scene.master)].camera;
 }
 

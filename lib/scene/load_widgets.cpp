@@ -13,12 +13,12 @@ namespace {
 // The most widgets: the Singh block's 16 cameras hold the default camera and one per widget.
 constexpr size_t kMaxWidgets = 15;
 
-WidgetVolume read_volume(JsonFields& f, WidgetType type) {
+WidgetVolume read_volume(JsonFields& f, WidgetKind type) {
   WidgetVolume v;
   const bool has_sphere = f.has("sphere"), has_box = f.has("box");
   if (has_sphere == has_box)
     f.fail(has_box ? "sphere" : "box", "expected exactly one of \"sphere\" or \"box\" (the source volume)");
-  if (type == WidgetType::Clip && has_sphere)
+  if (type == WidgetKind::Clip && has_sphere)
     f.fail("sphere", "is not a clipping widget's volume; expected a \"box\" (a section of the model)");
   v.box = has_box;
   JsonFields vf(*f.get(has_box ? "box" : "sphere"), f.pointer(has_box ? "box" : "sphere"), f.file());
@@ -34,7 +34,7 @@ WidgetVolume read_volume(JsonFields& f, WidgetType type) {
     if (!(v.half_size.x > 0.0f && v.half_size.y > 0.0f && v.half_size.z > 0.0f))
       vf.fail("size", "expected three sizes > 0");
     v.axes = read_rotation(vf, "rotate");
-    if (type != WidgetType::Clip) {
+    if (type != WidgetKind::Clip) {
       v.falloff = static_cast<float>(vf.number("falloff", 0.1));
       if (!(v.falloff > 0.0f)) vf.fail("falloff", "is not positive; expected a width > 0 (world units)");
     }
@@ -57,14 +57,12 @@ void read_destination(JsonFields& f, Widget& w) {
 
 Widget read_widget(JsonFields& f, std::vector<std::string>& parent_ids, std::vector<std::string>& chain_ids) {
   Widget w;
-  const std::string type = f.choice("type", "", {"unwrap", "clip", "fisheye"});
-  if (type.empty()) f.fail("type", "is missing; expected unwrap | clip | fisheye");
-  w.type = type == "unwrap" ? WidgetType::Unwrap : type == "clip" ? WidgetType::Clip : WidgetType::Fisheye;
+  w.type = f.choice<WidgetKind>("type");
   w.id = f.string("id", "");
   if (w.id.empty()) f.fail("id", "is missing or empty; expected a name other widgets can refer to");
   w.volume = read_volume(f, w.type);
   if (f.has("normal")) {
-    if (w.type != WidgetType::Unwrap)
+    if (w.type != WidgetKind::Unwrap)
       f.fail("normal", "is only for unwrap widgets; expected it on an unwrap widget only");
     w.has_normal = true;
     w.normal = f.vec3("normal", w.normal);
@@ -72,7 +70,7 @@ Widget read_widget(JsonFields& f, std::vector<std::string>& parent_ids, std::vec
       f.fail("normal", "is the zero vector; expected the surface normal at the center");
     w.normal = glm::normalize(w.normal);
   }
-  if (f.has("magnification") && w.type != WidgetType::Fisheye)
+  if (f.has("magnification") && w.type != WidgetKind::Fisheye)
     f.fail("magnification", "is only for fisheye widgets; expected it on a fisheye widget only");
   w.magnification = static_cast<float>(f.number("magnification", w.magnification));
   if (!(w.magnification > 0.0f)) f.fail("magnification", "is not positive; expected m > 0");

@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "core/error.h"
+#include "core/file_name.h"
 #include "mesh/mesh.h"
 #include "scene/scene.h"
 
@@ -14,11 +15,6 @@ namespace pv {
 namespace {
 
 using Json = nlohmann::json;
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
 
 // Six significant digits: the printed scene reads like one written by hand, and it parses back
 // to the same doubles, so the scene and the quick look hash alike.
@@ -72,7 +68,7 @@ const std::vector<std::pair<std::string, QuickLookUp>>& quick_look_up_names() {
 
 std::string quick_look_name(const std::filesystem::path& mesh_file) {
   std::filesystem::path name = mesh_file.filename();
-  if (lower(name.extension().string()) == ".gz") name = name.stem();
+  if (lower_extension(name) == ".gz") name = name.stem();
   std::string text = name.stem().string();
   for (char& ch : text)
     if (ch == '#' || ch == '{' || ch == '}') ch = '_';
@@ -82,8 +78,8 @@ std::string quick_look_name(const std::filesystem::path& mesh_file) {
 QuickLookUp quick_look_up(QuickLookUp up, const std::filesystem::path& mesh_file, glm::vec3 extent) {
   if (up != QuickLookUp::Auto) return up;
   std::filesystem::path name = mesh_file.filename();
-  if (lower(name.extension().string()) == ".gz") name = name.stem();
-  const std::string ext = lower(name.extension().string());
+  if (lower_extension(name) == ".gz") name = name.stem();
+  const std::string ext = lower_extension(name);
   if (ext == ".gltf" || ext == ".glb") return QuickLookUp::Y;
   const float ratio = static_cast<float>(kQuickLookZUpRatio);
   // Tall in Z and no deeper (Y) than wide (X), as a thing standing Z-up is; a Y-up animal or

@@ -10,12 +10,12 @@
 #include <nlohmann/json.hpp>
 
 #include "camera/camera.h"
+#include "camera/widget_kind.h"
+#include "core/resource_limits.h"  // kMaxImageSide
 #include "scene/augmented_scene.h"
 #include "image/image.h"
 
 namespace pv {
-
-inline constexpr int kMaxImageSize = 16384;  // pixels per side
 
 struct OutputSettings {
   int width = 640;                          // pixels, 1..16384
@@ -44,6 +44,8 @@ struct MeshItem {
 };
 
 enum class LightType { Directional, Headlight };
+inline constexpr const char* kLightTypeNames[] = {"directional", "headlight"};
+constexpr const auto& enum_names(LightType) { return kLightTypeNames; }
 
 struct Light {
   LightType type = LightType::Directional;
@@ -92,12 +94,10 @@ struct WidgetVolume {
   float falloff = 0.0f;             // box: fall-off width outside it, world units (0 = hard edge)
 };
 
-enum class WidgetType { Unwrap, Clip, Fisheye };
-
 // One widget of the widgets paper: its volume, its local camera's parameters, its destination
 // (where its volume appears on screen) and its relations to other widgets.
 struct Widget {
-  WidgetType type = WidgetType::Unwrap;
+  WidgetKind type = WidgetKind::Unwrap;
   std::string id;  // unique
   WidgetVolume volume;
   bool has_normal = false;             // unwrap: the surface normal at the center, given...
@@ -122,9 +122,13 @@ struct PanoramaSettings {
 };
 
 enum class BlendMode { Camera, Points };
+inline constexpr const char* kBlendModeNames[] = {"camera", "points"};
+constexpr const auto& enum_names(BlendMode) { return kBlendModeNames; }
 // How Singh scenes are lit: normals in world space seen from the master (the widgets paper), or
 // each vertex's local frame as its blended camera sees it (Singh's choice).
 enum class SinghLighting { World, Blended };
+inline constexpr const char* kSinghLightingNames[] = {"world", "blended"};
+constexpr const auto& enum_names(SinghLighting) { return kSinghLightingNames; }
 
 struct Scene {
   std::string file;  // the scene file as given, for messages

@@ -18,7 +18,7 @@ std::string read_input_file(JsonFields& f, std::string_view key, const std::file
 // "aovs" that need them, validated (load_singh.cpp).
 void read_singh_cameras(JsonFields& root, Scene& scene, const std::filesystem::path& base_dir);
 
-// The "panorama" of the root object: keyframes (or a sampled camera path) and options (load_panorama.cpp).
+// The "panorama" of the root object: keyframes (or a sampled camera path) and options (load_keyframe_panorama.cpp).
 void read_panorama(JsonFields& root, Scene& scene);
 
 // The "widgets" of the root object, validated with their relations (load_widgets.cpp).

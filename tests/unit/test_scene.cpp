@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "scene/json_fields.h"
 #include "scene/scene.h"
 
 namespace pv {
@@ -153,6 +154,23 @@ TEST(SceneRules, EnumsListTheirValues) {
   expect_rejected(with("output", R"("format": "tiff")"), "/output/format", "png | exr");
 }
 
+// One table per enum, read by the typed choice (issue 19): the enum back, the names listed on error.
+TEST(SceneRules, TypedChoiceReadsTheEnumsTable) {
+  const pv::Json object = pv::Json::parse(R"({"type": "clip", "format": "exr", "bad": "fishy"})");
+  pv::JsonFields f(object, "/w", "scene.json");
+  EXPECT_EQ(f.choice<pv::WidgetKind>("type"), pv::WidgetKind::Clip);
+  EXPECT_EQ(f.choice("format", pv::ImageFormat::Png), pv::ImageFormat::Exr);
+  EXPECT_EQ(f.choice("absent", pv::LightType::Headlight), pv::LightType::Headlight);
+  EXPECT_STREQ(pv::enum_name(pv::WidgetKind::Fisheye), "fisheye");
+  try {
+    f.choice<pv::WidgetKind>("bad");
+    ADD_FAILURE() << "no error";
+  } catch (const pv::InputError& e) {
+    EXPECT_EQ(e.message().rfind("is \"fishy\"; expected one of unwrap | clip | fisheye", 0), 0u) << e.message();
+  }
+  EXPECT_THROW(f.choice<pv::WidgetKind>("missing"), pv::InputError);
+}
+
 TEST(SceneRules, MissingFile) {
   expect_rejected(R"({"meshes": [{"file": "no/such/mesh.ply"}]})", "/meshes/0/file", "file not found");
   expect_rejected(R"({"meshes": [{"file": "${POLYVIEW_SURELY_UNSET_VAR}/a.ply"}]})", "/meshes/0/file", "not set");
@@ -269,7 +287,7 @@ TEST(SceneWidgets, WidgetsLoadWithVolumesAndRelations) {
     {"type": "unwrap", "id": "d", "chain": "a", "box": {"center": [0.5, 0, -0.3], "size": [0.2, 0.2, 0.2], "falloff": 0.05},
      "destination": {"center": [0.5, -0.5], "scale": 1.5}}])"));
   ASSERT_EQ(s.widgets.size(), 4u);
-  EXPECT_EQ(s.widgets[0].type, WidgetType::Unwrap);
+  EXPECT_EQ(s.widgets[0].type, WidgetKind::Unwrap);
   EXPECT_TRUE(s.widgets[0].has_normal);
   EXPECT_FLOAT_EQ(s.widgets[0].normal.z, -1.0f);
   EXPECT_EQ(s.widgets[1].parent, 0);

@@ -66,7 +66,7 @@ TEST(WidgetScenes, AutomaticDestinationsAreOnScreenAndClearOfTheModel) {
   }
   for (size_t k = 0; k < setup.order.size(); ++k) {
     const Widget& w = scene.widgets[static_cast<size_t>(setup.order[k])];
-    if (w.type == WidgetType::Fisheye || w.parent >= 0) continue;
+    if (w.type == WidgetKind::Fisheye || w.parent >= 0) continue;
     // p_v: the volume's box under its local camera.
     glm::vec2 vlo(1e9f), vhi(-1e9f);
     const glm::vec3 half = w.volume.box ? w.volume.half_size : glm::vec3(w.volume.r_out);
