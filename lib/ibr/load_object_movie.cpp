@@ -16,7 +16,6 @@
 namespace pv {
 namespace {
 
-constexpr int kMaxImageSide = 16384;
 // Two views closer than this (degrees between their directions) are the same direction.
 constexpr double kSameDirectionDegrees = 1e-4;
 
@@ -135,7 +134,7 @@ void check_images(const ObjectMovie& om) {
     try {
       h = read_image_header(path);
     } catch (const InputError& e) {
-      throw InputError(om.manifest, at, e.what());
+      throw with_context(e, om.manifest, at);
     }
     const std::string size = std::to_string(h.width) + "x" + std::to_string(h.height);
     if (i == 0)
