@@ -1,4 +1,5 @@
 #include "camera/widget_layout.h"
+#include "camera/widget_relations.h"
 
 #include <algorithm>
 #include <array>
@@ -11,26 +12,6 @@
 #include "core/error.h"
 
 namespace pv {
-
-const char* placement_name(Placement placement) {
-  switch (placement) {
-    case Placement::Right:
-      return "right";
-    case Placement::Left:
-      return "left";
-    case Placement::Chained:
-      return "chained";
-    case Placement::Child:
-      return "child";
-    case Placement::Fixed:
-      return "fixed";
-    case Placement::InPlace:
-      return "in_place";
-    case Placement::Unplaced:
-      return "unplaced";
-  }
-  return "unknown";
-}
 
 namespace {
 
@@ -100,51 +81,6 @@ glm::vec2 cop_placing(PvCamera c, glm::vec3 p, glm::vec2 target) {
 
 std::string widget_name(const std::vector<LayoutWidget>& widgets, int k) {
   return "widget " + std::to_string(k) + " (" + enum_name(widgets[k].kind) + ")";
-}
-std::string widget_pointer(int k, const char* key) { return "/widgets/" + std::to_string(k) + "/" + key; }
-
-// ---- Relations: indices in range, no cycles, a chain is a list within one parent.
-
-void check_index(const std::vector<LayoutWidget>& widgets, int k, int index, const char* key) {
-  const int n = static_cast<int>(widgets.size());
-  if (index < -1 || index >= n)
-    throw InputError("", widget_pointer(k, key),
-                     "is " + std::to_string(index) + "; expected a widget's index (0.." + std::to_string(n - 1) +
-                         ", or -1 for none)");
-  if (index == k) throw InputError("", widget_pointer(k, key), "refers to the widget itself; expected another widget");
-}
-
-void check_no_cycle(const std::vector<LayoutWidget>& widgets, int k, bool parent) {
-  int at = k;
-  for (size_t hops = 0; hops <= widgets.size(); ++hops) {
-    at = parent ? widgets[at].parent : widgets[at].chain;
-    if (at < 0) return;
-  }
-  throw InputError("", widget_pointer(k, parent ? "parent" : "chain"),
-                   std::string("is part of a cycle of ") + (parent ? "parents" : "chains") + "; expected none");
-}
-
-void check_relations(const std::vector<LayoutWidget>& widgets) {
-  std::vector<int> followers(widgets.size(), 0);
-  for (int k = 0; k < static_cast<int>(widgets.size()); ++k) {
-    const LayoutWidget& w = widgets[k];
-    if (!(w.fixed_scale > 0.0f) || !std::isfinite(w.fixed_scale))
-      throw InputError("", widget_pointer(k, "fixed_scale"), "is not a finite number > 0; expected one");
-    check_index(widgets, k, w.parent, "parent");
-    check_index(widgets, k, w.chain, "chain");
-    if (w.chain < 0) continue;
-    if (widgets[w.chain].parent != w.parent)
-      throw InputError("", widget_pointer(k, "chain"),
-                       "widget " + std::to_string(w.chain) + " has another parent; expected a chain within one parent");
-    if (++followers[w.chain] > 1)
-      throw InputError(
-          "", widget_pointer(k, "chain"),
-          "widget " + std::to_string(w.chain) + " already has a widget chained after it; expected one after each");
-  }
-  for (int k = 0; k < static_cast<int>(widgets.size()); ++k) {
-    check_no_cycle(widgets, k, true);
-    check_no_cycle(widgets, k, false);
-  }
 }
 
 // ---- Layout state.
@@ -596,42 +532,11 @@ void check_options(const LayoutOptions& o) {
     throw InputError("", "layout options/clip_max_width", "is not positive; expected > 0");
 }
 
-// ---- The report: JSON text.
-
-std::string json_number(float v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));
-  return buf;
-}
-std::string json_vec2(glm::vec2 v) {
-  std::string out = "[";
-  out += json_number(v.x);
-  out += ", ";
-  out += json_number(v.y);
-  return out + "]";
-}
-std::string json_box(const ScreenBox& b) {
-  return "{\"min\": " + json_vec2(b.min) + ", \"max\": " + json_vec2(b.max) + "}";
-}
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\')
-      out += '\\', out += c;
-    else if (static_cast<unsigned char>(c) < 0x20)
-      out += ' ';
-    else
-      out += c;
-  }
-  return out + "\"";
-}
-
 }  // namespace
 
 LayoutResult layout_destinations(const PvCamera& default_camera, const std::vector<glm::vec3>& model_points,
                                  const std::vector<LayoutWidget>& widgets, const LayoutOptions& options) {
-  check_relations(widgets);
+  check_widget_relations(widgets);
   check_options(options);
   Layout L(widgets, options);
   L.usable = {glm::vec2(-1.0f + options.margin), glm::vec2(1.0f - options.margin)};
@@ -652,23 +557,6 @@ LayoutResult layout_destinations(const PvCamera& default_camera, const std::vect
     L.result.widgets[k].box = project_points_box(L.camera[k], widgets[k].volume_points).box;
   }
   return L.result;
-}
-
-std::string layout_report(const LayoutResult& r) {
-  const PvCamera& D = r.default_camera;
-  std::string out = "{\"default_camera\": {\"cop\": " + json_vec2(cop_of(D)) + ", \"zoom\": " + json_number(D.lens.x) +
-                    "}, \"steps\": " + std::to_string(r.steps) + ", \"model_box\": " + json_box(r.model_box) +
-                    ", \"widgets\": [";
-  for (size_t k = 0; k < r.widgets.size(); ++k) {
-    const WidgetDestination& w = r.widgets[k];
-    out += std::string(k ? ", " : "") + "{\"kind\": \"" + enum_name(w.kind) + "\", \"placement\": \"" +
-           placement_name(w.placement) + "\", \"box\": " + json_box(w.box) +
-           ", \"cop\": " + json_vec2(cop_of(w.local)) + ", \"zoom\": " + json_number(w.local.lens.x) +
-           ", \"fits\": " + (w.fits ? "true" : "false") + "}";
-  }
-  out += "], \"warnings\": [";
-  for (size_t i = 0; i < r.warnings.size(); ++i) out += (i ? ", " : "") + json_string(r.warnings[i]);
-  return out + "]}";
 }
 
 }  // namespace pv

@@ -331,10 +331,4 @@ GrayImage gray_from_image(const Image& image) {
   return g;
 }
 
-Mask mask_from_alpha(const Image& image) {
-  Mask m(size_t(image.width) * size_t(image.height));
-  for (size_t i = 0; i < m.size() && i * 4 + 3 < image.rgba.size(); ++i) m[i] = image.rgba[i * 4 + 3] > 0.5f;
-  return m;
-}
-
 }  // namespace pv

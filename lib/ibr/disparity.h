@@ -106,7 +106,5 @@ GrayImage gray_from_u8(const std::uint8_t* pixels, int width, int height, int ch
 // Grey (luma of the straight, not premultiplied, colour) of a polyview image.
 // InputError when it is empty; RuntimeFailure when rgba is not width*height*4.
 GrayImage gray_from_image(const Image& image);
-// The mask of a polyview image: alpha > 0.5.
-Mask mask_from_alpha(const Image& image);
 
 }  // namespace pv

@@ -114,16 +114,6 @@ FrameLighting scene_lighting(const Scene& scene) {
   return lighting;
 }
 
-std::string frame_output_path(const std::string& pattern, int frame) {
-  const size_t start = pattern.find('#');
-  if (start == std::string::npos) return pattern;
-  const size_t end = pattern.find_first_not_of('#', start);
-  const size_t width = (end == std::string::npos ? pattern.size() : end) - start;
-  std::string number = std::to_string(frame);
-  if (number.size() < width) number.insert(0, width - number.size(), '0');
-  return pattern.substr(0, start) + number + (end == std::string::npos ? "" : pattern.substr(end));
-}
-
 SceneRenderer::SceneRenderer(const Scene& scene, std::unique_ptr<GlContext> context)
     : scene_(scene), context_(std::move(context)) {
   renderer_ = std::make_unique<MeshRenderer>(*context_);

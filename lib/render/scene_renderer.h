@@ -27,9 +27,6 @@ std::vector<Mesh> load_scene_meshes(const Scene& scene);
 // The lights of the scene in world space (a headlight points from the scene towards the eye).
 FrameLighting scene_lighting(const Scene& scene);
 
-// Output pattern -> file name: the first run of '#' becomes the zero-padded frame number.
-std::string frame_output_path(const std::string& pattern, int frame);
-
 class SceneRenderer : public FrameRenderer {
  public:
   // Makes the context and programs and draws one small warm-up frame at the scene's size, so
