@@ -10,6 +10,15 @@
 #define PV_BINDING_SINGH 1
 #define PV_BINDING_WIDGETS 2
 
+// Storage-buffer bindings of Singh's compute pass (singh_vertices.comp): its input and outputs.
+#define PV_SSBO_POSITIONS 0  // float xyz per vertex, object space
+#define PV_SSBO_PAINTED 1    // 4 vec4 per vertex: painted weights of cameras 0-3 .. 12-15
+#define PV_SSBO_CLIP 2       // vec4 per vertex: clip coordinates (read back as PV_ATTRIB_SINGH_CLIP)
+#define PV_SSBO_LIGHTING 3   // 2 vec4 per vertex: blended rotation, blended eye
+#define PV_SSBO_WEIGHTS 4    // 4 vec4 per vertex: w_0..w_15
+#define PV_SSBO_GROUPS 5     // float per vertex: its clipping camera, 0 = none
+#define PV_SSBO_COUNT 6
+
 // Vertex attribute locations of mesh.vert. The mesh's own (upload) and the outputs of Singh's
 // compute pass (singh_vertices.comp) that the vertex program reads.
 #define PV_ATTRIB_POSITION 0        // vec3, object space

@@ -10,12 +10,13 @@
 
 layout(local_size_x = 64) in;
 
-layout(std430, binding = 0) readonly buffer Positions { float positions[]; };  // object space, xyz per vertex
-layout(std430, binding = 1) readonly buffer Painted { vec4 painted[]; };       // 4 per vertex: cameras 0-3 .. 12-15
-layout(std430, binding = 2) writeonly buffer Clip { vec4 clip[]; };            // per vertex: clip coordinates
-layout(std430, binding = 3) writeonly buffer Lighting { vec4 lighting[]; };    // 2 per vertex: blended rotation, blended eye (world)
-layout(std430, binding = 4) writeonly buffer Weights { vec4 weights[]; };      // 4 per vertex: w_0..w_15
-layout(std430, binding = 5) writeonly buffer Groups { float groups[]; };       // per vertex: its clipping camera, 0 = none
+// Bindings and layouts: frame_interface.glsl (PV_SSBO_*), shared with mesh_renderer.cpp.
+layout(std430, binding = PV_SSBO_POSITIONS) readonly buffer Positions { float positions[]; };
+layout(std430, binding = PV_SSBO_PAINTED) readonly buffer Painted { vec4 painted[]; };
+layout(std430, binding = PV_SSBO_CLIP) writeonly buffer Clip { vec4 clip[]; };
+layout(std430, binding = PV_SSBO_LIGHTING) writeonly buffer Lighting { vec4 lighting[]; };
+layout(std430, binding = PV_SSBO_WEIGHTS) writeonly buffer Weights { vec4 weights[]; };
+layout(std430, binding = PV_SSBO_GROUPS) writeonly buffer Groups { float groups[]; };
 
 uniform mat4 model;         // object -> world
 uniform uint vertex_count;  // vertices of the mesh

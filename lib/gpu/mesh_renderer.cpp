@@ -210,8 +210,14 @@ void MeshRenderer::run_singh_pass(GpuMesh& m, const glm::mat4& model, GLuint com
   gl_.UseProgram(compute);
   gl_.ProgramUniformMatrix4fv(compute, gl_.GetUniformLocation(compute, "model"), 1, GL_FALSE, &model[0][0]);
   gl_.ProgramUniform1ui(compute, gl_.GetUniformLocation(compute, "vertex_count"), static_cast<GLuint>(n));
-  const GLuint buffers[] = {m.positions, m.painted, m.singh_clip, m.singh_lighting, m.singh_weights, m.groups};
-  for (GLuint k = 0; k < 6; ++k)
+  GLuint buffers[PV_SSBO_COUNT] = {};
+  buffers[PV_SSBO_POSITIONS] = m.positions;
+  buffers[PV_SSBO_PAINTED] = m.painted;
+  buffers[PV_SSBO_CLIP] = m.singh_clip;
+  buffers[PV_SSBO_LIGHTING] = m.singh_lighting;
+  buffers[PV_SSBO_WEIGHTS] = m.singh_weights;
+  buffers[PV_SSBO_GROUPS] = m.groups;
+  for (GLuint k = 0; k < PV_SSBO_COUNT; ++k)
     if (buffers[k]) gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, k, buffers[k]);
   gl_.DispatchCompute(static_cast<GLuint>((n + 63) / 64), 1, 1);
   gl_.MemoryBarrier(GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT);
