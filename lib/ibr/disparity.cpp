@@ -190,19 +190,15 @@ void mirror_result(DisparityResult& r) {
   for (Anchor& a : r.anchors) a.x = float(r.width - 1) - a.x;
 }
 
-// Steps 2-5 for the reference view `ref` of a pair whose SGBM maps are d_ref
-// (ref's) and d_other (the other view's, mirrored back), `other` lying to the
-// reference's right (x_other = x_ref - d).
-DisparityResult refine_reference(const GrayImage& ref, const GrayImage& other, const cv::Mat& d_ref,
-                                 const cv::Mat& d_other, const DisparityOptions& o, const Mask& ref_mask,
-                                 const Mask& other_mask) {
-  const int w = ref.width, hgt = ref.height;
-  DisparityResult result;
-  result.width = w;
-  result.height = hgt;
+// A reference view's disparities d0 and their confidences (0 = none, 1 = checked, anchors more).
+struct Confident {
+  cv::Mat conf, d0;
+};
 
-  // 2. Left-right check: the other view's disparity at x - d agrees with d.
-  cv::Mat conf(hgt, w, CV_32F, 0.0f), d0(hgt, w, CV_32F, 0.0f);
+// 2. Left-right check: the other view's disparity at x - d agrees with d.
+Confident left_right_check(const cv::Mat& d_ref, const cv::Mat& d_other, const DisparityOptions& o,
+                           const Mask& ref_mask, const Mask& other_mask, int w, int hgt, DisparityResult& result) {
+  Confident c{cv::Mat(hgt, w, CV_32F, 0.0f), cv::Mat(hgt, w, CV_32F, 0.0f)};
   for (int y = 0; y < hgt; ++y)
     for (int x = 0; x < w; ++x) {
       const float d = d_ref.at<float>(y, x);
@@ -215,52 +211,69 @@ DisparityResult refine_reference(const GrayImage& ref, const GrayImage& other, c
       const float d_back = d_other.at<float>(y, xr);
       const bool unchecked = xr >= w - o.min_disparity - rounded_range(o);
       if (!unchecked && (!std::isfinite(d_back) || std::abs(d_back - d) > o.lr_tolerance)) continue;
-      conf.at<float>(y, x) = 1.0f;
-      d0.at<float>(y, x) = d;
+      c.conf.at<float>(y, x) = 1.0f;
+      c.d0.at<float>(y, x) = d;
       ++result.consistent_pixels;
     }
+  return c;
+}
 
-  // 3. Anchors: they reject disagreeing SGBM pixels of their colour nearby,
-  // then take their place.
-  if (o.anchors) result.anchors = match_anchors(ref, other, o, ref_mask, other_mask, &result.corners);
-  for (const Anchor& a : result.anchors) {
+// 3. Anchors: they reject disagreeing SGBM pixels of their colour nearby, then take their place.
+void apply_anchors(const GrayImage& ref, const std::vector<Anchor>& anchors, const DisparityOptions& o, Confident& c) {
+  const int w = ref.width, hgt = ref.height;
+  for (const Anchor& a : anchors) {
     const int ax = int(a.x), ay = int(a.y);
     const float grey = ref.values[size_t(ay) * size_t(w) + size_t(ax)];
     for (int y = std::max(0, ay - o.anchor_radius); y <= std::min(hgt - 1, ay + o.anchor_radius); ++y)
       for (int x = std::max(0, ax - o.anchor_radius); x <= std::min(w - 1, ax + o.anchor_radius); ++x)
-        if (conf.at<float>(y, x) > 0.0f &&
+        if (c.conf.at<float>(y, x) > 0.0f &&
             std::abs(ref.values[size_t(y) * size_t(w) + size_t(x)] - grey) < o.anchor_color &&
-            std::abs(d0.at<float>(y, x) - a.disparity) > o.anchor_reject)
-          conf.at<float>(y, x) = 0.0f;
+            std::abs(c.d0.at<float>(y, x) - a.disparity) > o.anchor_reject)
+          c.conf.at<float>(y, x) = 0.0f;
   }
-  for (const Anchor& a : result.anchors) {
-    conf.at<float>(int(a.y), int(a.x)) = o.anchor_weight;
-    d0.at<float>(int(a.y), int(a.x)) = a.disparity;
+  for (const Anchor& a : anchors) {
+    c.conf.at<float>(int(a.y), int(a.x)) = o.anchor_weight;
+    c.d0.at<float>(int(a.y), int(a.x)) = a.disparity;
   }
+}
 
-  // 4. Refinement: min sum c (d - d0)^2 + lambda * edge-aware smoothness, as
-  // the ratio of the smoothed c*d0 and the smoothed c (a normalised fast
-  // global smoother, guided by the reference view).
-  cv::Mat filled;
-  if (o.refine) {
-    const cv::Mat guide = to_u8(ref);
-    cv::Mat num, den;
-    cv::ximgproc::fastGlobalSmootherFilter(guide, d0.mul(conf), num, o.smooth_lambda, o.smooth_sigma_color);
-    cv::ximgproc::fastGlobalSmootherFilter(guide, conf, den, o.smooth_lambda, o.smooth_sigma_color);
-    filled = num / cv::max(den, 1e-30);
-    filled.setTo(kNaN, den < 1e-12);
-  }
+// 4. Refinement: min sum c (d - d0)^2 + lambda * edge-aware smoothness, as the ratio of the
+// smoothed c*d0 and the smoothed c (a normalised fast global smoother, guided by the reference
+// view); NaN where no confident pixel reaches.
+cv::Mat refined(const GrayImage& ref, const Confident& c, const DisparityOptions& o) {
+  const cv::Mat guide = to_u8(ref);
+  cv::Mat num, den;
+  cv::ximgproc::fastGlobalSmootherFilter(guide, c.d0.mul(c.conf), num, o.smooth_lambda, o.smooth_sigma_color);
+  cv::ximgproc::fastGlobalSmootherFilter(guide, c.conf, den, o.smooth_lambda, o.smooth_sigma_color);
+  cv::Mat filled = num / cv::max(den, 1e-30);
+  filled.setTo(kNaN, den < 1e-12);
+  return filled;
+}
 
-  // 5. Output: consistent SGBM pixels as they are, the rest refined; anchors
-  // exactly.
+// Steps 2-5 for the reference view `ref` of a pair whose SGBM maps are d_ref
+// (ref's) and d_other (the other view's, mirrored back), `other` lying to the
+// reference's right (x_other = x_ref - d).
+DisparityResult refine_reference(const GrayImage& ref, const GrayImage& other, const cv::Mat& d_ref,
+                                 const cv::Mat& d_other, const DisparityOptions& o, const Mask& ref_mask,
+                                 const Mask& other_mask) {
+  const int w = ref.width, hgt = ref.height;
+  DisparityResult result;
+  result.width = w;
+  result.height = hgt;
+  Confident c = left_right_check(d_ref, d_other, o, ref_mask, other_mask, w, hgt, result);
+  if (o.anchors) result.anchors = match_anchors(ref, other, o, ref_mask, other_mask, &result.corners);
+  apply_anchors(ref, result.anchors, o, c);
+  const cv::Mat filled = o.refine ? refined(ref, c, o) : cv::Mat();
+
+  // 5. Output: consistent SGBM pixels as they are, the rest refined; anchors exactly.
   result.disparity.assign(size_t(w) * size_t(hgt), kNaN);
   result.checked.assign(size_t(w) * size_t(hgt), 0);
   for (int y = 0; y < hgt; ++y)
     for (int x = 0; x < w; ++x) {
       if (!inside(ref_mask, w, x, y)) continue;
       const size_t i = size_t(y) * size_t(w) + size_t(x);
-      if (conf.at<float>(y, x) > 0.0f)
-        result.disparity[i] = d0.at<float>(y, x), result.checked[i] = 1;
+      if (c.conf.at<float>(y, x) > 0.0f)
+        result.disparity[i] = c.d0.at<float>(y, x), result.checked[i] = 1;
       else if (o.refine)
         result.disparity[i] = filled.at<float>(y, x);
     }
