@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -59,6 +60,23 @@ class JsonFields {
   glm::vec2 vec2(std::string_view key, glm::vec2 fallback);
   glm::vec3 vec3(std::string_view key, glm::vec3 fallback);
   glm::vec4 vec4(std::string_view key, glm::vec4 fallback);
+
+  // The array at `key` read item by item: read(JsonFields&) with each item's fields (pointer
+  // KEY/I); absent -> empty; not an array, or more than `max` items -> InputError.
+  template <typename T, typename Read>
+  std::vector<T> list(std::string_view key, Read read, size_t max = SIZE_MAX) {
+    std::vector<T> out;
+    const Json* items = get(key);
+    if (!items) return out;
+    if (!items->is_array()) fail(key, "expected an array");
+    if (items->size() > max)
+      fail(key, "has " + std::to_string(items->size()) + " entries; expected at most " + std::to_string(max));
+    for (size_t i = 0; i < items->size(); ++i) {
+      JsonFields item((*items)[i], json_pointer_append(pointer(key), std::to_string(i)), file_);
+      out.push_back(read(item));
+    }
+    return out;
+  }
 
   // Calls read(JsonFields&) with the fields of the object at `key`, when present (else nothing).
   template <typename Read>

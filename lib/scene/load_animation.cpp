@@ -145,11 +145,7 @@ Animation read_animation(const Json& document, const std::string& file) {
                       std::to_string(animation.start) + ")");
   for (const char* list : {"tracks", "orbits"})
     if (const Json* items = f.get(list); items && !items->is_array()) f.fail(list, "expected an array");
-  if (const Json* tracks = f.get("tracks"))
-    for (size_t i = 0; i < tracks->size(); ++i) {
-      JsonFields tf((*tracks)[i], json_pointer_append(f.pointer("tracks"), std::to_string(i)), file);
-      animation.tracks.push_back(read_track(tf, document));
-    }
+  animation.tracks = f.list<Track>("tracks", [&](JsonFields& tf) { return read_track(tf, document); });
   mark_overwritten(animation.tracks);
   if (!range_given && !animation.tracks.empty()) {  // the keys' extent
     animation.start = INT_MAX, animation.end = INT_MIN;

@@ -149,21 +149,6 @@ CloseUpSpec read_close_up(JsonFields& f, const std::filesystem::path& base_dir) 
   return c;
 }
 
-template <typename T, typename Read>
-std::vector<T> read_list(JsonFields& f, std::string_view key, size_t max, Read read) {
-  std::vector<T> out;
-  const Json* list = f.get(key);
-  if (!list) return out;
-  if (!list->is_array()) f.fail(key, "expected an array");
-  if (list->size() > max)
-    f.fail(key, "has " + std::to_string(list->size()) + " entries; expected at most " + std::to_string(max));
-  for (size_t i = 0; i < list->size(); ++i) {
-    JsonFields item((*list)[i], json_pointer_append(f.pointer(key), std::to_string(i)), f.file());
-    out.push_back(read(item));
-  }
-  return out;
-}
-
 }  // namespace
 
 void read_augmented(JsonFields& root, Scene& scene, const std::filesystem::path& base_dir) {
@@ -189,7 +174,7 @@ void read_augmented(JsonFields& root, Scene& scene, const std::filesystem::path&
   a.view = read_view_at(f, "view", false);
   a.view.width = scene.output.width;
   a.view.height = scene.output.height;
-  a.srfs = read_list<SrfSpec>(f, "srfs", kMaxPlacements, read_srf);
+  a.srfs = f.list<SrfSpec>("srfs", read_srf, kMaxPlacements);
   std::vector<std::string> srf_ids;
   for (size_t i = 0; i < a.srfs.size(); ++i) {
     for (const std::string& id : srf_ids)
@@ -198,10 +183,10 @@ void read_augmented(JsonFields& root, Scene& scene, const std::filesystem::path&
                          "\"" + id + "\" is used twice; expected unique ids");
     srf_ids.push_back(a.srfs[i].id);
   }
-  a.placements = read_list<OmPlacement>(f, "placements", kMaxPlacements,
-                                        [&](JsonFields& pf) { return read_placement(pf, srf_ids, base_dir); });
-  a.close_ups = read_list<CloseUpSpec>(f, "close_ups", kMaxPlacements,
-                                       [&](JsonFields& cf) { return read_close_up(cf, base_dir); });
+  a.placements = f.list<OmPlacement>(
+      "placements", [&](JsonFields& pf) { return read_placement(pf, srf_ids, base_dir); }, kMaxPlacements);
+  a.close_ups = f.list<CloseUpSpec>(
+      "close_ups", [&](JsonFields& cf) { return read_close_up(cf, base_dir); }, kMaxPlacements);
   std::vector<std::string> close_up_ids;
   for (const CloseUpSpec& c : a.close_ups) close_up_ids.push_back(c.id);
   if (const Json* hop = f.get("hop")) {

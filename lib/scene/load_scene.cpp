@@ -226,18 +226,6 @@ Light read_light(JsonFields& f) {
 }
 
 // Calls read(fields) for every element of the array at `key`.
-template <typename T, typename Read>
-std::vector<T> read_list(JsonFields& f, std::string_view key, Read read) {
-  std::vector<T> out;
-  const Json* list = f.get(key);
-  if (!list) return out;
-  if (!list->is_array()) f.fail(key, "expected an array");
-  for (size_t i = 0; i < list->size(); ++i) {
-    JsonFields item((*list)[i], json_pointer_append(f.pointer(key), std::to_string(i)), f.file());
-    out.push_back(read(item));
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -275,14 +263,14 @@ Scene parse_scene(const Json& document, const std::string& file, const std::file
   read_widgets(root, scene);
   read_panorama(root, scene);
   read_augmented(root, scene, base_dir);
-  scene.meshes = read_list<MeshItem>(root, "meshes", [&](JsonFields& f) { return read_mesh(f, base_dir); });
+  scene.meshes = root.list<MeshItem>("meshes", [&](JsonFields& f) { return read_mesh(f, base_dir); });
   const bool augmented = scene.mode == ProjectionMode::Augmented;
   if (scene.meshes.empty() && !augmented)
     root.fail("meshes", "expected an array of at least one mesh (or an \"augmented_panorama\")");
   if (augmented)
     scene.lights.clear();
   else if (root.has("lights"))
-    scene.lights = read_list<Light>(root, "lights", read_light);
+    scene.lights = root.list<Light>("lights", read_light);
   else
     scene.lights = {Light{LightType::Headlight}};
   if (scene.lights.size() > 8)
