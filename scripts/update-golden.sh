@@ -26,4 +26,5 @@ for c in "${cases[@]}"; do
   [ -f "$dir/frame" ] && frame=(--frames "$(tr -d ' \n' < "$dir/frame")")
   case "$c" in augmented_*) scripts/augmented-data.sh build/cli/polyview "$POLYVIEW_DATA" >/dev/null ;; esac
   build/cli/polyview render "$scene" -o "$ref" "${frame[@]}"
+  rm -f "$ref.record.json"  # render's per-frame record: a reference has none (the case folder is committed)
 done
