@@ -12,14 +12,11 @@ namespace pv::cli {
 
 inline void add_backend_option(CLI::App& cmd, std::string& backend) {
   cmd.add_option("--backend", backend, "OpenGL context: auto (EGL, then OSMesa) | egl | osmesa")
-      ->check(CLI::IsMember({"auto", "egl", "osmesa"}))
+      ->check(CLI::IsMember(enum_name_list<Backend>()))
       ->default_val("auto");
 }
 
-inline Backend backend_from_option(const std::string& name) {
-  Backend b = Backend::Auto;
-  parse_backend(name, b);
-  return b;
-}
+// The option's value, checked by IsMember.
+inline Backend backend_from_option(const std::string& name) { return enum_from_name<Backend>(name).value(); }
 
 }  // namespace pv::cli

@@ -51,14 +51,14 @@ int run_dewarp(const DewarpParams& p) {
   apply_exposure(image, exr ? 0.0 : p.view.exposure);
   ImageMetadata metadata;
   metadata.extra = {{"panorama", pano.file},
-                    {"projection", std::string(projection_name(pano.projection))},
+                    {"projection", std::string(enum_name(pano.projection))},
                     {"view", view_text(view)},
                     {"exposure", exr ? "linear" : std::to_string(p.view.exposure)}};
   write_image(image, out, exr ? ImageFormat::Exr : ImageFormat::Png, exr ? 32 : 8, metadata);
   char report[256];
   std::snprintf(report, sizeof(report),
                 "%s, %s; %d mip levels, up to %d trilinear probes a pixel; GPU set-up and render %.0f ms (%s)",
-                view_text(view).c_str(), std::string(projection_name(pano.projection)).c_str(),
+                view_text(view).c_str(), std::string(enum_name(pano.projection)).c_str(),
                 dewarper.filtering().mip_levels, dewarper.filtering().max_probes, ms, context->info().renderer.c_str());
   log_note("dewarp", report);
   log_result("output", "file", p.output);

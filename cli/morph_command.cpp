@@ -11,6 +11,7 @@
 #include "batch/task_selection.h"
 #include "cli/cache_option.h"
 #include "cli/commands.h"
+#include "core/enum_names.h"
 #include "core/error.h"
 #include "ibr/direction_path.h"
 #include "ibr/novel_views.h"
@@ -47,7 +48,7 @@ int run_morph(const MorphParams& p, bool has_path) {
                          " frames; expected a frame placeholder such as ####");
   preload_image_module();
   NovelViewOptions options;
-  options.morph.rotation = p.rotation == "exact" ? MorphRotation::Exact : MorphRotation::Blended;
+  options.morph.rotation = enum_from_name<MorphRotation>(p.rotation).value();  // IsMember-checked
   options.prepare.depth.matching.anchors = !p.no_anchors;
   options.prepare.cache_root = p.cache;
   NovelViews views(load_object_movie(p.folder), options,
@@ -95,7 +96,7 @@ Runner add_morph_command(CLI::App& app) {
   m->add_option("--rotation", p->rotation,
                 "De-rectification: blended (the paper's quaternion blend) or "
                 "exact (looks at the object's center)")
-      ->check(CLI::IsMember({"blended", "exact"}))
+      ->check(CLI::IsMember(enum_name_list<MorphRotation>()))
       ->default_val("blended");
   m->add_flag("--no-anchors", p->no_anchors, "Use (and prepare) depth maps matched without the anchor-point term");
   add_cache_option(*m, p->cache);

@@ -145,7 +145,7 @@ Runner add_om_command(CLI::App& app) {
   c->add_option("source", capture->settings.source,
                 "Scene (.json), mesh file, or built-in mesh (sphere, box, helix, knotted_mug)")
       ->required();
-  c->add_option("--pan", capture->pan, "Pan angles A:B:STEP in degrees (about the up axis; 0 = the first camera)")
+  c->add_option("--pan", capture->pan, "Pan angles A:B:STEP in degrees (about the up axis, clockwise seen from above; 0 = the first camera)")
       ->required();
   c->add_option("--tilt", capture->tilt, "Tilt angles A:B:STEP in degrees, in [-90, 90]")->required();
   c->add_option("--size", capture->size, "Image size WxH in pixels")->required();

@@ -49,7 +49,7 @@ std::vector<double> parse_numbers(const std::string& text, const char* option, c
 
 void add_pano_view_options(CLI::App& cmd, PanoViewOptions& o) {
   cmd.add_option("--projection", o.projection, "Panorama projection: equirectangular (2:1) | cylindrical")
-      ->check(CLI::IsMember({"equirectangular", "cylindrical"}))
+      ->check(CLI::IsMember(enum_name_list<PanoProjection>()))
       ->default_val("equirectangular");
   cmd.add_option("--vfov", o.vfov,
                  "Cylindrical: vertical field of view in degrees, top to bottom edge, symmetric about the horizon "
@@ -107,9 +107,7 @@ SrfClicks parse_points(const std::string& text) {
 }
 
 Panorama load_options_panorama(const PanoViewOptions& o) {
-  PanoProjection projection = PanoProjection::Equirectangular;
-  parse_projection(o.projection, projection);
-  return load_panorama(o.pano, projection, o.vfov);
+  return load_panorama(o.pano, enum_from_name<PanoProjection>(o.projection).value(), o.vfov);  // IsMember-checked
 }
 
 }  // namespace pv::cli

@@ -11,7 +11,7 @@ namespace pv {
 namespace {
 
 bool same_direction(const PanTilt& a, const PanTilt& b) {
-  return glm::length(view_direction(a.pan, a.tilt) - view_direction(b.pan, b.tilt)) < 1e-12;
+  return glm::length(pan_tilt_direction(a.pan, a.tilt) - pan_tilt_direction(b.pan, b.tilt)) < 1e-12;
 }
 
 // The captured view whose direction is closest to `direction`.
@@ -19,7 +19,7 @@ size_t nearest_view(const ObjectMovie& om, const glm::dvec3& direction) {
   size_t best = 0;
   double best_dot = -2.0;
   for (size_t i = 0; i < om.views.size(); ++i) {
-    const double d = glm::dot(view_direction(om.views[i].pan, om.views[i].tilt), direction);
+    const double d = glm::dot(pan_tilt_direction(om.views[i].pan, om.views[i].tilt), direction);
     if (d > best_dot) best_dot = d, best = i;
   }
   return best;
@@ -64,7 +64,7 @@ const OmViewImage& OmViewSource::view(const glm::dvec3& direction) {
     ++morphs_;
   }
   v.R = camera_rotation(asked.pan, asked.tilt);
-  v.center = om_.radius * view_direction(asked.pan, asked.tilt);
+  v.center = om_.radius * pan_tilt_direction(asked.pan, asked.tilt);
   held_.push_front(std::move(v));
   if (held_.size() > kHeld) held_.pop_back();
   return held_.front();
@@ -89,7 +89,7 @@ double object_base_z(const ObjectMovie& om) {
     // The camera looks at the origin from tilt t: the ray through that row meets the vertical
     // plane through the origin facing the camera; its ORF z there.
     const glm::dmat3 R = camera_rotation(v.pan, v.tilt);
-    const glm::dvec3 C = om.radius * view_direction(v.pan, v.tilt);
+    const glm::dvec3 C = om.radius * pan_tilt_direction(v.pan, v.tilt);
     const glm::dvec3 ray = glm::transpose(R) * glm::dvec3(0.0, (lowest_row - v.intrinsics.cy) / v.intrinsics.fy, 1.0);
     const glm::dvec3 axis = -glm::normalize(C);
     if (std::hypot(axis.x, axis.y) < 1e-6) continue;  // a view from the pole sees no silhouette bottom

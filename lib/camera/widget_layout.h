@@ -12,7 +12,7 @@
 
 namespace pv {
 
-// How a widget's destination was chosen (names: placement_name).
+// How a widget's destination was chosen (names: kPlacementNames, read with enum_name()).
 enum class Placement {
   Right,     // beside the model's box p_m, on its right (unwrap, or the clipping stack)
   Left,      // beside p_m, on its left
@@ -22,7 +22,9 @@ enum class Placement {
   InPlace,   // fish-eye: stays where its default camera shows it
   Unplaced,  // the volume is not in front of its local camera: camera returned unchanged
 };
-const char* placement_name(Placement placement);  // "right", "left", "chained", ...
+inline constexpr const char* kPlacementNames[] = {"right", "left",     "chained", "child",
+                                                  "fixed", "in_place", "unplaced"};
+constexpr const auto& enum_names(Placement) { return kPlacementNames; }
 
 // An axis-aligned box in canonical screen space (x_s, y_s; [-1, 1]^2 is the image).
 struct ScreenBox {

@@ -1,4 +1,4 @@
-// The names of widget placements and the layout's report as JSON text (see widget_layout.h).
+// The layout's report as JSON text (see widget_layout.h).
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -7,26 +7,6 @@
 #include "core/enum_names.h"
 
 namespace pv {
-
-const char* placement_name(Placement placement) {
-  switch (placement) {
-    case Placement::Right:
-      return "right";
-    case Placement::Left:
-      return "left";
-    case Placement::Chained:
-      return "chained";
-    case Placement::Child:
-      return "child";
-    case Placement::Fixed:
-      return "fixed";
-    case Placement::InPlace:
-      return "in_place";
-    case Placement::Unplaced:
-      return "unplaced";
-  }
-  return "unknown";
-}
 
 namespace {
 
@@ -69,7 +49,7 @@ std::string layout_report(const LayoutResult& r) {
   for (size_t k = 0; k < r.widgets.size(); ++k) {
     const WidgetDestination& w = r.widgets[k];
     out += std::string(k ? ", " : "") + "{\"kind\": \"" + enum_name(w.kind) + "\", \"placement\": \"" +
-           placement_name(w.placement) + "\", \"box\": " + json_box(w.box) +
+           enum_name(w.placement) + "\", \"box\": " + json_box(w.box) +
            ", \"cop\": " + json_vec2({w.local.cop.x, w.local.cop.y}) + ", \"zoom\": " + json_number(w.local.lens.x) +
            ", \"fits\": " + (w.fits ? "true" : "false") + "}";
   }

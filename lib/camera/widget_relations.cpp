@@ -1,4 +1,4 @@
-// The relations between layout widgets (see widget_relations.h).
+// The relations between widgets (see widget_relations.h).
 #include "camera/widget_relations.h"
 
 #include <cmath>
@@ -11,8 +11,11 @@ namespace {
 
 std::string widget_pointer(int k, const char* key) { return "/widgets/" + std::to_string(k) + "/" + key; }
 
-void check_index(const std::vector<LayoutWidget>& widgets, int k, int index, const char* key) {
-  const int n = static_cast<int>(widgets.size());
+int link_of(const WidgetLinks& l, bool parent) { return parent ? l.parent : l.chain; }
+
+void check_link(const std::vector<WidgetLinks>& links, int k, bool parent) {
+  const int n = static_cast<int>(links.size()), index = link_of(links[k], parent);
+  const char* key = parent ? "parent" : "chain";
   if (index < -1 || index >= n)
     throw InputError("", widget_pointer(k, key),
                      "is " + std::to_string(index) + "; expected a widget's index (0.." + std::to_string(n - 1) +
@@ -20,39 +23,54 @@ void check_index(const std::vector<LayoutWidget>& widgets, int k, int index, con
   if (index == k) throw InputError("", widget_pointer(k, key), "refers to the widget itself; expected another widget");
 }
 
-void check_no_cycle(const std::vector<LayoutWidget>& widgets, int k, bool parent) {
+// Follows the links from k; a walk longer than the list is a cycle.
+void check_no_cycle(const std::vector<WidgetLinks>& links, int k, bool parent,
+                    const std::function<std::string(int)>& name) {
   int at = k;
-  for (size_t hops = 0; hops <= widgets.size(); ++hops) {
-    at = parent ? widgets[at].parent : widgets[at].chain;
+  for (size_t hops = 0; hops <= links.size(); ++hops) {
+    at = link_of(links[static_cast<size_t>(at)], parent);
     if (at < 0) return;
   }
   throw InputError("", widget_pointer(k, parent ? "parent" : "chain"),
-                   std::string("is part of a cycle of ") + (parent ? "parents" : "chains") + "; expected none");
+                   "makes a cycle of " + std::string(parent ? "parents" : "chains") + " (" + name(k) +
+                       " leads back to itself); expected a tree of parents and chains");
 }
 
 }  // namespace
 
-void check_widget_relations(const std::vector<LayoutWidget>& widgets) {
-  std::vector<int> followers(widgets.size(), 0);
-  for (int k = 0; k < static_cast<int>(widgets.size()); ++k) {
-    const LayoutWidget& w = widgets[k];
-    if (!(w.fixed_scale > 0.0f) || !std::isfinite(w.fixed_scale))
-      throw InputError("", widget_pointer(k, "fixed_scale"), "is not a finite number > 0; expected one");
-    check_index(widgets, k, w.parent, "parent");
-    check_index(widgets, k, w.chain, "chain");
-    if (w.chain < 0) continue;
-    if (widgets[w.chain].parent != w.parent)
+void check_widget_links(const std::vector<WidgetLinks>& links, const std::function<std::string(int)>& name) {
+  const int n = static_cast<int>(links.size());
+  for (int k = 0; k < n; ++k) {
+    check_link(links, k, true);
+    check_link(links, k, false);
+  }
+  std::vector<int> followers(links.size(), 0);
+  for (int k = 0; k < n; ++k) {
+    const int previous = links[k].chain;
+    if (previous < 0) continue;
+    if (links[previous].parent != links[k].parent)
       throw InputError("", widget_pointer(k, "chain"),
-                       "widget " + std::to_string(w.chain) + " has another parent; expected a chain within one parent");
-    if (++followers[w.chain] > 1)
-      throw InputError(
-          "", widget_pointer(k, "chain"),
-          "widget " + std::to_string(w.chain) + " already has a widget chained after it; expected one after each");
+                       name(previous) + " has another parent; expected a chain within one parent");
+    if (++followers[previous] > 1)
+      throw InputError("", widget_pointer(k, "chain"),
+                       name(previous) +
+                           " already has a widget chained after it; expected one widget after each (a chain is a sequence)");
   }
-  for (int k = 0; k < static_cast<int>(widgets.size()); ++k) {
-    check_no_cycle(widgets, k, true);
-    check_no_cycle(widgets, k, false);
+  for (int k = 0; k < n; ++k) {
+    check_no_cycle(links, k, true, name);
+    check_no_cycle(links, k, false, name);
   }
+}
+
+void check_widget_relations(const std::vector<LayoutWidget>& widgets) {
+  std::vector<WidgetLinks> links;
+  for (size_t k = 0; k < widgets.size(); ++k) {
+    if (!(widgets[k].fixed_scale > 0.0f) || !std::isfinite(widgets[k].fixed_scale))
+      throw InputError("", widget_pointer(static_cast<int>(k), "fixed_scale"),
+                       "is not a finite number > 0; expected one");
+    links.push_back({.parent = widgets[k].parent, .chain = widgets[k].chain});
+  }
+  check_widget_links(links, [](int k) { return "widget " + std::to_string(k); });
 }
 
 }  // namespace pv

@@ -3,12 +3,15 @@
 //   enum class Fruit { Apple, Pear };
 //   inline constexpr const char* kFruitNames[] = {"apple", "pear"};
 //   constexpr const auto& enum_names(Fruit) { return kFruitNames; }
-// Readers parse them with JsonFields::choice<Fruit>(); writers print them with enum_name().
+// Readers parse them with JsonFields::choice<Fruit>() or enum_from_name(); writers print them
+// with enum_name().
 #pragma once
 
 #include <cstddef>
 #include <iterator>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace pv {
@@ -23,6 +26,19 @@ template <typename Enum>
 std::vector<std::string> enum_name_list() {
   const auto& table = enum_names(Enum{});
   return std::vector<std::string>(std::begin(table), std::end(table));
+}
+
+// The value of `table` (in the enum's order; enum_names() or another spelling, such as PLY's
+// sized type names) named `name`, or nullopt.
+template <typename Enum, std::size_t N>
+std::optional<Enum> enum_from_name(const char* const (&table)[N], std::string_view name) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (name == table[i]) return static_cast<Enum>(i);
+  return std::nullopt;
+}
+template <typename Enum>
+std::optional<Enum> enum_from_name(std::string_view name) {
+  return enum_from_name<Enum>(enum_names(Enum{}), name);
 }
 
 }  // namespace pv

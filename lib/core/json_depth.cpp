@@ -1,28 +1,16 @@
 #include "core/json_depth.h"
 
+#include "core/json_text_scan.h"
+
 namespace pv {
 
 std::size_t json_too_deep_at(std::string_view text, int max_depth) {
   int depth = 0;
-  bool in_string = false, escaped = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_string) {
-      if (escaped)
-        escaped = false;
-      else if (c == '\\')
-        escaped = true;
-      else if (c == '"')
-        in_string = false;
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > max_depth) return i;
-    } else if (c == ']' || c == '}') {
-      --depth;  // unbalanced text is the parser's to report
-    }
-  }
-  return std::string_view::npos;
+  return scan_outside_strings(text, [&](char c, std::size_t&) {
+    if (c == '[' || c == '{') return ++depth > max_depth;
+    if (c == ']' || c == '}') --depth;  // unbalanced text is the parser's to report
+    return false;
+  });
 }
 
 }  // namespace pv

@@ -5,28 +5,6 @@
 
 namespace pv {
 
-std::string_view backend_name(Backend backend) {
-  switch (backend) {
-    case Backend::Auto:
-      return "auto";
-    case Backend::Egl:
-      return "egl";
-    case Backend::OSMesa:
-      return "osmesa";
-  }
-  return "auto";
-}
-
-bool parse_backend(std::string_view name, Backend& backend) {
-  for (Backend b : {Backend::Auto, Backend::Egl, Backend::OSMesa}) {
-    if (backend_name(b) == name) {
-      backend = b;
-      return true;
-    }
-  }
-  return false;
-}
-
 std::string GlContext::finish_setup(GlProcLoader loader) {
   if (const char* missing = load_gl_api(gl_, loader)) return std::string("missing ") + missing;
   auto str = [&](GLenum e) {
@@ -65,7 +43,7 @@ std::unique_ptr<GlContext> create_gl_context(Backend backend) {
     return context;
   }
   std::string message =
-      "no usable OpenGL 4.5 core context (backend " + std::string(backend_name(backend)) + "); tried:";
+      "no usable OpenGL 4.5 core context (backend " + std::string(enum_name(backend)) + "); tried:";
   for (const std::string& t : tried) message += " [" + t + "]";
   throw RuntimeFailure(message);
 }

@@ -7,15 +7,16 @@
 #include <string_view>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "gpu/gl_api.h"
 
 namespace pv {
 
 enum class Backend { Auto, Egl, OSMesa };
 
-// The one name table for backends, shared by the CLI, the scene and messages.
-std::string_view backend_name(Backend backend);
-bool parse_backend(std::string_view name, Backend& backend);  // "auto" | "egl" | "osmesa"
+// The one name table for backends, shared by the CLI, the scene and messages (core/enum_names.h).
+inline constexpr const char* kBackendNames[] = {"auto", "egl", "osmesa"};
+constexpr const auto& enum_names(Backend) { return kBackendNames; }
 
 struct ContextInfo {
   std::string backend;  // "egl-device", "egl-surfaceless" or "osmesa"

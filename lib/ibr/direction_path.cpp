@@ -35,7 +35,7 @@ std::vector<PanTilt> sample_direction_path(const std::vector<PanTilt>& waypoints
   if (frames < 1) throw InputError(option, "", "has no frames; expected at least 1");
   std::vector<glm::dvec3> points;
   std::vector<double> arcs{0.0};  // cumulative arc length at each waypoint, radians
-  for (const PanTilt& w : waypoints) points.push_back(view_direction(w.pan, w.tilt));
+  for (const PanTilt& w : waypoints) points.push_back(pan_tilt_direction(w.pan, w.tilt));
   for (size_t i = 1; i < points.size(); ++i) {
     const double angle = std::acos(std::clamp(glm::dot(points[i - 1], points[i]), -1.0, 1.0));
     if (angle > M_PI - 1e-6)

@@ -103,7 +103,7 @@ void check_distinct_directions(const ObjectMovie& om) {
   const double cell = 2.0 * glm::radians(kSameDirectionDegrees);  // > the chord between same directions
   std::map<std::array<long long, 3>, std::vector<size_t>> cells;
   for (size_t j = 0; j < om.views.size(); ++j) {
-    const glm::dvec3 dj = view_direction(om.views[j].pan, om.views[j].tilt);
+    const glm::dvec3 dj = pan_tilt_direction(om.views[j].pan, om.views[j].tilt);
     const std::array<long long, 3> c{std::llround(dj.x / cell), std::llround(dj.y / cell), std::llround(dj.z / cell)};
     for (long long dx = -1; dx <= 1; ++dx)
       for (long long dy = -1; dy <= 1; ++dy)
@@ -111,7 +111,7 @@ void check_distinct_directions(const ObjectMovie& om) {
           const auto near = cells.find({c[0] + dx, c[1] + dy, c[2] + dz});
           if (near == cells.end()) continue;
           for (size_t i : near->second)
-            if (glm::dot(dj, view_direction(om.views[i].pan, om.views[i].tilt)) > limit)
+            if (glm::dot(dj, pan_tilt_direction(om.views[i].pan, om.views[i].tilt)) > limit)
               throw InputError(om.manifest, "/views/" + std::to_string(j),
                                "has the same direction as /views/" + std::to_string(i) + " (pan " +
                                    std::to_string(om.views[i].pan) + ", tilt " + std::to_string(om.views[i].tilt) +
@@ -164,7 +164,7 @@ ObjectMovie parse_object_movie(const Json& document, const std::string& manifest
   om.manifest = manifest;
   const std::string format = root.string("format", "");
   if (format != kManifestFormat) root.fail("format", "is \"" + format + "\"; expected \"" + kManifestFormat + "\"");
-  root.integer("version", kManifestVersion, kManifestVersion, kManifestVersion);
+  const int version = root.integer("version", kManifestVersion, 1, kManifestVersion);
   om.radius = ranged(root, "radius", 1e-12, 1e12, "the acquisition sphere's radius > 0");
   if (root.has("base_z")) {
     om.has_base_z = true;
@@ -173,16 +173,11 @@ ObjectMovie parse_object_movie(const Json& document, const std::string& manifest
   }
   root.optional_object("object_frame", [&](JsonFields& f) { om.frame = read_frame(f); });
   root.optional_object("capture", [&](JsonFields& f) { om.capture = read_capture(f); });
-  const Json* views = root.get("views");
-  if (!views || !views->is_array() || views->empty()) root.fail("views", "expected an array of at least one view");
-  if (views->size() > static_cast<size_t>(kMaxObjectMovieViews))
-    root.fail("views", "has " + std::to_string(views->size()) + " views; expected at most " +
-                           std::to_string(kMaxObjectMovieViews) + ", as om capture makes");
-  for (size_t i = 0; i < views->size(); ++i) {
-    JsonFields vf((*views)[i], "/views/" + std::to_string(i), manifest);
-    om.views.push_back(read_view(vf));
-  }
+  om.views = root.list<OmView>("views", read_view,
+                               {.min = 1, .max = static_cast<size_t>(kMaxObjectMovieViews), .what = "views"});
   root.finish();
+  if (version == 1)
+    for (OmView& v : om.views) v.pan = -v.pan;  // counterclockwise then: the same cameras
   check_distinct_directions(om);
   return om;
 }

@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/enum_names.h"
 #include "ibr/object_movie.h"
 #include "ibr/prepared_triangle.h"
 #include "ibr/rectification.h"
@@ -20,6 +21,7 @@ enum class MorphRotation {
   Exact,    // the rotation of a captured view of direction C_n / |C_n|: it looks at the object's center
 };
 inline constexpr const char* kMorphRotationNames[] = {"blended", "exact"};
+constexpr const auto& enum_names(MorphRotation) { return kMorphRotationNames; }
 
 struct MorphOptions {
   // Samples of the three warped views blend where their depth is within this fraction of the

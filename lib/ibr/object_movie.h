@@ -13,7 +13,9 @@ namespace pv {
 
 inline constexpr const char* kManifestName = "manifest.json";
 inline constexpr const char* kManifestFormat = "polyview-object-movie";
-inline constexpr int kManifestVersion = 1;
+// Version 2 measures pan as core/pan_tilt.h does (clockwise seen from above); version 1's pans
+// turned the other way and are read negated.
+inline constexpr int kManifestVersion = 2;
 // The most views one object movie has: om capture makes no more, a manifest may list no more.
 inline constexpr int kMaxObjectMovieViews = 100000;
 

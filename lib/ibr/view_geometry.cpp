@@ -4,29 +4,13 @@
 
 namespace pv {
 
-glm::dvec3 view_direction(double pan_degrees, double tilt_degrees) {
-  const double p = glm::radians(pan_degrees), t = glm::radians(tilt_degrees);
-  return {std::cos(t) * std::cos(p), std::cos(t) * std::sin(p), std::sin(t)};
-}
-
-PanTilt pan_tilt_of(const glm::dvec3& direction) {
-  const glm::dvec3 d = glm::normalize(direction);
-  const double horizontal = std::hypot(d.x, d.y);
-  PanTilt out;
-  out.tilt = glm::degrees(std::atan2(d.z, horizontal));
-  out.pan = horizontal > 0.0 ? glm::degrees(std::atan2(d.y, d.x)) : 0.0;
-  if (out.pan == -180.0) out.pan = 180.0;
-  return out;
-}
-
 glm::dvec3 camera_center(const ObjectMovie& om, const OmView& view) {
-  return om.radius * view_direction(view.pan, view.tilt);
+  return om.radius * pan_tilt_direction(view.pan, view.tilt);
 }
 
 glm::dmat3 camera_rotation(double pan_degrees, double tilt_degrees) {
-  const double p = glm::radians(pan_degrees), t = glm::radians(tilt_degrees);
-  const glm::dvec3 forward = -view_direction(pan_degrees, tilt_degrees);
-  const glm::dvec3 up(-std::sin(t) * std::cos(p), -std::sin(t) * std::sin(p), std::cos(t));
+  const glm::dvec3 forward = -pan_tilt_direction(pan_degrees, tilt_degrees);
+  const glm::dvec3 up = pan_tilt_up(pan_degrees, tilt_degrees);
   const glm::dvec3 right = glm::cross(forward, up);
   // glm is column-major: the matrix with columns r, -u, f, transposed, has them as rows.
   return glm::transpose(glm::dmat3(right, -up, forward));

@@ -4,25 +4,19 @@
 
 #include <glm/glm.hpp>
 
+#include "core/pan_tilt.h"
 #include "ibr/object_movie.h"
 
 namespace pv {
 
-// A direction's angles, degrees: pan in (-180, 180], tilt in [-90, 90] (pan 0 at the poles).
-struct PanTilt {
-  double pan = 0.0;
-  double tilt = 0.0;
-};
+// Directions by pan and tilt (PanTilt, pan_tilt_direction: the unit vector from the ORF's origin
+// towards the camera) are core/pan_tilt.h's, the program's one convention.
 
-// The unit vector from the ORF's origin towards the camera: (cos t cos p, cos t sin p, sin t).
-glm::dvec3 view_direction(double pan_degrees, double tilt_degrees);
-PanTilt pan_tilt_of(const glm::dvec3& direction);
-
-// The camera center C_i = rho * view_direction (ORF).
+// The camera center C_i = rho * pan_tilt_direction (ORF).
 glm::dvec3 camera_center(const ObjectMovie& om, const OmView& view);
 
 // R_i of eq. 1: ORF -> camera coordinates (x right, y down, z forward, OpenCV's convention),
-// rows r, -u, f: f = -view_direction (the camera looks at the origin), u = d view_direction /
+// rows r, -u, f: f = -pan_tilt_direction (the camera looks at the origin), u = d pan_tilt_direction /
 // d tilt (so the image's up is the ORF's z projected, and at the poles the pan's meridian),
 // r = f x u. A camera point is R_i (P - C_i).
 glm::dmat3 camera_rotation(double pan_degrees, double tilt_degrees);

@@ -107,10 +107,9 @@ double choose_radius(const CaptureSettings& s, double object_radius) {
 
 // The view's camera in world space: on the sphere, looking at the center, up = d dir / d tilt.
 LinearCamera view_camera(const PanTilt& d, const glm::dvec3& center, double object_radius, double rho, double fov_y) {
-  const double p = glm::radians(d.pan), t = glm::radians(d.tilt);
-  const glm::dvec3 up_orf(-std::sin(t) * std::cos(p), -std::sin(t) * std::sin(p), std::cos(t));
+  const glm::dvec3 up_orf = pan_tilt_up(d.pan, d.tilt);
   LinearCamera camera;
-  camera.eye = glm::vec3(center + rho * (kOrfToWorld * view_direction(d.pan, d.tilt)));
+  camera.eye = glm::vec3(center + rho * (kOrfToWorld * pan_tilt_direction(d.pan, d.tilt)));
   camera.center = glm::vec3(center);
   camera.up = glm::vec3(kOrfToWorld * up_orf);
   camera.fov_y = static_cast<float>(fov_y);

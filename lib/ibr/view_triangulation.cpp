@@ -111,7 +111,7 @@ ViewTriangulation triangulate_directions(const std::vector<PanTilt>& directions,
     throw InputError(source, "/views",
                      "has " + std::to_string(directions.size()) +
                          " views; expected at least 3 directions, not all on one circle, for t-DBVM");
-  for (const PanTilt& d : directions) t.directions.push_back(view_direction(d.pan, d.tilt));
+  for (const PanTilt& d : directions) t.directions.push_back(pan_tilt_direction(d.pan, d.tilt));
   t.range = captured_range(directions);
   for (HullFace& face : convex_hull(t.directions, source)) {
     const bool front = face.offset > kFrontEpsilon;
@@ -154,7 +154,7 @@ std::optional<TriangleHit> find_triangle(const ViewTriangulation& t, const glm::
 }
 
 TriangleHit locate_direction(const ViewTriangulation& t, double pan_degrees, double tilt_degrees) {
-  if (auto hit = find_triangle(t, view_direction(pan_degrees, tilt_degrees))) return *hit;
+  if (auto hit = find_triangle(t, pan_tilt_direction(pan_degrees, tilt_degrees))) return *hit;
   char where[96];
   std::snprintf(where, sizeof(where), "pan %.6g, tilt %.6g", pan_degrees, tilt_degrees);
   throw InputError(t.source, "",

@@ -7,10 +7,20 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
+
 namespace pv::mesh_detail {
 
+// Each type has two names: PLY 1.0's (char, uchar, ...) and the sized ones many writers use.
 enum class PlyType { int8, uint8, int16, uint16, int32, uint32, float32, float64 };
+inline constexpr const char* kPlyTypeNames[] = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double"};
+inline constexpr const char* kPlySizedTypeNames[] = {"int8",  "uint8",  "int16",   "uint16",
+                                                     "int32", "uint32", "float32", "float64"};
+constexpr const auto& enum_names(PlyType) { return kPlyTypeNames; }
+
 enum class PlyEncoding { ascii, binary_little_endian, binary_big_endian };
+inline constexpr const char* kPlyEncodingNames[] = {"ascii", "binary_little_endian", "binary_big_endian"};
+constexpr const auto& enum_names(PlyEncoding) { return kPlyEncodingNames; }
 
 struct PlyProperty {
   std::string name;

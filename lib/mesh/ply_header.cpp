@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <optional>
 #include <sstream>
 
 #include "core/error.h"
@@ -28,19 +29,10 @@ namespace {
 
 // Both the PLY 1.0 names and the sized ones (float32, uint8, ...) that many writers use.
 bool parse_type(const std::string& name, PlyType& type) {
-  static const std::pair<const char*, PlyType> names[] = {
-      {"char", PlyType::int8},      {"int8", PlyType::int8},       {"uchar", PlyType::uint8},
-      {"uint8", PlyType::uint8},    {"short", PlyType::int16},     {"int16", PlyType::int16},
-      {"ushort", PlyType::uint16},  {"uint16", PlyType::uint16},   {"int", PlyType::int32},
-      {"int32", PlyType::int32},    {"uint", PlyType::uint32},     {"uint32", PlyType::uint32},
-      {"float", PlyType::float32},  {"float32", PlyType::float32}, {"double", PlyType::float64},
-      {"float64", PlyType::float64}};
-  for (const auto& [n, t] : names)
-    if (name == n) {
-      type = t;
-      return true;
-    }
-  return false;
+  std::optional<PlyType> t = enum_from_name<PlyType>(name);
+  if (!t) t = enum_from_name<PlyType>(kPlySizedTypeNames, name);
+  if (t) type = *t;
+  return t.has_value();
 }
 
 struct HeaderLine {
@@ -89,9 +81,7 @@ PlyEncoding parse_format(std::istringstream& words, const std::string& file, con
   words >> encoding >> version;
   if (version != "1.0")
     throw InputError(file, where, "cannot read mesh: unsupported PLY version '" + version + "'; expected 1.0");
-  if (encoding == "ascii") return PlyEncoding::ascii;
-  if (encoding == "binary_little_endian") return PlyEncoding::binary_little_endian;
-  if (encoding == "binary_big_endian") return PlyEncoding::binary_big_endian;
+  if (const std::optional<PlyEncoding> e = enum_from_name<PlyEncoding>(encoding)) return *e;
   throw InputError(file, where,
                    "cannot read mesh: unknown PLY format '" + encoding +
                        "'; expected ascii, binary_little_endian or binary_big_endian");

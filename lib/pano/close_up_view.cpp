@@ -41,7 +41,7 @@ DewarpedView close_up_view(const CloseUp& c, const glm::dmat3& homography) {
   }
 
   DewarpedView v;
-  const PanoAngles angles = pano_angles_of(centre);
+  const PanTilt angles = pan_tilt_of(centre);
   v.pan = angles.pan;
   v.tilt = angles.tilt;
   v.focal_px = d / mean_tan;

@@ -45,11 +45,10 @@ PinholeCamera view_camera(const DewarpedView& v) {
   c.K[0][0] = c.K[1][1] = f;  // glm is column-major: K[2] is the third column (cx, cy, 1)
   c.K[2][0] = 0.5 * (v.width - 1);
   c.K[2][1] = 0.5 * (v.height - 1);
-  const double p = glm::radians(v.pan), t = glm::radians(v.tilt);
-  const glm::dvec3 forward = pano_direction(v.pan, v.tilt);
+  const glm::dvec3 forward = pan_tilt_direction(v.pan, v.tilt);
   // d forward / d tilt: the PRF's z projected onto the image plane, defined at the poles too
   // (there the image's up is the meridian of the view's pan).
-  const glm::dvec3 up(-std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t));
+  const glm::dvec3 up = pan_tilt_up(v.pan, v.tilt);
   const glm::dvec3 right = glm::cross(forward, up);
   c.R = glm::transpose(glm::dmat3(right, -up, forward));  // rows r, -u, f
   return c;

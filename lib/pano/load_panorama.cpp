@@ -12,17 +12,6 @@
 
 namespace pv {
 
-std::string_view projection_name(PanoProjection projection) { return enum_name(projection); }
-
-bool parse_projection(std::string_view name, PanoProjection& projection) {
-  for (PanoProjection p : {PanoProjection::Equirectangular, PanoProjection::Cylindrical})
-    if (projection_name(p) == name) {
-      projection = p;
-      return true;
-    }
-  return false;
-}
-
 double cylinder_tan_half(const Panorama& panorama) { return std::tan(panorama.vfov * M_PI / 360.0); }
 
 // Every check is on the header's size, before a pixel is decoded: a 261 KB PNG of 16384x16384

@@ -15,8 +15,6 @@ enum class PanoProjection { Equirectangular, Cylindrical };
 inline constexpr const char* kPanoProjectionNames[] = {"equirectangular", "cylindrical"};
 constexpr const auto& enum_names(PanoProjection) { return kPanoProjectionNames; }
 
-std::string_view projection_name(PanoProjection projection);               // enum_name
-bool parse_projection(std::string_view name, PanoProjection& projection);  // "equirectangular" | "cylindrical"
 
 struct Panorama {
   PanoProjection projection = PanoProjection::Equirectangular;

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/input_file.h"
 #include "core/json_depth.h"
+#include "core/json_text_scan.h"
 #include "core/resource_limits.h"
 #include "scene/scene_hash.h"
 
@@ -30,25 +31,13 @@ std::string type_name(const Json& v) {
 // The byte offset of the first number (outside strings) too large for a double, or npos.
 // nlohmann reports it ("number overflow parsing '1e400'") without a position.
 size_t overflowing_number_at(const std::string& text) {
-  bool in_string = false, escaped = false;
-  for (size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_string) {
-      if (escaped)
-        escaped = false;
-      else if (c == '\\')
-        escaped = true;
-      else if (c == '"')
-        in_string = false;
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '-' || (c >= '0' && c <= '9')) {
-      const size_t end = std::min(text.find_first_not_of("+-0123456789.eE", i), text.size());
-      if (std::isinf(std::strtod(text.substr(i, end - i).c_str(), nullptr))) return i;
-      i = end - 1;
-    }
-  }
-  return std::string::npos;
+  return scan_outside_strings(text, [&](char c, size_t& i) {
+    if (c != '-' && !(c >= '0' && c <= '9')) return false;
+    const size_t end = std::min(text.find_first_not_of("+-0123456789.eE", i), text.size());
+    if (std::isinf(std::strtod(text.substr(i, end - i).c_str(), nullptr))) return true;
+    i = end - 1;
+    return false;
+  });
 }
 
 }  // namespace
@@ -135,6 +124,33 @@ const Json* JsonFields::get(std::string_view key) {
   known_.emplace(key);
   auto it = value_.find(std::string(key));
   return it == value_.end() ? nullptr : &*it;
+}
+
+namespace {
+
+// "an array of 1 to 16 cameras", "an array of at least one view", "an array of one [x, y] per keyframe (3)".
+std::string array_text(const ListSize& size) {
+  const std::string what = " " + size.what;
+  if (size.min == size.max) return "an array of " + size.what;
+  if (size.min > 0 && size.max < SIZE_MAX)
+    return "an array of " + std::to_string(size.min) + " to " + std::to_string(size.max) + what;
+  if (size.min > 0) return "an array of at least " + (size.min == 1 ? std::string("one") : std::to_string(size.min)) + what;
+  if (size.max < SIZE_MAX) return "an array of at most " + std::to_string(size.max) + what;
+  return "an array of" + what;
+}
+
+}  // namespace
+
+const Json* JsonFields::array(std::string_view key, const ListSize& size) {
+  const Json* items = get(key);
+  if (!items && size.min == 0) return nullptr;
+  if (!items) fail(key, "is missing; expected " + array_text(size));
+  if (!items->is_array()) fail(key, "is " + type_name(*items) + "; expected " + array_text(size));
+  if (items->size() > size.max && size.min != size.max)
+    fail(key, "has " + std::to_string(items->size()) + " " + size.what + "; expected at most " + std::to_string(size.max));
+  if (items->size() < size.min || items->size() > size.max)
+    fail(key, "has " + std::to_string(items->size()) + " entries; expected " + array_text(size));
+  return items;
 }
 
 void JsonFields::fail(std::string_view key, const std::string& message) const {

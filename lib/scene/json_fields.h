@@ -27,6 +27,14 @@ std::string json_pointer_append(const std::string& pointer, std::string_view key
 // "x" under an array) names nothing, where nlohmann's contains() throws for some of them.
 bool json_contains(const Json& document, const Json::json_pointer& pointer);
 
+// How many entries an array may hold, and what they are called in messages.
+struct ListSize {
+  size_t min = 0;
+  size_t max = SIZE_MAX;
+  std::string what = "entries";  // plural ("exploratory cameras"); with min == max, the whole
+                                 // description ("one [x, y] per keyframe (3)")
+};
+
 class JsonFields {
  public:
   // Throws InputError unless `value` is an object.
@@ -62,21 +70,29 @@ class JsonFields {
   glm::vec4 vec4(std::string_view key, glm::vec4 fallback);
 
   // The array at `key` read item by item: read(JsonFields&) with each item's fields (pointer
-  // KEY/I); absent -> empty; not an array, or more than `max` items -> InputError.
+  // KEY/I). Absent -> empty when size.min is 0; absent, not an array, or a size outside
+  // [size.min, size.max] -> InputError (array()).
   template <typename T, typename Read>
-  std::vector<T> list(std::string_view key, Read read, size_t max = SIZE_MAX) {
+  std::vector<T> list(std::string_view key, Read read, const ListSize& size = {}) {
+    return list_values<T>(
+        key, [&](const Json& item, const std::string& at) {
+          JsonFields fields(item, at, file_);
+          return read(fields);
+        },
+        size);
+  }
+  // The same for arrays of other values: read(const Json& item, const std::string& pointer).
+  template <typename T, typename Read>
+  std::vector<T> list_values(std::string_view key, Read read, const ListSize& size = {}) {
     std::vector<T> out;
-    const Json* items = get(key);
+    const Json* items = array(key, size);
     if (!items) return out;
-    if (!items->is_array()) fail(key, "expected an array");
-    if (items->size() > max)
-      fail(key, "has " + std::to_string(items->size()) + " entries; expected at most " + std::to_string(max));
-    for (size_t i = 0; i < items->size(); ++i) {
-      JsonFields item((*items)[i], json_pointer_append(pointer(key), std::to_string(i)), file_);
-      out.push_back(read(item));
-    }
+    for (size_t i = 0; i < items->size(); ++i)
+      out.push_back(read((*items)[i], json_pointer_append(pointer(key), std::to_string(i))));
     return out;
   }
+  // The array at `key` with its size checked (nullptr when absent and size.min is 0).
+  const Json* array(std::string_view key, const ListSize& size);
 
   // Calls read(JsonFields&) with the fields of the object at `key`, when present (else nothing).
   template <typename Read>

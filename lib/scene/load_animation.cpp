@@ -58,29 +58,36 @@ nlohmann::json::json_pointer read_target(JsonFields& f, std::string_view key, co
   return pointer;
 }
 
+// One key of a track; `previous` is the frame of the key before it (-1: none).
+TrackKey read_key(JsonFields& kf, int previous) {
+  TrackKey key;
+  key.frame = kf.integer("frame", -1, 0, INT_MAX / 2);
+  if (!kf.has("frame")) kf.fail("frame", "is missing; expected the key's frame number");
+  const Json* value = kf.get("value");
+  if (!value) kf.fail("value", "is missing; expected the value at that frame");
+  key.value = *value;
+  kf.finish();
+  if (previous >= 0 && key.frame <= previous)
+    kf.fail("frame", "is " + std::to_string(key.frame) + "; expected frames in increasing order (previous key: " +
+                         std::to_string(previous) + ")");
+  return key;
+}
+
 Track read_track(JsonFields& f, const Json& document) {
   Track track;
   track.where = f.pointer();
   if (!f.has("target")) f.fail("target", "is missing; expected the JSON pointer of the animated value");
   track.target = read_target(f, "target", document).to_string();
   track.interpolation = f.choice("interpolation", Interpolation::Linear);
-  const Json* keys = f.get("keys");
-  if (!keys || !keys->is_array() || keys->empty())
-    f.fail("keys", "expected an array of at least one {\"frame\": N, \"value\": V}");
-  for (size_t i = 0; i < keys->size(); ++i) {
-    JsonFields kf((*keys)[i], json_pointer_append(f.pointer("keys"), std::to_string(i)), f.file());
-    TrackKey key;
-    key.frame = kf.integer("frame", -1, 0, INT_MAX / 2);
-    if (!kf.has("frame")) kf.fail("frame", "is missing; expected the key's frame number");
-    const Json* value = kf.get("value");
-    if (!value) kf.fail("value", "is missing; expected the value at that frame");
-    key.value = *value;
-    kf.finish();
-    if (!track.keys.empty() && key.frame <= track.keys.back().frame)
-      kf.fail("frame", "is " + std::to_string(key.frame) + "; expected frames in increasing order (previous key: " +
-                           std::to_string(track.keys.back().frame) + ")");
-    track.keys.push_back(std::move(key));
-  }
+  int previous = -1;
+  track.keys = f.list<TrackKey>(
+      "keys",
+      [&](JsonFields& kf) {
+        TrackKey key = read_key(kf, previous);
+        previous = key.frame;
+        return key;
+      },
+      {.min = 1, .what = "{\"frame\": N, \"value\": V}"});
   f.finish();
   return track;
 }
@@ -143,9 +150,9 @@ Animation read_animation(const Json& document, const std::string& file) {
   if (range_given && animation.end < animation.start)
     f.fail("end", "is " + std::to_string(animation.end) + "; expected a frame >= start (" +
                       std::to_string(animation.start) + ")");
-  for (const char* list : {"tracks", "orbits"})
-    if (const Json* items = f.get(list); items && !items->is_array()) f.fail(list, "expected an array");
-  animation.tracks = f.list<Track>("tracks", [&](JsonFields& tf) { return read_track(tf, document); });
+  f.array("orbits", {.what = "orbits"});  // its type before the tracks' contents, as the keys come in
+  animation.tracks =
+      f.list<Track>("tracks", [&](JsonFields& tf) { return read_track(tf, document); }, {.what = "tracks"});
   mark_overwritten(animation.tracks);
   if (!range_given && !animation.tracks.empty()) {  // the keys' extent
     animation.start = INT_MAX, animation.end = INT_MIN;
@@ -154,17 +161,20 @@ Animation read_animation(const Json& document, const std::string& file) {
       animation.end = std::max(animation.end, t.keys.back().frame);
   }
   const bool range_known = range_given || !animation.tracks.empty();
-  if (const Json* orbits = f.get("orbits"))
-    for (size_t i = 0; i < orbits->size(); ++i) {
-      JsonFields of((*orbits)[i], json_pointer_append(f.pointer("orbits"), std::to_string(i)), file);
-      const Orbit orbit = read_orbit(of, document, animation, range_known);
-      if (!range_given) {  // extend the range to the orbits' frames
-        const bool first = !range_known && animation.orbits.empty();
-        animation.start = first ? orbit.start : std::min(animation.start, orbit.start);
-        animation.end = first ? orbit.end : std::max(animation.end, orbit.end);
-      }
-      animation.orbits.push_back(orbit);
-    }
+  bool first_orbit = true;
+  animation.orbits = f.list<Orbit>(
+      "orbits",
+      [&](JsonFields& of) {
+        const Orbit orbit = read_orbit(of, document, animation, range_known);
+        if (!range_given) {  // extend the range to the orbits' frames
+          const bool first = !range_known && first_orbit;
+          animation.start = first ? orbit.start : std::min(animation.start, orbit.start);
+          animation.end = first ? orbit.end : std::max(animation.end, orbit.end);
+        }
+        first_orbit = false;
+        return orbit;
+      },
+      {.what = "orbits"});
   if (animation.tracks.empty() && animation.orbits.empty())
     f.fail("tracks", "is empty; expected at least one track or orbit");
   f.finish();

@@ -174,7 +174,7 @@ void read_augmented(JsonFields& root, Scene& scene, const std::filesystem::path&
   a.view = read_view_at(f, "view", false);
   a.view.width = scene.output.width;
   a.view.height = scene.output.height;
-  a.srfs = f.list<SrfSpec>("srfs", read_srf, kMaxPlacements);
+  a.srfs = f.list<SrfSpec>("srfs", read_srf, {.max = kMaxPlacements, .what = "SRFs"});
   std::vector<std::string> srf_ids;
   for (size_t i = 0; i < a.srfs.size(); ++i) {
     for (const std::string& id : srf_ids)
@@ -184,9 +184,11 @@ void read_augmented(JsonFields& root, Scene& scene, const std::filesystem::path&
     srf_ids.push_back(a.srfs[i].id);
   }
   a.placements = f.list<OmPlacement>(
-      "placements", [&](JsonFields& pf) { return read_placement(pf, srf_ids, base_dir); }, kMaxPlacements);
+      "placements", [&](JsonFields& pf) { return read_placement(pf, srf_ids, base_dir); },
+      {.max = kMaxPlacements, .what = "placements"});
   a.close_ups = f.list<CloseUpSpec>(
-      "close_ups", [&](JsonFields& cf) { return read_close_up(cf, base_dir); }, kMaxPlacements);
+      "close_ups", [&](JsonFields& cf) { return read_close_up(cf, base_dir); },
+      {.max = kMaxPlacements, .what = "close-ups"});
   std::vector<std::string> close_up_ids;
   for (const CloseUpSpec& c : a.close_ups) close_up_ids.push_back(c.id);
   if (const Json* hop = f.get("hop")) {

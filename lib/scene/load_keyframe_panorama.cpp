@@ -11,16 +11,15 @@ namespace {
 
 constexpr size_t kMaxKeyframes = 16;  // the Singh block's cameras
 
-std::vector<LinearCamera> read_cameras(JsonFields& f, std::string_view key) {
-  const Json* list = f.get(key);
-  if (!list || !list->is_array()) f.fail(key, "expected an array of cameras");
-  std::vector<LinearCamera> out;
-  for (size_t i = 0; i < list->size(); ++i) {
-    JsonFields cf((*list)[i], json_pointer_append(f.pointer(key), std::to_string(i)), f.file());
-    out.push_back(read_camera(cf));
-    cf.finish();
-  }
-  return out;
+std::vector<LinearCamera> read_cameras(JsonFields& f, std::string_view key, const ListSize& size) {
+  return f.list<LinearCamera>(
+      key,
+      [](JsonFields& cf) {
+        const LinearCamera camera = read_camera(cf);
+        cf.finish();
+        return camera;
+      },
+      size);
 }
 
 // `samples` cameras evenly along the path's cameras, each parameter linear between neighbours
@@ -45,6 +44,15 @@ std::vector<LinearCamera> sample_path(const std::vector<LinearCamera>& path, int
   return out;
 }
 
+// A keyframe's destination [x, y], canonical screen space.
+glm::vec2 read_destination(const Json& xy, const std::string& at, const std::string& file) {
+  if (!xy.is_array() || xy.size() != 2 || !xy[0].is_number() || !xy[1].is_number())
+    throw InputError(file, at, "expected [x, y] in canonical screen space");
+  require_finite(xy[0].get<double>(), file, at + "/0");
+  require_finite(xy[1].get<double>(), file, at + "/1");
+  return {xy[0].get<float>(), xy[1].get<float>()};
+}
+
 }  // namespace
 
 void read_panorama(JsonFields& root, Scene& scene) {
@@ -60,16 +68,15 @@ void read_panorama(JsonFields& root, Scene& scene) {
   if (has_keyframes == has_path)
     f.fail(has_path ? "keyframes" : "path", "expected exactly one of \"keyframes\" (cameras in order) or \"path\"");
   if (has_keyframes) {
-    p.keyframes = read_cameras(f, "keyframes");
+    p.keyframes = read_cameras(f, "keyframes", {.min = 2, .max = kMaxKeyframes, .what = "keyframe cameras"});
   } else {
     JsonFields pf(*f.get("path"), f.pointer("path"), f.file());
-    const std::vector<LinearCamera> path = read_cameras(pf, "cameras");
-    if (path.size() < 2) pf.fail("cameras", "expected at least 2 cameras along the path");
+    const std::vector<LinearCamera> path = read_cameras(pf, "cameras", {.min = 2, .what = "cameras along the path"});
+    if (!pf.has("samples"))
+      pf.fail("samples", "is missing; expected the number of keyframes to sample along the path (2 to 16)");
     p.keyframes = sample_path(path, pf.integer("samples", 0, 2, static_cast<int>(kMaxKeyframes)));
     pf.finish();
   }
-  if (p.keyframes.size() < 2 || p.keyframes.size() > kMaxKeyframes)
-    f.fail("keyframes", "expected 2 to 16 keyframe cameras");
   p.occlusion = f.boolean("occlusion", false);
   p.paper_blend = f.choice("blend", "continuous", {"continuous", "paper"}) == "paper";
   p.r_out = static_cast<float>(f.number("r_out", 0.0));
@@ -79,19 +86,11 @@ void read_panorama(JsonFields& root, Scene& scene) {
   if (f.has("r_in") && !(p.r_in >= 0.0f)) f.fail("r_in", "is negative; expected world units >= 0");
   if (f.has("r_in") && f.has("r_out") && !(p.r_in < p.r_out))
     f.fail("r_in", "is not less than r_out; expected r_in < r_out");
-  if (const Json* d = f.get("destinations")) {
-    if (!d->is_array() || d->size() != p.keyframes.size())
-      f.fail("destinations", "expected one [x, y] per keyframe (" + std::to_string(p.keyframes.size()) + ")");
-    for (size_t i = 0; i < d->size(); ++i) {
-      const std::string at = json_pointer_append(f.pointer("destinations"), std::to_string(i));
-      const Json& xy = (*d)[i];
-      if (!xy.is_array() || xy.size() != 2 || !xy[0].is_number() || !xy[1].is_number())
-        throw InputError(f.file(), at, "expected [x, y] in canonical screen space");
-      require_finite(xy[0].get<double>(), f.file(), at + "/0");
-      require_finite(xy[1].get<double>(), f.file(), at + "/1");
-      p.destinations.push_back({xy[0].get<float>(), xy[1].get<float>()});
-    }
-  }
+  const size_t n = p.keyframes.size();
+  p.destinations = f.list_values<glm::vec2>(
+      "destinations", [&](const Json& xy, const std::string& at) { return read_destination(xy, at, f.file()); },
+      {.min = f.has("destinations") ? n : 0, .max = n,
+       .what = "one [x, y] per keyframe (" + std::to_string(n) + ")"});
   f.finish();
   scene.mode = ProjectionMode::Panorama;
   scene.camera = p.keyframes[p.keyframes.size() / 2];  // until the average camera replaces it (lighting, metadata)

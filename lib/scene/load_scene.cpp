@@ -32,19 +32,14 @@ OutputSettings read_output(JsonFields& f, const std::string& output_option) {
   if (from_option) o.path = output_option;
   const bool format_given = f.has("format") && !from_option;
   o.format = f.choice("format", ImageFormat::Png);
-  if (const Json* aovs = f.get("aovs")) {
-    if (!aovs->is_array()) f.fail("aovs", "expected an array of \"weights\" and/or \"dominant\"");
-    for (size_t i = 0; i < aovs->size(); ++i) {
-      const std::string at = json_pointer_append(f.pointer("aovs"), std::to_string(i));
-      const Json& a = (*aovs)[i];
-      if (a == "weights")
-        o.aov_weights = true;
-      else if (a == "dominant")
-        o.aov_dominant = true;
-      else
+  f.list_values<bool>(
+      "aovs",
+      [&](const Json& a, const std::string& at) {
+        if (a == "weights") return o.aov_weights = true;
+        if (a == "dominant") return o.aov_dominant = true;
         throw InputError(f.file(), at, "expected \"weights\" or \"dominant\"");
-    }
-  }
+      },
+      {.what = "\"weights\" and/or \"dominant\""});
   const bool depth_given = f.has("bit_depth");
   o.bit_depth = f.integer("bit_depth", 0, 8, 32);
   if (from_option)

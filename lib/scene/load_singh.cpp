@@ -81,8 +81,7 @@ ExploratoryCamera read_exploratory_camera(JsonFields& f, const std::filesystem::
 }  // namespace
 
 void read_singh_cameras(JsonFields& root, Scene& scene, const std::filesystem::path& base_dir) {
-  const Json* list = root.get("cameras");
-  if (!list) {
+  if (!root.has("cameras")) {
     for (const char* key : {"master", "blend"})
       if (root.has(key)) root.fail(key, "needs \"cameras\"; expected it only with Singh's cameras");
     if (root.has("lighting") && !root.has("widgets") && !root.has("panorama"))
@@ -96,12 +95,9 @@ void read_singh_cameras(JsonFields& root, Scene& scene, const std::filesystem::p
   if (root.has("camera"))
     root.fail("cameras",
               "cannot be combined with \"camera\"; expected one of them: the master of \"cameras\" is the camera");
-  if (!list->is_array() || list->empty() || list->size() > 16)
-    root.fail("cameras", "expected an array of 1 to 16 exploratory cameras");
-  for (size_t i = 0; i < list->size(); ++i) {
-    JsonFields f((*list)[i], json_pointer_append(root.pointer("cameras"), std::to_string(i)), root.file());
-    scene.cameras.push_back(read_exploratory_camera(f, base_dir));
-  }
+  scene.cameras = root.list<ExploratoryCamera>(
+      "cameras", [&](JsonFields& f) { return read_exploratory_camera(f, base_dir); },
+      {.min = 1, .max = 16, .what = "exploratory cameras"});
   scene.master = root.integer("master", 0, 0, static_cast<int>(scene.cameras.size()) - 1);
   scene.blend = root.choice("blend", BlendMode::Camera);
   scene.lighting = root.choice("lighting", SinghLighting::World);

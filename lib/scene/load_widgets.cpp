@@ -1,9 +1,10 @@
 // Scene loading, the widgets section: each widget's volume, camera parameters, destination and
-// relations, and the rules between widgets (unique ids, existing targets, no cycles, children
-// inside their parents).
+// relations, and the rules between widgets (unique ids, existing targets, children inside their
+// parents; the links themselves: camera/widget_relations.h).
 #include <cmath>
 #include <string>
 
+#include "camera/widget_relations.h"
 #include "core/error.h"
 #include "scene/scene_readers.h"
 
@@ -89,18 +90,6 @@ int widget_index(const std::vector<Widget>& widgets, const std::string& id, Json
                    "names widget \"" + id + "\", which does not exist; expected the id of another widget");
 }
 
-// Follows `next` from every widget; a walk longer than the list is a cycle.
-void reject_cycles(const std::vector<Widget>& widgets, int Widget::*next, const char* key, JsonFields& root) {
-  for (size_t start = 0; start < widgets.size(); ++start) {
-    int at = widgets[start].*next;
-    for (size_t steps = 0; at >= 0; ++steps, at = widgets[static_cast<size_t>(at)].*next)
-      if (steps > widgets.size())
-        throw InputError(root.file(), "/widgets/" + std::to_string(start) + "/" + key,
-                         "makes a cycle of widgets (\"" + widgets[start].id +
-                             "\" leads back to itself); expected a tree of parents and chains");
-  }
-}
-
 // The paper's rule for parent-child widgets (section 10.2): the child's region of influence lies
 // inside the parent's inner region (r_in; a box parent: the box).
 void check_child_inside(const Widget& child, const Widget& parent, JsonFields& root, size_t index) {
@@ -124,42 +113,37 @@ void check_child_inside(const Widget& child, const Widget& parent, JsonFields& r
 }  // namespace
 
 void read_widgets(JsonFields& root, Scene& scene) {
-  const Json* list = root.get("widgets");
-  if (!list) return;
+  if (!root.has("widgets")) return;
   if (!scene.cameras.empty())
     root.fail("widgets",
               "cannot be combined with \"cameras\"; expected \"camera\": widgets blend with the default camera");
-  if (!list->is_array() || list->empty() || list->size() > kMaxWidgets)
-    root.fail("widgets", "expected an array of 1 to 15 widgets");
   scene.mode = ProjectionMode::Widgets;
-  std::vector<std::string> parent_ids, chain_ids;
-  for (size_t i = 0; i < list->size(); ++i) {
-    JsonFields f((*list)[i], json_pointer_append(root.pointer("widgets"), std::to_string(i)), root.file());
-    scene.widgets.push_back(read_widget(f, parent_ids, chain_ids));
-    for (size_t j = 0; j < i; ++j)
-      if (scene.widgets[j].id == scene.widgets[i].id)
-        f.fail("id", "\"" + scene.widgets[i].id + "\" is already the id of /widgets/" + std::to_string(j) +
-                         "; expected ids that differ");
-  }
-  std::vector<int> successors(scene.widgets.size(), 0);
+  std::vector<std::string> ids, parent_ids, chain_ids;
+  scene.widgets = root.list<Widget>(
+      "widgets",
+      [&](JsonFields& f) {
+        Widget w = read_widget(f, parent_ids, chain_ids);
+        for (size_t j = 0; j < ids.size(); ++j)
+          if (ids[j] == w.id)
+            f.fail("id", "\"" + w.id + "\" is already the id of /widgets/" + std::to_string(j) +
+                             "; expected ids that differ");
+        ids.push_back(w.id);
+        return w;
+      },
+      {.min = 1, .max = kMaxWidgets, .what = "widgets"});
+  std::vector<WidgetLinks> links(scene.widgets.size());
   for (size_t i = 0; i < scene.widgets.size(); ++i) {
     const std::string at = "/widgets/" + std::to_string(i);
-    if (!parent_ids[i].empty())
-      scene.widgets[i].parent = widget_index(scene.widgets, parent_ids[i], root, at + "/parent");
-    if (!chain_ids[i].empty()) {
-      const int prev = widget_index(scene.widgets, chain_ids[i], root, at + "/chain");
-      if (++successors[static_cast<size_t>(prev)] > 1)
-        throw InputError(
-            root.file(), at + "/chain",
-            "\"" + chain_ids[i] +
-                "\" already has a widget chained after it; expected one widget after each (a chain is a sequence)");
-      scene.widgets[i].chain = prev;
-    }
-    if (scene.widgets[i].parent == static_cast<int>(i) || scene.widgets[i].chain == static_cast<int>(i))
-      throw InputError(root.file(), at, "refers to itself; expected another widget's id");
+    if (!parent_ids[i].empty()) links[i].parent = widget_index(scene.widgets, parent_ids[i], root, at + "/parent");
+    if (!chain_ids[i].empty()) links[i].chain = widget_index(scene.widgets, chain_ids[i], root, at + "/chain");
+    scene.widgets[i].parent = links[i].parent;
+    scene.widgets[i].chain = links[i].chain;
   }
-  reject_cycles(scene.widgets, &Widget::parent, "parent", root);
-  reject_cycles(scene.widgets, &Widget::chain, "chain", root);
+  try {
+    check_widget_links(links, [&](int k) { return "\"" + scene.widgets[static_cast<size_t>(k)].id + "\""; });
+  } catch (const InputError& e) {
+    throw with_context(e, root.file(), "");
+  }
   for (size_t i = 0; i < scene.widgets.size(); ++i)
     if (scene.widgets[i].parent >= 0)
       check_child_inside(scene.widgets[i], scene.widgets[static_cast<size_t>(scene.widgets[i].parent)], root, i);

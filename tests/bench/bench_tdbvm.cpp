@@ -131,7 +131,7 @@ int quality(const std::string& source, double step, const std::string& size, int
   t0 = Clock::now();
   for (int n = 0; n < count;) {
     const pv::PanTilt d{pan(rng), glm::degrees(std::asin(sin_tilt(rng)))};
-    const auto hit = pv::find_triangle(t, pv::view_direction(d.pan, d.tilt));
+    const auto hit = pv::find_triangle(t, pv::pan_tilt_direction(d.pan, d.tilt));
     if (!hit) continue;  // under the top row's great-circle arcs
     ++n;
     const pv::Image expected = truth.render(d);
@@ -141,7 +141,7 @@ int quality(const std::string& source, double step, const std::string& size, int
     const pv::Image mp = plain.view(d.pan, d.tilt);
     const pv::ViewTriangle& tri = t.triangles[size_t(hit->triangle)];
     // The nearest captured view, and the cross-dissolve of the three.
-    const glm::dvec3 dir = pv::view_direction(d.pan, d.tilt);
+    const glm::dvec3 dir = pv::pan_tilt_direction(d.pan, d.tilt);
     size_t best = 0;
     for (size_t v = 0; v < om.views.size(); ++v)
       if (glm::dot(t.directions[v], dir) > glm::dot(t.directions[best], dir)) best = v;

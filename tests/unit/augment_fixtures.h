@@ -46,7 +46,7 @@ inline pv::ObjectMovie write_synthetic_om(const std::filesystem::path& folder, i
       std::snprintf(name, sizeof(name), "view_%04d.exr", index++);
       v.image = name;
       const glm::dmat3 K = pv::intrinsic_matrix(v.intrinsics), R = pv::camera_rotation(pan, tilt);
-      const glm::dvec3 C = om.radius * pv::view_direction(pan, tilt);
+      const glm::dvec3 C = om.radius * pv::pan_tilt_direction(pan, tilt);
       pv::Image image;
       image.width = w;
       image.height = h;
@@ -100,7 +100,7 @@ inline std::string write_flat_panorama(const std::filesystem::path& path, float 
   return path.string();
 }
 
-// An SRF clicked on the cuboid with corner O = 1000 pano_direction(pan, tilt), edges of `edge`
+// An SRF clicked on the cuboid with corner O = 1000 pan_tilt_direction(pan, tilt), edges of `edge`
 // units along the PRF's x, y and z, in the view (pan, tilt + 5, fov 60, 640x480).
 inline pv::SrfSpec srf_on_axes(double pan, double tilt, double edge) {
   pv::SrfSpec s;
@@ -108,7 +108,7 @@ inline pv::SrfSpec srf_on_axes(double pan, double tilt, double edge) {
   s.view = {pan, tilt + 5.0, 60.0, 0.0, 640, 480};
   pv::DewarpedView v{s.view.pan, s.view.tilt, s.view.fov_y, 0.0, 640, 480};
   const pv::PinholeCamera camera = pv::view_camera(v);
-  const glm::dvec3 o = 1000.0 * pv::pano_direction(pan, tilt);
+  const glm::dvec3 o = 1000.0 * pv::pan_tilt_direction(pan, tilt);
   const glm::dvec3 ends[4] = {o, o + glm::dvec3(edge, 0, 0), o + glm::dvec3(0, edge, 0), o + glm::dvec3(0, 0, edge)};
   for (int i = 0; i < 4; ++i) s.points[size_t(i)] = *pv::pixel_of_direction(camera, ends[i]);
   return s;

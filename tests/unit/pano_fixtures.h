@@ -30,7 +30,7 @@ inline pv::Panorama smooth_panorama(int width, int height) {
   for (int j = 0; j < height; ++j)
     for (int i = 0; i < width; ++i) {
       const double pan = ((i + 0.5) / width - 0.5) * 360.0, tilt = (0.5 - (j + 0.5) / height) * 180.0;
-      const glm::dvec3 c = smooth_color(pv::pano_direction(pan, tilt));
+      const glm::dvec3 c = smooth_color(pv::pan_tilt_direction(pan, tilt));
       float* px = &p.image.rgba[(static_cast<size_t>(j) * width + i) * 4];
       for (int k = 0; k < 3; ++k) px[k] = static_cast<float>(c[k]);
       px[3] = 1.0f;

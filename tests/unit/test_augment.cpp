@@ -209,8 +209,8 @@ TEST(AugmentCompose, NearerObjectCoversFartherWhateverTheSceneOrder) {
   pv_test::write_synthetic_om(dir / "green", 64, 48, disc({0, 1, 0}, 20));
   pv::Scene scene = flat_scene(dir, 0.1f);
   // The far (green, smaller) object's center on the ray through the near (red) one's: the SRF's
-  // axes are the PRF's, its origin O = 1000 pano_direction(20, -40), each center scale above its contact.
-  const glm::dvec3 o = 1000.0 * pv::pano_direction(20.0, -40.0);
+  // axes are the PRF's, its origin O = 1000 pan_tilt_direction(20, -40), each center scale above its contact.
+  const glm::dvec3 o = 1000.0 * pv::pan_tilt_direction(20.0, -40.0);
   const glm::dvec3 near_center = o + glm::dvec3(50.0, 0.0, 30.0);
   const double t = (o.z + 10.0) / near_center.z;  // > 1: farther along the same ray
   scene.augmented.placements = {

@@ -100,7 +100,7 @@ TEST(CloseUp, RecoversSeededRandomCloseUpsAcrossTheSeamAndNearThePoles) {
         ray_of_pixel(view_camera(wide),
                      glm::dvec2(319.5, 239.5) + focal_length_px(wide) * glm::dvec2(std::tan(glm::radians(off_pan)),
                                                                                    std::tan(glm::radians(off_tilt))));
-    const PanoAngles a = pano_angles_of(axis);
+    const PanTilt a = pan_tilt_of(axis);
     const DewarpedView close = make_view(a.pan, a.tilt, close_fov, 800, 600);
     const DewarpedView v = close_up_view(make_close_up(wide, close, kImagePoints),
                                          close_up_homography(make_close_up(wide, close, kImagePoints), "t"));

@@ -187,7 +187,7 @@ TEST_P(GpuTest, AttributeLocationsAreTheSharedOnes) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, GpuTest, ::testing::Values(Backend::Egl, Backend::OSMesa),
-                         [](const auto& param_info) { return std::string(backend_name(param_info.param)); });
+                         [](const auto& param_info) { return std::string(enum_name(param_info.param)); });
 
 }  // namespace
 }  // namespace pv

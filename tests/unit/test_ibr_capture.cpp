@@ -42,8 +42,10 @@ TEST_F(Capture, SilhouettesMatchTheManifestsCameras) {
   s.source = scene.string();
   s.pan = {0, 300, 60};
   s.tilt = {-45, 90, 45};
-  s.width = 64;
-  s.height = 48;
+  // 128x96: at 64x48 the boundary pixels of the smaller silhouettes weigh too much in the ratio.
+  const int W = 128, H = 96;
+  s.width = W;
+  s.height = H;
   s.jitter = 5;
   s.seed = 3;
   s.output = dir_ / "om";
@@ -60,9 +62,9 @@ TEST_F(Capture, SilhouettesMatchTheManifestsCameras) {
   for (const pv::OmView& v : om.views) {
     SCOPED_TRACE(v.image);
     const pv::Image image = pv::read_image(om.folder / v.image);
-    ASSERT_EQ(image.width, 64);
+    ASSERT_EQ(image.width, W);
     // The expected mask: each box's projected corners' convex hull, filled.
-    cv::Mat expected = cv::Mat::zeros(48, 64, CV_8U);
+    cv::Mat expected = cv::Mat::zeros(H, W, CV_8U);
     for (const auto& corners : boxes) {
       std::vector<cv::Point> points, hull;
       for (const glm::dvec3& c : corners) {
@@ -75,16 +77,16 @@ TEST_F(Capture, SilhouettesMatchTheManifestsCameras) {
       cv::fillConvexPoly(expected, hull, cv::Scalar(1), cv::LINE_8, 8);  // 8 fractional bits
     }
     int both = 0, either = 0, zeros = 0;
-    for (int py = 0; py < 48; ++py)
-      for (int px = 0; px < 64; ++px) {
-        const float a = image.rgba[(static_cast<size_t>(py) * 64 + px) * 4 + 3];
+    for (int py = 0; py < H; ++py)
+      for (int px = 0; px < W; ++px) {
+        const float a = image.rgba[(static_cast<size_t>(py) * W + px) * 4 + 3];
         const bool rendered = a > 0.5f, predicted = expected.at<uint8_t>(py, px) != 0;
         both += rendered && predicted;
         either += rendered || predicted;
         zeros += a == 0.0f;
       }
     EXPECT_GT(static_cast<double>(both) / either, 0.85) << both << " / " << either;
-    EXPECT_GT(zeros, 64 * 48 / 3);  // transparent background: alpha is the object's mask
+    EXPECT_GT(zeros, W * H / 3);  // transparent background: alpha is the object's mask
   }
 }
 

@@ -12,7 +12,7 @@ namespace {
 
 double angle_between(const pv::PanTilt& a, const pv::PanTilt& b) {
   return glm::degrees(
-      std::acos(std::clamp(glm::dot(pv::view_direction(a.pan, a.tilt), pv::view_direction(b.pan, b.tilt)), -1.0, 1.0)));
+      std::acos(std::clamp(glm::dot(pv::pan_tilt_direction(a.pan, a.tilt), pv::pan_tilt_direction(b.pan, b.tilt)), -1.0, 1.0)));
 }
 
 TEST(IbrDirectionPath, ParsesWaypoints) {

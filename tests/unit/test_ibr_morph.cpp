@@ -174,7 +174,7 @@ TEST(IbrMorph, WeightsFollowTheRectificationsOrder) {
       }
   // The novel center is the hit point of the direction's ray on the centers' plane.
   const glm::dvec3 center = pv::novel_camera(r, w, c.renderer->intrinsics()).center;
-  EXPECT_LT(glm::length(glm::normalize(center) - pv::view_direction(14.0, 11.0)), 1e-12);
+  EXPECT_LT(glm::length(glm::normalize(center) - pv::pan_tilt_direction(14.0, 11.0)), 1e-12);
 }
 
 TEST(IbrMorph, DerectificationAtACapturedViewUndoesItsHomography) {

@@ -138,6 +138,24 @@ TEST_F(ObjectMovieTest, DuplicateDirectionsAreRejected) {
   }
 }
 
+// Version 1 measured pan counterclockwise seen from above; its pans are read negated, so that an
+// object movie captured then keeps its cameras where they were (core/pan_tilt.h).
+TEST_F(ObjectMovieTest, VersionOnePansAreReadInTheProgramsConvention) {
+  Json m = manifest_json();
+  EXPECT_EQ(m["version"], 2);
+  m["version"] = 1;
+  write_manifest_text(m.dump());
+  const pv::ObjectMovie old = pv::load_object_movie(dir_);
+  ASSERT_EQ(old.views.size(), om_.views.size());
+  bool some_turned = false;
+  for (size_t i = 0; i < om_.views.size(); ++i) {
+    EXPECT_EQ(old.views[i].pan, -om_.views[i].pan);
+    EXPECT_EQ(old.views[i].tilt, om_.views[i].tilt);
+    some_turned = some_turned || om_.views[i].pan != 0.0;
+  }
+  EXPECT_TRUE(some_turned);
+}
+
 TEST_F(ObjectMovieTest, AtMostOneHundredThousandViews) {
   Json m = manifest_json();
   const Json first = m["views"][0];
@@ -162,13 +180,13 @@ TEST_F(ObjectMovieTest, BadNumbersAreLocated) {
       {"/views/3/intrinsics/height", 0, "[1, 16384]"},
       {"/radius", 0, "radius > 0"},
       {"/radius", "far", "expected a number"},
-      {"/version", 2, "[1, 1]"},
+      {"/version", 3, "[1, 2]"},
       {"/format", "om", "expected \"polyview-object-movie\""},
       {"/object_frame/x", Json::array({0, 0, 0}), "zero vector"},
       {"/object_frame/z", Json::array({0, 0, 1}), "not orthogonal"},
       {"/object_frame/origin/1", "y", "expected a number"},
       {"/views/0/image", "", "missing or empty"},
-      {"/views", Json::array(), "at least one view"},
+      {"/views", Json::array(), "1 to 100000 views"},
       {"/views/0/tlit", 3, "did you mean \"tilt\""},
   };
   for (const Case& c : cases) {

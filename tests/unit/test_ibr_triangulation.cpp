@@ -141,7 +141,7 @@ TEST(TriangulationErrors, OutsideTheRangeStatesIt) {
   } catch (const pv::InputError& e) {
     EXPECT_EQ(e.file(), "om/manifest.json");
     EXPECT_NE(
-        e.message().find("pan 180, tilt 10 is outside the captured range (pan 0..90 (counter-clockwise), tilt 0..60"),
+        e.message().find("pan 180, tilt 10 is outside the captured range (pan 0..90 (pan increasing), tilt 0..60"),
         std::string::npos)
         << e.what();
   }

@@ -121,7 +121,7 @@ SyntheticBox box_clicks() {
   SyntheticBox box;
   box.axes = glm::dmat3(glm::dvec3(std::cos(t), std::sin(t), 0), glm::dvec3(-std::sin(t), std::cos(t), 0),
                         glm::dvec3(0, 0, 1));
-  const glm::dvec3 o = 3.0 * pv::pano_direction(32, -30);
+  const glm::dvec3 o = 3.0 * pv::pan_tilt_direction(32, -30);
   const glm::dvec3 corners[4] = {o, o + 0.8 * box.axes[0], o + 0.5 * box.axes[1], o + 0.6 * box.axes[2]};
   for (const glm::dvec3& c : corners) {
     const glm::dvec2 p = *pv::pixel_of_direction(camera, c);

@@ -24,20 +24,20 @@ void expect_near(const glm::dvec3& a, const glm::dvec3& b, double tolerance = 1e
 }
 
 TEST(PanoMapping, PanIsToTheRightTiltIsUpZIsUp) {
-  expect_near(pano_direction(0, 0), {1, 0, 0});
-  expect_near(pano_direction(90, 0), {0, -1, 0});  // right of x when z is up: -y
-  expect_near(pano_direction(0, 90), {0, 0, 1});
-  expect_near(pano_direction(180, 0), {-1, 0, 0});
-  const PanoAngles a = pano_angles_of(pano_direction(-123.5, 37.25));
+  expect_near(pan_tilt_direction(0, 0), {1, 0, 0});
+  expect_near(pan_tilt_direction(90, 0), {0, -1, 0});  // right of x when z is up: -y
+  expect_near(pan_tilt_direction(0, 90), {0, 0, 1});
+  expect_near(pan_tilt_direction(180, 0), {-1, 0, 0});
+  const PanTilt a = pan_tilt_of(pan_tilt_direction(-123.5, 37.25));
   EXPECT_NEAR(a.pan, -123.5, 1e-12);
   EXPECT_NEAR(a.tilt, 37.25, 1e-12);
-  EXPECT_EQ(pano_angles_of({-1, 0, 0}).pan, 180.0);
+  EXPECT_EQ(pan_tilt_of({-1, 0, 0}).pan, 180.0);
 }
 
 TEST(PanoMapping, TextureCoordinatesOfBothProjections) {
   const glm::vec4 equirect(0, 0, 0, 0);
   auto uv = [](double pan, double tilt, glm::vec4 map) {
-    return glsl::pv_pano_uv(glm::vec3(pano_direction(pan, tilt)), map);
+    return glsl::pv_pano_uv(glm::vec3(pan_tilt_direction(pan, tilt)), map);
   };
   EXPECT_NEAR(uv(0, 0, equirect).x, 0.5f, 1e-6);    // the center column
   EXPECT_NEAR(uv(0, 0, equirect).y, 0.5f, 1e-6);    // the horizon
@@ -59,19 +59,19 @@ TEST(DewarpedView, CameraRaysAndPixelsAgree) {
   v.height = 200;
   const PinholeCamera c = view_camera(v);
   const glm::dvec2 center(159.5, 99.5);
-  expect_near(ray_of_pixel(c, center), pano_direction(40, -25));
+  expect_near(ray_of_pixel(c, center), pan_tilt_direction(40, -25));
   // The top and bottom edges are fov_y / 2 from the axis (in the vertical plane through it).
-  const double top = glm::degrees(std::acos(glm::dot(ray_of_pixel(c, {159.5, -0.5}), pano_direction(40, -25))));
+  const double top = glm::degrees(std::acos(glm::dot(ray_of_pixel(c, {159.5, -0.5}), pan_tilt_direction(40, -25))));
   EXPECT_NEAR(top, 35.0, 1e-9);
-  EXPECT_GT(pano_angles_of(ray_of_pixel(c, {159.5, 10})).tilt, -25.0);  // up the image is up
-  EXPECT_GT(pano_angles_of(ray_of_pixel(c, {300, 99.5})).pan, 40.0);    // right is right
+  EXPECT_GT(pan_tilt_of(ray_of_pixel(c, {159.5, 10})).tilt, -25.0);  // up the image is up
+  EXPECT_GT(pan_tilt_of(ray_of_pixel(c, {300, 99.5})).pan, 40.0);    // right is right
   for (const glm::dvec2 p : {glm::dvec2(0, 0), glm::dvec2(319, 199), glm::dvec2(12.25, 180.5)}) {
     const auto back = pixel_of_direction(c, 7.0 * ray_of_pixel(c, p));
     ASSERT_TRUE(back.has_value());
     EXPECT_NEAR(back->x, p.x, 1e-9);
     EXPECT_NEAR(back->y, p.y, 1e-9);
   }
-  EXPECT_FALSE(pixel_of_direction(c, -pano_direction(40, -25)).has_value());
+  EXPECT_FALSE(pixel_of_direction(c, -pan_tilt_direction(40, -25)).has_value());
   v.focal_px = 100.0;  // replaces fov_y
   EXPECT_NEAR(view_camera(v).K[0][0], 100.0, 1e-12);
 }
@@ -86,7 +86,7 @@ TEST(DewarpedView, StraightUpIsDefined) {
     for (int b = 0; b < 3; ++b) EXPECT_NEAR(i[a][b], a == b ? 1.0 : 0.0, 1e-12);
   expect_near(ray_of_pixel(c, {319.5, 239.5}), {0, 0, 1});
   // The image's up is the meridian of pan 30: the top edge looks past the zenith towards pan 210.
-  EXPECT_NEAR(pano_angles_of(ray_of_pixel(c, {319.5, 0})).pan, -150.0, 1e-9);
+  EXPECT_NEAR(pan_tilt_of(ray_of_pixel(c, {319.5, 0})).pan, -150.0, 1e-9);
 }
 
 TEST(DewarpedView, BadViewsAreNamed) {
@@ -111,7 +111,7 @@ TEST(DewarpCpu, TheCenterLooksAtPanAndTilt) {
   v.width = 65;
   v.height = 49;
   const Image image = dewarp_cpu(p, v);
-  const glm::dvec3 truth = pv_test::smooth_color(pano_direction(-60, 20));
+  const glm::dvec3 truth = pv_test::smooth_color(pan_tilt_direction(-60, 20));
   const float* center = &image.rgba[(24 * 65 + 32) * 4];
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(center[k], truth[k], 2e-3);  // bilinear between texel centers
   EXPECT_EQ(center[3], 1.0f);

@@ -225,7 +225,7 @@ TEST(SceneSingh, BadCamerasAreRejectedWithTheirPointer) {
   expect_rejected(singh("[]"), "/cameras", "1 to 16");
   std::string seventeen = "[";
   for (int i = 0; i < 17; ++i) seventeen += std::string(i ? "," : "") + R"({"eye": [0, 0, 5]})";
-  expect_rejected(singh(seventeen + "]"), "/cameras", "1 to 16");
+  expect_rejected(singh(seventeen + "]"), "/cameras", "has 17 exploratory cameras; expected at most 16");
   expect_rejected(singh(R"([{"positional": {"radius": 0}}])"), "/cameras/0/positional/radius", "> 0");
   expect_rejected(singh(R"([{"directional": {"radius": -1}}])"), "/cameras/0/directional/radius", "> 0");
   expect_rejected(singh(R"([{"positional": {"intensity": -1}}])"), "/cameras/0/positional/intensity", ">= 0");
@@ -316,6 +316,14 @@ TEST(SceneWidgets, BadWidgetsAreRejectedWithTheirPointer) {
   expect_rejected(widgets(R"([{"type": "unwrap", "id": "a", )" + sphere +
                           R"(, "parent": "b"}, {"type": "unwrap", "id": "b", )" + sphere + R"(, "parent": "a"}])"),
                   "/widgets/0/parent", "cycle");
+  // The layout's rule, checked at load since the loader and the layout share one check.
+  expect_rejected(widgets(R"([{"type": "unwrap", "id": "a", )" + sphere + R"(},
+                              {"type": "fisheye", "id": "b", "parent": "a",
+                               "sphere": {"center": [0, 0, 0], "r_in": 0.1, "r_out": 0.2}},
+                              {"type": "unwrap", "id": "c", "chain": "b", )" + sphere + "}]"),
+                  "/widgets/2/chain", "\"b\" has another parent");
+  expect_rejected(widgets(R"([{"type": "unwrap", "id": "a", )" + sphere + R"(, "chain": "a"}])"), "/widgets/0/chain",
+                  "itself");
   expect_rejected(
       widgets(R"([{"type": "unwrap", "id": "a", )" + sphere + R"(}, {"type": "fisheye", "id": "b", "parent": "a",
                           "sphere": {"center": [0, 0, 0], "r_in": 0.2, "r_out": 0.6}}])"),

@@ -41,15 +41,15 @@ void collect_schema_keys(const nlohmann::json& node, std::set<std::string>& keys
   }
 }
 
-// Every key the loader asks JsonFields for: the string literal passed to a getter or list<T>().
+// Every key the loader asks JsonFields for: the string literal passed to a getter, array() or list<T>().
 std::set<std::string> loader_keys() {
   std::string source;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(POLYVIEW_SOURCE_DIR) + "/lib/scene"))
     if (entry.path().filename().string().rfind("load_", 0) == 0) source += read_text(entry.path().string());
   const std::regex getter(
-      R"re(\.(number|integer|boolean|string|choice|vec2|vec3|vec4|has|get|optional_object|list<\w+>)\(\s*"([^"]+)")re");
+      R"re(\.(number|integer|boolean|string|choice|vec2|vec3|vec4|has|get|optional_object|array|list<[\w:]+>|list_values<[\w:]+>)\(\s*"([^"]+)")re");
   const std::regex list(
-      R"re((?:read_points|read_view_at|find_id|read_input_file|read_rotation)\(\w+, "([^"]+)")re");
+      R"re((?:read_points|read_view_at|find_id|read_input_file|read_rotation|read_cameras)\(\w+, "([^"]+)")re");
   std::set<std::string> keys;
   for (auto it = std::sregex_iterator(source.begin(), source.end(), getter); it != std::sregex_iterator(); ++it)
     keys.insert((*it)[2]);
