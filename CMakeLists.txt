@@ -12,6 +12,7 @@ endif()
 
 option(POLYVIEW_BUILD_TESTS "Build unit and golden tests" ON)
 option(POLYVIEW_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(POLYVIEW_BUILD_PYTHON "Build the Python module (python/, docs/PYTHON.md; needs pybind11-dev)" ON)
 # AddressSanitizer + UndefinedBehaviorSanitizer over everything (scripts/test-sanitized.sh).
 option(POLYVIEW_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(POLYVIEW_SANITIZE)
@@ -59,6 +60,9 @@ target_compile_options(polyview_warnings INTERFACE -Wall -Wextra -Wshadow -Wno-m
 add_subdirectory(shaders)
 add_subdirectory(lib)
 add_subdirectory(cli)
+if(POLYVIEW_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # The test data's folder, as scripts/fetch-data.sh and the scene loader default it (scene/data_folder.h):
 # POLYVIEW_DATA, else ${XDG_CACHE_HOME:-$HOME/.cache}/polyview-data.
@@ -81,6 +85,9 @@ if(POLYVIEW_BUILD_TESTS)
   add_subdirectory(tests/scripts)
   add_subdirectory(tests/schema)
   add_subdirectory(tests/install)
+  if(POLYVIEW_BUILD_PYTHON)
+    add_subdirectory(tests/python)
+  endif()
 endif()
 if(POLYVIEW_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -24,6 +24,9 @@ packages=(
   blender-data    # equirectangular HDR panoramas (studiolights/world/*.exr): the dewarp and SRF tests
   python3-jsonschema   # tests/schema: scenes/schema.json under a real JSON Schema validator
   python3-skimage # scikit-image's SSIM: the reference for compare --ssim (tests/unit/compare_ssim_skimage.py)
+  # The Python module (python/, docs/PYTHON.md): built with pybind11 against Debian's python3,
+  # whose numpy it returns frames in; its tests run under pytest (tests/python).
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -5,7 +5,6 @@
 #include <ctime>
 #include <filesystem>
 #include <future>
-#include <memory>
 
 #include "core/event_log.h"
 #include "batch/frame_record.h"
@@ -14,10 +13,7 @@
 #include "core/error.h"
 #include "core/version.h"
 #include "image/image_io.h"
-#include "image/oiio_module.h"
-#include "augment/augmented_renderer.h"
-#include "render/scene_renderer.h"
-#include "render/scene_structure.h"
+#include "batch/renderer_slot.h"
 
 namespace pv {
 namespace {
@@ -31,22 +27,6 @@ std::string utc_now() {
   return text;
 }
 
-// What a renderer is made for: the structure, plus the whole base scene when a mesh adapts its
-// subdivision to the camera (then the meshes differ with every camera).
-std::string renderer_key(const Scene& base) {
-  std::string key = scene_structure(base);
-  for (const MeshItem& m : base.meshes)
-    if (m.adaptive_tolerance > 0.0f) return key + base.hash;
-  return key;
-}
-
-struct ActiveRenderer {
-  size_t combo = SIZE_MAX;  // the combination last asked for (its key is then known)
-  std::string key;
-  Scene base;  // the scene it was made for (its lifetime covers the renderer's)
-  std::unique_ptr<FrameRenderer> renderer;
-};
-
 double seconds_since(std::chrono::steady_clock::time_point& last) {
   const auto now = std::chrono::steady_clock::now();
   const double seconds = std::chrono::duration<double>(now - last).count();
@@ -54,48 +34,23 @@ double seconds_since(std::chrono::steady_clock::time_point& last) {
   return seconds;
 }
 
-// Makes the renderer for a combination unless the current one serves it. Frames of the same
-// combination come in a row, so its base scene is read once, not per frame.
-FrameRenderer& renderer_for(const JobPlan& plan, size_t combo, ActiveRenderer& active, const RunOptions& options,
-                            FrameWriter& writer, RunResult& result) {
-  if (active.renderer && combo == active.combo) return *active.renderer;
+// The run's renderer (batch/renderer_slot.h), and the combination it was last asked for: frames
+// of one combination come in a row, so its base scene is read once, not per frame.
+struct ActiveRenderer {
+  RendererSlot slot;
+  size_t combo = SIZE_MAX;
+};
+
+FrameRenderer& renderer_for(const JobPlan& plan, size_t combo, ActiveRenderer& active, FrameWriter& writer,
+                            RunResult& result) {
+  if (active.slot.current() && combo == active.combo) return *active.slot.current();
   active.combo = combo;
-  Scene base = combo_base_scene(plan, combo);
-  const std::string key = renderer_key(base);
-  if (active.renderer && key == active.key) return *active.renderer;
-  writer.finish();  // the old renderer's frames are written before it goes
-  auto clock = std::chrono::steady_clock::now();
-  active.renderer.reset();
-  active.base = std::move(base);
-  active.key = key;
-  switch (active.base.mode) {
-    case ProjectionMode::Augmented:  // a panorama and object movies: no meshes
-      active.renderer = std::make_unique<AugmentedRenderer>(active.base, options.backend);
-      preload_image_module();
-      result.setup_s += seconds_since(clock);
-      return *active.renderer;
-    case ProjectionMode::Linear:
-    case ProjectionMode::Singh:
-    case ProjectionMode::Widgets:
-    case ProjectionMode::Panorama:  // meshes, drawn by a SceneRenderer below
-      break;
-  }
-  // Meshes load on a second thread while this one starts GL (context, shaders, warm-up frame).
-  auto meshes = std::async(std::launch::async, [&active] { return load_scene_meshes(active.base); });
-  auto mesh_renderer = std::make_unique<SceneRenderer>(active.base, options.backend);
-  SceneRenderer& r = *mesh_renderer;
-  active.renderer = std::move(mesh_renderer);
-  // OpenImageIO loads while the first frame renders: started earlier, its dlopen holds the loader
-  // lock Mesa's driver loading needs (docs/BENCHMARKS.md).
-  preload_image_module();
-  result.setup_s += seconds_since(clock);
-  r.upload(meshes.get());
-  result.load_s += seconds_since(clock);
-  if (options.log_setup) {  // the adjusted default camera and every destination, to the log
-    for (const auto& [name, report] : r.projection().reports) log_note(name, report);
-    for (const std::string& warning : r.widget_setup().layout.warnings) log_note("warning", warning);
-  }
-  return *active.renderer;
+  RendererSetupTimes times;
+  // The old renderer's frames are written before it goes.
+  FrameRenderer& renderer = active.slot.renderer_for(combo_base_scene(plan, combo), times, [&] { writer.finish(); });
+  result.setup_s += times.setup_s;
+  result.load_s += times.load_s;
+  return renderer;
 }
 
 // A frame rendered, with what writing it needs (copied: the next set_scene changes them).
@@ -105,10 +60,10 @@ struct RenderedFrame {
   OutputSettings output;
 };
 
-RenderedFrame render_item(const JobPlan& plan, const JobItem& item, ActiveRenderer& active, const RunOptions& options,
-                          FrameWriter& writer, RunResult& result, ProgressLog& log) {
+RenderedFrame render_item(const JobPlan& plan, const JobItem& item, ActiveRenderer& active, FrameWriter& writer,
+                          RunResult& result, ProgressLog& log) {
   try {
-    FrameRenderer& renderer = renderer_for(plan, item.combo, active, options, writer, result);
+    FrameRenderer& renderer = renderer_for(plan, item.combo, active, writer, result);
     auto clock = std::chrono::steady_clock::now();
     const Scene scene = item_scene(plan, item);
     renderer.set_scene(scene);
@@ -144,7 +99,8 @@ void write_item(const JobItem& item, const RenderedFrame& frame, FrameRecord& re
 RunResult run_job(const JobPlan& plan, const std::vector<size_t>& items, const RunOptions& options, ProgressLog& log) {
   RunResult result;
   FrameWriter writer(2);
-  ActiveRenderer active;
+  ActiveRenderer active{RendererSlot([&options] { return create_gl_context(options.backend); }, options.log_setup),
+                        SIZE_MAX};
   log.begin(items.size());
   std::vector<std::string> outputs;
   for (size_t index : items) outputs.push_back(plan.items[index].output);
@@ -158,7 +114,7 @@ RunResult run_job(const JobPlan& plan, const std::vector<size_t>& items, const R
     }
     log.frame_started(item.frame, item.output);
     const auto start = std::chrono::steady_clock::now();
-    const RenderedFrame frame = render_item(plan, item, active, options, writer, result, log);
+    const RenderedFrame frame = render_item(plan, item, active, writer, result, log);
     FrameRecord record{.polyview = kPolyviewVersion,
                        .scene = plan.scene_file,
                        .scene_hash = item.scene_hash,

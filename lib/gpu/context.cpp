@@ -48,6 +48,22 @@ std::string GlContext::finish_setup(GlProcLoader loader) {
   return "";
 }
 
+namespace {
+
+class BorrowedGlContext : public GlContext {
+ public:
+  explicit BorrowedGlContext(const GlContext& owner) {
+    gl_ = owner.gl();
+    info_ = owner.info();
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<GlContext> borrow_gl_context(const GlContext& owner) {
+  return std::make_unique<BorrowedGlContext>(owner);
+}
+
 std::unique_ptr<GlContext> create_gl_context(Backend backend) {
   std::vector<std::string> tried;
   std::unique_ptr<GlContext> context;

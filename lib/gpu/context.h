@@ -44,6 +44,11 @@ class GlContext {
 // Throws RuntimeFailure listing every attempt and why it failed when none gives GL 4.5 core.
 std::unique_ptr<GlContext> create_gl_context(Backend backend);
 
+// A context that uses `owner`'s GL (current on the calling thread) without owning it: for a
+// renderer made and dropped while its owner lives on (the Python module keeps one context warm
+// for every scene a Renderer draws). Destroying it leaves the owner's context alone.
+std::unique_ptr<GlContext> borrow_gl_context(const GlContext& owner);
+
 // Attempts of one backend family; each appends "name: reason" to `tried` on failure.
 std::unique_ptr<GlContext> try_egl_contexts(std::vector<std::string>& tried);
 std::unique_ptr<GlContext> try_osmesa_context(std::vector<std::string>& tried);

@@ -1,6 +1,7 @@
 // Finds and opens libpolyview_oiio.so, and the library's public image functions, which forward
 // to it. Search order: $POLYVIEW_OIIO_MODULE, beside the executable, <exe>/../lib/polyview/,
-// then the build tree it was built in.
+// beside the shared object that holds this code (the Python extension: python3 is the
+// executable), then the build tree it was built in.
 #include <dlfcn.h>
 #include <unistd.h>
 
@@ -31,6 +32,9 @@ std::vector<std::string> candidate_paths() {
     paths.push_back((exe.parent_path() / kModuleName).string());
     paths.push_back((exe.parent_path() / ".." / "lib" / "polyview" / kModuleName).string());
   }
+  Dl_info self{};
+  if (dladdr(reinterpret_cast<void*>(&candidate_paths), &self) && self.dli_fname)
+    paths.push_back((std::filesystem::path(self.dli_fname).parent_path() / kModuleName).string());
   paths.push_back(POLYVIEW_OIIO_MODULE_BUILD_PATH);
   return paths;
 }

@@ -44,27 +44,40 @@ std::vector<ProjectedMesh> project_scene(const Scene& scene, const std::vector<M
   return out;
 }
 
-void write_projected_vertices_csv(const Scene& scene, const std::vector<Mesh>& meshes, std::ostream& out) {
+VertexTable projected_vertex_table(const Scene& scene, const std::vector<Mesh>& meshes) {
   const SceneProjection p = scene_projection(scene, &meshes);
   const int n = p.singh.setup.x;
-  out << "mesh,vertex,x,y,z";
-  for (int i = 0; i < n; ++i) out << ",w" << i;
-  out << "\n";
-  char field[128];
+  VertexTable table;
+  table.columns = {"mesh", "vertex", "x", "y", "z"};
+  for (int i = 0; i < n; ++i)
+    table.columns.push_back(std::string(1, 'w').append(std::to_string(i)));  // (GCC 12 warns on "w" + ...)
   std::vector<PvWeights> weights;
   for (size_t m = 0; m < meshes.size(); ++m) {
     const ProjectedMesh projected = project_mesh(scene, meshes, m, p, n > 0 ? &weights : nullptr);
     for (size_t v = 0; v < projected.screen.size(); ++v) {
       const glm::vec3 s = projected.screen[v];
-      // %.9g round-trips a float exactly.
-      std::snprintf(field, sizeof(field), "%zu,%zu,%.9g,%.9g,%.9g", m, v, s.x, s.y, s.z);
-      out << field;
-      for (int i = 0; i < n; ++i) {
-        std::snprintf(field, sizeof(field), ",%.9g", glsl::pv_weight_at(weights[v], i));
-        out << field;
-      }
-      out << "\n";
+      table.values.insert(table.values.end(), {double(m), double(v), s.x, s.y, s.z});
+      for (int i = 0; i < n; ++i) table.values.push_back(glsl::pv_weight_at(weights[v], i));
     }
+  }
+  return table;
+}
+
+void write_projected_vertices_csv(const Scene& scene, const std::vector<Mesh>& meshes, std::ostream& out) {
+  const VertexTable table = projected_vertex_table(scene, meshes);
+  const size_t columns = table.columns.size();
+  for (size_t c = 0; c < columns; ++c) out << (c ? "," : "") << table.columns[c];
+  out << "\n";
+  char field[64];
+  for (size_t at = 0; at < table.values.size(); at += columns) {
+    // The indices as integers; %.9g round-trips a float (every other value is one) exactly.
+    std::snprintf(field, sizeof(field), "%zu,%zu", size_t(table.values[at]), size_t(table.values[at + 1]));
+    out << field;
+    for (size_t c = 2; c < columns; ++c) {
+      std::snprintf(field, sizeof(field), ",%.9g", table.values[at + c]);
+      out << field;
+    }
+    out << "\n";
   }
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <ostream>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -20,6 +21,14 @@ struct ProjectedMesh {
 
 // Every mesh's vertices through the scene's camera or Singh's blend, in scene order.
 std::vector<ProjectedMesh> project_scene(const Scene& scene, const std::vector<Mesh>& meshes);
+
+// The CSV's columns and rows: one row per vertex of every mesh, in scene order, row-major
+// (`values` has rows x columns.size() numbers; mesh and vertex are indices, the rest floats).
+struct VertexTable {
+  std::vector<std::string> columns;  // mesh, vertex, x, y, z[, w0..]
+  std::vector<double> values;
+};
+VertexTable projected_vertex_table(const Scene& scene, const std::vector<Mesh>& meshes);
 
 // The header "mesh,vertex,x,y,z" (plus w0..w{n-1}: the weight of each of Singh's n cameras, or of
 // the default camera (w0) and each widget's local camera (w1.., parents before children),

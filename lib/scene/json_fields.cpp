@@ -91,21 +91,30 @@ Json read_json_file(const std::filesystem::path& path, const std::string& what) 
   std::stringstream text;
   text << in.rdbuf();
   if (!in.good() && !in.eof()) throw InputError(file, "", "cannot be read; expected a readable " + what);
-  if (const std::size_t at = json_too_deep_at(text.str()); at != std::string::npos)
-    throw InputError(file, json_error_location(text.str(), at + 1),
+  return parse_json_text(text.str(), file, what);
+}
+
+Json parse_json_text(const std::string& text, const std::string& file, const std::string& what) {
+  const long long limit = resource_limits().json_bytes;
+  if (text.size() > static_cast<std::size_t>(limit))
+    throw InputError(
+        file, "",
+        "the " + what + " has " + std::to_string(text.size()) + " bytes, more than " + limit_text("json_bytes", limit));
+  if (const std::size_t at = json_too_deep_at(text); at != std::string::npos)
+    throw InputError(file, json_error_location(text, at + 1),
                      "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels; expected at most " +
                          std::to_string(kMaxJsonDepth));
   try {
-    return Json::parse(text.str());
+    return Json::parse(text);
   } catch (const Json::parse_error& e) {
     const std::string why = e.what();  // nlohmann says what it expected for most syntax errors
     throw InputError(
-        file, json_error_location(text.str(), e.byte),
+        file, json_error_location(text, e.byte),
         "invalid JSON: " + why + (why.find("expected") == std::string::npos ? "; expected valid JSON" : ""));
   } catch (const Json::exception& e) {  // a number that overflows a double, the only other throw
-    const size_t at = overflowing_number_at(text.str());
+    const size_t at = overflowing_number_at(text);
     throw InputError(
-        file, at == std::string::npos ? "" : json_error_location(text.str(), at + 1),
+        file, at == std::string::npos ? "" : json_error_location(text, at + 1),
         std::string("invalid JSON: ") + e.what() + "; expected a number within a double's range (1.8e308)");
   }
 }
@@ -232,10 +241,9 @@ void JsonFields::finish() const {
     const std::string near = nearest_name(it.key(), valid);
     std::string list;
     for (const std::string& k : valid) list += (list.empty() ? "" : ", ") + k;
-    throw InputError(
-        file_, pointer(it.key()),
-        // A near name says what was expected; the whole list only when none is near.
-        "unknown key; " + (near.empty() ? "expected one of " + list : "did you mean \"" + near + "\"?"));
+    throw InputError(file_, pointer(it.key()),
+                     // A near name says what was expected; the whole list only when none is near.
+                     "unknown key; " + (near.empty() ? "expected one of " + list : "did you mean \"" + near + "\"?"));
   }
 }
 

@@ -107,6 +107,9 @@ class JsonFields {
 // Reads and parses a JSON file. Throws InputError naming the file: "`what` not found", or
 // "invalid JSON" with the line and column of a syntax error. `what` says what the file is ("scene file").
 Json read_json_file(const std::filesystem::path& path, const std::string& what);
+// The same for JSON text held in memory (a scene handed to the Python module as a string or a
+// dict): the json_bytes limit, the depth limit and syntax errors located in `file`'s terms.
+Json parse_json_text(const std::string& text, const std::string& file, const std::string& what);
 
 // Throws InputError(file, pointer) when `text`, a path, holds a control character (U+0000-U+001F,
 // U+007F): a NUL cuts the path short where the file is opened, past every check of its text

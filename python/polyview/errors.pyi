@@ -1,0 +1,9 @@
+class PolyviewError(Exception): ...
+
+class InputError(PolyviewError, ValueError):
+    file: str
+    place: str
+    message: str
+    def __init__(self, line: str, file: str = ..., place: str = ..., message: str = ...) -> None: ...
+
+class RuntimeFailure(PolyviewError, RuntimeError): ...
