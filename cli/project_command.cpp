@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "render/project_vertices.h"
 #include "render/scene_renderer.h"
+#include "scene/scene_source.h"
 
 namespace pv::cli {
 namespace {
@@ -18,7 +19,9 @@ struct ProjectParams {
 };
 
 int run_project(const ProjectParams& p) {
-  const Scene scene = load_scene(p.scene);
+  // The frame asked for (an animated camera moves the vertices); it was the first frame always.
+  const SceneSource source = load_scene_source(p.scene, {});
+  const Scene scene = frame_scene(source, p.frame);
   const std::vector<Mesh> meshes = load_scene_meshes(scene);
   if (p.output == "-") {
     write_projected_vertices_csv(scene, meshes, std::cout);

@@ -25,9 +25,11 @@ add_library(pv_python_core STATIC src/gl_worker.cpp src/scene_input.cpp src/rend
 target_include_directories(pv_python_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(pv_python_core PUBLIC pv_batch pv_render Threads::Threads PRIVATE polyview_warnings)
 
-pybind11_add_module(polyview_python MODULE src/module.cpp src/errors.cpp src/scene_arg.cpp src/arrays.cpp
-                    src/bind_renderer.cpp src/bind_images.cpp src/bind_validate.cpp)
-target_link_libraries(polyview_python PRIVATE pv_python_core polyview_warnings)
+# NO_EXTRAS: no link-time optimisation (a serial LTO link of the whole library took minutes on CI's
+# two cores; the binding only converts, the library it calls is optimised as for the CLI).
+pybind11_add_module(polyview_python MODULE NO_EXTRAS src/module.cpp src/errors.cpp src/scene_arg.cpp src/arrays.cpp
+                    src/bind_renderer.cpp src/bind_images.cpp src/bind_validate.cpp src/bind_contact_sheet.cpp)
+target_link_libraries(polyview_python PRIVATE pv_python_core pv_contact_sheet polyview_warnings)
 set_target_properties(polyview_python PROPERTIES OUTPUT_NAME _polyview LIBRARY_OUTPUT_DIRECTORY "${package}")
 
 set(package_files polyview/__init__.py polyview/errors.py polyview/__init__.pyi polyview/_polyview.pyi

@@ -9,4 +9,5 @@ PYBIND11_MODULE(_polyview, m) {
   pv::python::bind_renderer(m);
   pv::python::bind_images(m);
   pv::python::bind_validate(m);
+  pv::python::bind_contact_sheet(m);
 }
