@@ -13,6 +13,11 @@ endif()
 option(POLYVIEW_BUILD_TESTS "Build unit and golden tests" ON)
 option(POLYVIEW_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(POLYVIEW_BUILD_PYTHON "Build the Python module (python/, docs/PYTHON.md; needs pybind11-dev)" ON)
+# An instrumented extension cannot load into an uninstrumented python3 (the ASan runtime must come
+# first): sanitizer and fuzzing builds leave the module and its tests out.
+if(POLYVIEW_SANITIZE OR POLYVIEW_FUZZ)
+  set(POLYVIEW_BUILD_PYTHON OFF)
+endif()
 # AddressSanitizer + UndefinedBehaviorSanitizer over everything (scripts/test-sanitized.sh).
 option(POLYVIEW_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(POLYVIEW_SANITIZE)

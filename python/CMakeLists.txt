@@ -21,7 +21,7 @@ set(POLYVIEW_PYTHON_BUILT ON PARENT_SCOPE)
 set(package "${PROJECT_BINARY_DIR}/python/polyview")
 
 # The C++ that does the work (no pybind11 in it: quick to build), then the thin binding.
-add_library(pv_python_core STATIC src/gl_worker.cpp src/scene_input.cpp src/renderer_core.cpp)
+add_library(pv_python_core STATIC src/gl_worker.cpp src/scene_input.cpp src/mesh_cache.cpp src/renderer_core.cpp)
 target_include_directories(pv_python_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(pv_python_core PUBLIC pv_batch pv_render Threads::Threads PRIVATE polyview_warnings)
 

@@ -31,7 +31,9 @@ std::string file_stamp(const std::string& path) {
   return path + ' ' + std::to_string(size) + ' ' + std::to_string(time.time_since_epoch().count()) + '\n';
 }
 
-std::string input_stamps(const Scene& base) {
+}  // namespace
+
+std::string input_file_stamps(const Scene& base) {
   std::string stamps;
   for (const MeshItem& m : base.meshes) stamps += file_stamp(m.file);
   for (const ExploratoryCamera& c : base.cameras) stamps += file_stamp(c.painted.file);
@@ -41,14 +43,14 @@ std::string input_stamps(const Scene& base) {
   return stamps;
 }
 
-}  // namespace
-
 std::string renderer_key(const Scene& base) {
-  std::string key = scene_structure(base) + input_stamps(base);
+  std::string key = scene_structure(base) + input_file_stamps(base);
   for (const MeshItem& m : base.meshes)
     if (m.adaptive_tolerance > 0.0f) return key + base.hash;
   return key;
 }
+
+std::vector<Mesh> RendererSlot::load_meshes(const Scene& scene) { return load_scene_meshes(scene); }
 
 void RendererSlot::reset() {
   renderer_.reset();
@@ -72,7 +74,7 @@ FrameRenderer& RendererSlot::renderer_for(Scene base, RendererSetupTimes& times,
     return *renderer_;
   }
   // Meshes load on a second thread while this one starts GL (context, shaders, warm-up frame).
-  auto meshes = std::async(std::launch::async, [this] { return load_scene_meshes(base_); });
+  auto meshes = std::async(std::launch::async, [this] { return meshes_(base_); });
   auto mesh_renderer = std::make_unique<SceneRenderer>(base_, contexts_());
   // OpenImageIO loads while the first frame renders: started earlier, its dlopen holds the loader
   // lock Mesa's driver loading needs (docs/BENCHMARKS.md).

@@ -20,6 +20,7 @@ class RendererInfo(TypedDict):
     gl_renderer: str
     gl_version: str
     renderers_made: int
+    meshes_loaded: int
     setup_s: float
     load_s: float
 

@@ -83,6 +83,7 @@ py::dict info(PyRenderer& self) {
   d["gl_renderer"] = c.renderer;
   d["gl_version"] = c.version;
   d["renderers_made"] = s.renderers_made;
+  d["meshes_loaded"] = s.meshes_loaded;
   d["setup_s"] = s.setup_s;
   d["load_s"] = s.load_s;
   return d;

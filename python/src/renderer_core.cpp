@@ -24,7 +24,8 @@ void as_float_exr(Scene& scene, const RenderRequest& r) {
 
 RendererCore::RendererCore(Backend backend) {
   context_ = worker_.run([backend] { return create_gl_context(backend); });
-  slot_ = std::make_unique<RendererSlot>([this] { return borrow_gl_context(*context_); }, false);
+  slot_ = std::make_unique<RendererSlot>([this] { return borrow_gl_context(*context_); }, false,
+                                         [this](const Scene& scene) { return meshes_.meshes_for(scene); });
 }
 
 RendererCore::~RendererCore() {
@@ -55,7 +56,13 @@ Image RendererCore::render(const RenderRequest& request) {
 VertexTable RendererCore::project(const SceneInput& input, int frame, const std::vector<std::string>& overrides) {
   const SceneSource source = load_scene_input(input, overrides);
   const Scene scene = frame_scene(source, frame);
-  return projected_vertex_table(scene, load_scene_meshes(scene));
+  return projected_vertex_table(scene, meshes_.meshes_for(scene));
+}
+
+RendererStats RendererCore::stats() const {
+  RendererStats s = stats_;
+  s.meshes_loaded = meshes_.loads();
+  return s;
 }
 
 }  // namespace pv::python

@@ -11,6 +11,7 @@
 #include "batch/renderer_slot.h"
 #include "gl_worker.h"
 #include "image/image.h"
+#include "mesh_cache.h"
 #include "render/project_vertices.h"
 #include "scene_input.h"
 
@@ -25,7 +26,8 @@ struct RenderRequest {
 };
 
 struct RendererStats {
-  int renderers_made = 0;  // scenes whose meshes were loaded and uploaded (the rest reused them)
+  int renderers_made = 0;  // renderers made: the meshes uploaded (other renders reused one)
+  int meshes_loaded = 0;   // mesh sets loaded from their files (others came from the cache)
   double setup_s = 0.0, load_s = 0.0;
 };
 
@@ -40,11 +42,12 @@ class RendererCore {
   // `polyview project`'s CSV as a table, for the frame's scene.
   VertexTable project(const SceneInput& scene, int frame, const std::vector<std::string>& overrides);
   const ContextInfo& context_info() const { return context_->info(); }
-  RendererStats stats() const { return stats_; }
+  RendererStats stats() const;
 
  private:
   GlWorker worker_;
   std::unique_ptr<GlContext> context_;
+  MeshCache meshes_;  // shared by render and project
   std::unique_ptr<RendererSlot> slot_;
   RendererStats stats_;
 };

@@ -84,3 +84,23 @@ def test_a_rewritten_mesh_file_is_read_again(renderer, tmp_path):
     os.utime(mesh, ns=(os.stat(mesh).st_mtime_ns + 10**9,) * 2)  # a later modification time, surely
     after = renderer.render(scene)
     assert max_difference(before, after) > 0.1
+
+
+def test_meshes_are_loaded_once_across_structures(tmp_path):
+    import shutil
+    from conftest import POLYVIEW
+    import subprocess
+    # A mesh file (the mug, written by `polyview project`) rendered at two sizes: two renderers,
+    # one load; the same frames as fresh Renderers give.
+    path = write_scene(str(tmp_path), linear_scene(), "mug.json")
+    subprocess.run([POLYVIEW, "project", path, "-o", str(tmp_path / "mug.ply")], check=True, capture_output=True)
+    scene = linear_scene()
+    scene["meshes"] = [{"file": str(tmp_path / "mug.ply"), "color": [0.8, 0.5, 0.2]}]
+    with polyview.Renderer() as r:
+        small = r.render(scene)
+        large = r.render(scene, overrides={"/output/width": 96})
+        r.project(scene)
+        assert (r.info["renderers_made"], r.info["meshes_loaded"]) == (2, 1)
+    with polyview.Renderer() as fresh:
+        assert np.array_equal(fresh.render(scene, overrides={"/output/width": 96}), large)
+    assert small.shape == (48, 64, 4) and large.shape == (48, 96, 4)
