@@ -1,5 +1,6 @@
 #include "arrays.h"
 
+#include <algorithm>
 #include <string>
 
 namespace py = pybind11;
@@ -48,8 +49,14 @@ Image image_from_array(const py::handle& array) {
   const size_t channels = static_cast<size_t>(a.shape(2)), pixels = static_cast<size_t>(image.width) * image.height;
   image.rgba.resize(pixels * 4);
   const float* in = a.data();
-  for (size_t p = 0; p < pixels; ++p)
-    for (size_t c = 0; c < 4; ++c) image.rgba[p * 4 + c] = c < channels ? in[p * channels + c] : 1.0f;
+  if (channels == 4) {
+    std::copy(in, in + pixels * 4, image.rgba.begin());
+    return image;
+  }
+  for (size_t p = 0; p < pixels; ++p) {  // RGB: opaque
+    std::copy(in + p * 3, in + p * 3 + 3, image.rgba.begin() + p * 4);
+    image.rgba[p * 4 + 3] = 1.0f;
+  }
   return image;
 }
 
