@@ -14,6 +14,7 @@ add_library(pv_mesh STATIC
   text_mesh_lines.cpp
   mesh_build.cpp
   mesh_normals.cpp
+  weld.cpp
   procedural.cpp
   procedural_tube.cpp
   subdivide.cpp

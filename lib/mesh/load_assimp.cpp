@@ -98,11 +98,12 @@ Mesh import_assimp(const std::vector<unsigned char>& bytes, const std::string& e
   const aiScene* scene = importer.ReadFile(name, 0);
   if (!scene) fail(file, importer.GetErrorString());
   check_structure(*scene, file);
-  // Assimp's OBJ and STL importers give every face corner its own vertex; joining identical ones
-  // restores the shared vertices (smooth normals, a connected mesh for subdivision): the
-  // libmujoco-samples mug has 12,676 vertices, not 73,632. (PLY, where joining cost 1.9 s on the
-  // dragon, has its own reader.)
-  const bool per_corner = extension == "obj" || extension == "stl";  // OFF keeps its own indexing
+  // Assimp's OBJ importer gives every face corner its own vertex; joining identical ones restores
+  // the shared vertices (smooth normals, a connected mesh for subdivision): the libmujoco-samples
+  // mug has 12,676 vertices, not 73,632. Not STL: its per-facet normals would stop the joining
+  // anywhere but on flat patches; a facet soup is welded by share_soup_vertices (weld.cpp) with
+  // the scene's crease angle instead. (PLY, where joining cost 1.9 s on the dragon, has its own reader.)
+  const bool per_corner = extension == "obj";  // OFF keeps its own indexing
   const unsigned steps =
       aiProcess_Triangulate | (per_corner ? static_cast<unsigned>(aiProcess_JoinIdenticalVertices) : 0u);
   scene = importer.ApplyPostProcessing(steps);

@@ -25,7 +25,7 @@ bool known_extension(const std::string& ext) {
   return false;
 }
 
-Mesh load_checked_mesh_file(const std::filesystem::path& path, const std::string& file) {
+Mesh load_format(const std::filesystem::path& path, const std::string& file) {
   require_regular_file(path, "a mesh file");  // a directory or a FIFO would fail obscurely or block
   const bool gzipped = lower_extension(path) == ".gz";
   const std::string ext = inner_extension(path);
@@ -45,6 +45,10 @@ Mesh load_checked_mesh_file(const std::filesystem::path& path, const std::string
   return mesh_detail::load_assimp_bytes(bytes, ext.substr(1), file);
 }
 
+Mesh load_checked_mesh_file(const std::filesystem::path& path, const std::string& file, const MeshLoadOptions& options) {
+  return share_soup_vertices(load_format(path, file), options.crease_angle);
+}
+
 // Every reason says what was expected (the promise of docs/LIMITS.md): a reader's own words where
 // it has them, else the format's; a limit's message names the limit instead.
 InputError saying_what_was_expected(const InputError& e, const std::string& ext) {
@@ -61,10 +65,10 @@ InputError saying_what_was_expected(const InputError& e, const std::string& ext)
 
 bool is_mesh_file_name(const std::filesystem::path& path) { return known_extension(inner_extension(path)); }
 
-Mesh load_mesh_file(const std::filesystem::path& path) {
+Mesh load_mesh_file(const std::filesystem::path& path, const MeshLoadOptions& options) {
   const std::string file = path.string();
   try {
-    return reading_within_memory(file, "the mesh", [&] { return load_checked_mesh_file(path, file); });
+    return reading_within_memory(file, "the mesh", [&] { return load_checked_mesh_file(path, file, options); });
   } catch (const InputError& e) {
     throw saying_what_was_expected(e, inner_extension(path));
   }

@@ -28,15 +28,22 @@ struct Mesh {
   std::vector<VertexScalar> scalars;  // per-vertex scalars; subdivision interpolates them
 };
 
+// How load_mesh_file treats a triangle soup (see share_soup_vertices).
+struct MeshLoadOptions {
+  float crease_angle = 60.0f;  // degrees, 0..180: an edge whose faces turn more than this stays hard
+};
+
 // Reads a mesh file; the format comes from the extension (.gltf .glb .ply .obj .off .stl, each
 // optionally followed by .gz). glTF node transforms are applied. Missing normals are computed.
+// A triangle soup (is_triangle_soup: STL files are, any other file may be) is welded by
+// share_soup_vertices with options.crease_angle; other meshes keep the file's vertices.
 // Scalars: every PLY vertex property but x y z nx ny nz (list properties skipped; values as
 // stored, converted to float, not normalised), and every glTF custom attribute "_NAME" that is a
 // SCALAR of FLOAT or normalized UNSIGNED_BYTE/SHORT (mapped to [0, 1]); others are left out.
 // Merged glTF primitives must all carry the same such attributes. OBJ, OFF and STL give none.
 // Scalar values are not checked for NaN or infinity: the user of a scalar checks it.
 // Throws InputError naming the file and what failed for a missing, corrupt or truncated file.
-Mesh load_mesh_file(const std::filesystem::path& path);
+Mesh load_mesh_file(const std::filesystem::path& path, const MeshLoadOptions& options = {});
 
 // True when the name ends in an extension load_mesh_file reads (the list above, .gz or not);
 // `polyview render` takes such a file as a quick look instead of a scene.
@@ -44,6 +51,25 @@ bool is_mesh_file_name(const std::filesystem::path& path);
 
 // Area-weighted vertex normals (sum of unnormalised face normals), replacing any present.
 void compute_normals(Mesh& mesh);
+
+// Triangle soups. A soup: at least two triangles, no vertex used by two corners, and at most half
+// as many distinct positions as corners (a faceted surface, not triangles that merely touch).
+bool is_triangle_soup(const Mesh& mesh);
+// True when every triangle's three normals agree (facet normals, as STL has), or there are none.
+bool has_facet_normals(const Mesh& mesh);
+// Welds equal positions (bit for bit, -0 = +0) and gives each corner the angle-weighted sum of the
+// unit normals of the faces round its position that turn at most crease_degrees from its own face
+// (a degenerate face takes the first proper face round the position as its own; past 256 corners
+// round one position all are summed). Corners with equal position, normal and scalars share one
+// vertex, numbered in the order the corners first use them; unused vertices are dropped. 180
+// smooths every edge, 0 keeps every face flat.
+Mesh weld_with_creases(const Mesh& mesh, float crease_degrees);
+// Welds corners of equal position, normal and scalars, keeping the normals (a soup whose file
+// normals are its own, e.g. smooth normals written per corner).
+Mesh weld_identical(const Mesh& mesh);
+// What load_mesh_file does to every mesh it reads: a soup with facet normals (or none) ->
+// weld_with_creases; a soup with normals of its own -> weld_identical; any other mesh as it is.
+Mesh share_soup_vertices(Mesh mesh, float crease_degrees);
 
 // Axis-aligned bounds of the positions; both zero for an empty mesh.
 struct Bounds {

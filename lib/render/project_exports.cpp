@@ -3,8 +3,10 @@
 #include <cstdio>
 
 #include "image/srgb.h"
+#include "render/destination_frames.h"
 #include "render/project_vertices.h"
 #include "render/scene_renderer.h"
+#include "render/widget_setup.h"
 
 namespace pv {
 namespace {
@@ -109,6 +111,9 @@ void write_projected_svg(const Scene& scene, const std::vector<Mesh>& meshes, st
     // A hairline stroke of the same color hides the seams anti-aliased renderers leave between polygons.
     out << "\" fill=\"" << fill << "\" stroke=\"" << fill << "\" stroke-width=\"0.5\"/>\n";
   }
+  if (scene.destination_frames.enabled && scene.mode == ProjectionMode::Widgets)
+    out << destination_frames_svg(destination_frame_boxes(widget_setup(scene, meshes).layout),
+                                  scene.destination_frames, scene.output.width, scene.output.height);
   out << "</svg>\n";
 }
 

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/resource_limits.h"
 #include "image/image_io.h"
+#include "render/destination_frames.h"
 #include "render/painted_weights.h"
 #include "render/scene_mesh_totals.h"
 #include "render/singh_setup.h"
@@ -71,7 +72,7 @@ std::vector<Mesh> load_scene_meshes(const Scene& scene) {
       meshes.push_back(built_in.at(item.procedural));
     } else {
       try {
-        meshes.push_back(load_mesh_file(item.file));
+        meshes.push_back(load_mesh_file(item.file, {item.crease_angle}));
       } catch (const InputError& e) {
         // Say which scene entry pulled the file in, as well as what is wrong with the file.
         throw with_context(e, "mesh " + where + " of " + scene.file);
@@ -162,7 +163,11 @@ Image SceneRenderer::render(int /*frame*/) {  // the frame's values come with se
   for (size_t i = 0; i < scene_.meshes.size(); ++i)
     items.push_back(
         {mesh_ids_[i], scene_.meshes[i].transform, scene_.meshes[i].color, scene_.meshes[i].cull_back_faces});
-  return renderer_->render(frame_camera(), scene_lighting(scene_), items, frame_request());
+  Image image = renderer_->render(frame_camera(), scene_lighting(scene_), items, frame_request());
+  // Drawn over the model into the colour only: depth and the AOVs stay the model's.
+  if (scene_.destination_frames.enabled && projection_.widgets)
+    draw_destination_frames(image, destination_frame_boxes(projection_.widget.layout), scene_.destination_frames);
+  return image;
 }
 
 void SceneRenderer::write(int frame, const Image& image, const std::filesystem::path& path) const {

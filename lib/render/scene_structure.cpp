@@ -11,7 +11,7 @@ std::string scene_structure(const Scene& scene) {
     << " depth " << o.bit_depth << " aovs " << o.aov_weights << o.aov_dominant << '\n';
   for (const MeshItem& m : scene.meshes)
     s << "mesh " << m.file << '|' << m.procedural << " subdivide " << m.subdivide << " adaptive "
-      << m.adaptive_tolerance << '/' << m.adaptive_max_levels << '\n';
+      << m.adaptive_tolerance << '/' << m.adaptive_max_levels << " crease " << m.crease_angle << '\n';
   s << "cameras " << scene.cameras.size() << " blend " << static_cast<int>(scene.blend) << '\n';
   for (const ExploratoryCamera& c : scene.cameras)
     s << "painted " << c.painted.enabled << ' ' << c.painted.attribute << '|' << c.painted.file << '\n';

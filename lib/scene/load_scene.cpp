@@ -193,6 +193,12 @@ MeshItem read_mesh(JsonFields& f, const std::filesystem::path& base_dir) {
   } else {
     m.procedural = f.choice("procedural", "", procedural_mesh_names());
   }
+  if (f.has("crease_angle")) {
+    if (!has_file) f.fail("crease_angle", "is for meshes read from a file; expected it with \"file\" only");
+    m.crease_angle = static_cast<float>(f.number("crease_angle", m.crease_angle));
+    if (!(m.crease_angle >= 0.0f && m.crease_angle <= 180.0f))
+      f.fail("crease_angle", "is " + std::to_string(m.crease_angle) + "; expected an angle in degrees from 0 to 180");
+  }
   m.color = f.vec3("color", m.color);
   m.cull_back_faces = f.choice("back_faces", "draw", {"draw", "cull"}) == "cull";
   m.subdivide = f.integer("subdivide", 0, 0, 8);

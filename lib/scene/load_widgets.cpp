@@ -121,9 +121,28 @@ void check_child_inside(const Widget& child, const Widget& parent, JsonFields& r
                          (p.box ? "its box" : "r_in " + std::to_string(p.r_in)) + "); expected a child inside it");
 }
 
+DestinationFrames read_destination_frames(JsonFields& root) {
+  DestinationFrames d;
+  const Json* v = root.get("destination_frames");
+  if (!v) return d;
+  if (!root.has("widgets")) root.fail("destination_frames", "needs \"widgets\"; expected it only with them");
+  if (!v->is_object()) root.fail("destination_frames", "expected an object {\"color\": [r, g, b], \"width\": pixels}");
+  JsonFields f(*v, root.pointer("destination_frames"), root.file());
+  d.enabled = true;
+  d.color = f.vec3("color", d.color);
+  if (!(d.color.r >= 0.0f && d.color.g >= 0.0f && d.color.b >= 0.0f))
+    f.fail("color", "has a negative component; expected linear RGB >= 0");
+  d.width = static_cast<float>(f.number("width", d.width));
+  if (!(d.width > 0.0f && d.width <= 64.0f))
+    f.fail("width", "is " + std::to_string(d.width) + "; expected a line width in pixels in (0, 64]");
+  f.finish();
+  return d;
+}
+
 }  // namespace
 
 void read_widgets(JsonFields& root, Scene& scene) {
+  scene.destination_frames = read_destination_frames(root);
   const Json* list = root.get("widgets");
   if (!list) return;
   if (!scene.cameras.empty())

@@ -42,6 +42,9 @@ struct MeshItem {
   // Singh's projection by more than tolerance pixels (edge midpoint against projected midpoint).
   float adaptive_tolerance = 0.0f;  // pixels, > 0; 0 = off
   int adaptive_max_levels = 4;      // passes, 1..8
+  // "crease_angle": a file that arrives as a triangle soup (STL; triangles sharing no vertex) is
+  // welded with smooth normals, edges whose faces turn more than this staying hard (mesh.h).
+  float crease_angle = 60.0f;  // degrees, 0..180
 };
 
 enum class LightType { Directional, Headlight };
@@ -111,6 +114,14 @@ struct Widget {
   int chain = -1;   // index into widgets ("chain": id of the previous widget of the chain)
 };
 
+// "destination_frames": each widget's destination area outlined in the colour image and the
+// `project` SVG, as the paper's figures draw them (the red boxes of Figs. 3 and 6).
+struct DestinationFrames {
+  bool enabled = false;             // the key is present
+  glm::vec3 color{1.0f, 0.0f, 0.0f};  // linear RGB
+  float width = 2.0f;               // line width in pixels, centred on the box's outline, (0, 64]
+};
+
 // The widgets paper's keyframe panorama (section 11): keyframe cameras in order, each drawing the
 // vertices nearest its region of interest, blended with its neighbours (eq. 5).
 struct PanoramaSettings {
@@ -143,6 +154,7 @@ struct Scene {
   BlendMode blend = BlendMode::Camera;     // Singh's interpolated camera, or blended points
   SinghLighting lighting = SinghLighting::World;
   std::vector<Widget> widgets;  // the widgets paper's widgets over `camera`, the default camera (mode Widgets)
+  DestinationFrames destination_frames;  // widget scenes: outlines of the destination areas
   PanoramaSettings panorama;    // keyframe cameras instead of `camera` (mode Panorama)
   AugmentedScene augmented;     // a panorama with object movies, no meshes (mode Augmented)
   std::vector<MeshItem> meshes;

@@ -203,6 +203,9 @@ for path, value in [("/meshes", []), ("/meshes/0/procedural", "cube"), ("/meshes
                     ("/meshes/0/subdivide_adaptive", {"tolerance": 0}), ("/lights/0/intensity", -1),
                     ("/lights/0/type", "spot"), ("/lights/0/direction", [0, 0, 0]), ("/ambient", 0.1)]:
     reject("%s = %s" % (path, json.dumps(value)), "demo", put(path, value))
+for value in [-1, 180.5, "sharp", [30]]:
+    reject("/meshes/0/crease_angle = %s" % json.dumps(value), "panorama", put("/meshes/0/crease_angle", value))
+reject("a crease_angle on a procedural mesh", "demo", put("/meshes/0/crease_angle", 30))
 reject("a mesh without file or procedural", "demo", drop("/meshes/0/procedural"))
 reject("a matrix and translate", "demo", put("/meshes/1/transform/matrix", [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]))
 reject("9 lights", "demo", lambda d: d["lights"].extend([d["lights"][0]] * 6))
@@ -214,6 +217,9 @@ for path, value in [("/widgets/0/type", "zoom"), ("/widgets/0/id", ""), ("/widge
                     ("/widgets/2/sphere/r_in", -1), ("/widgets/0/box/size", [1, 0, 1]), ("/widgets/2/parent", 3),
                     ("/widgets", [])]:
     reject("%s = %s" % (path, json.dumps(value)), "widgets", put(path, value))
+for value in [{"width": 0}, {"width": 65}, {"color": [1, 0]}, {"color": [1, -1, 0]}, {"colour": [1, 0, 0]}, True]:
+    reject("destination_frames = %s" % json.dumps(value), "unwrap", put("/destination_frames", value))
+reject("destination_frames without widgets", "demo", put("/destination_frames", {}))
 reject("a widget without type", "widgets", drop("/widgets/0/type"))
 reject("a widget without id", "widgets", drop("/widgets/0/id"))
 reject("a widget without a volume", "widgets", drop("/widgets/0/box"))
@@ -295,6 +301,10 @@ accept("lighting with a panorama", "panorama", put("/lighting", "blended"))
 accept("parent and chain may be empty", "widgets", both(put("/widgets/0/parent", ""), put("/widgets/1/chain", "")))
 accept("an explicit destination", "unwrap", put("/widgets/0/destination", {"center": [0.5, -0.2], "scale": 1.5}))
 accept("an unwrap normal", "unwrap", put("/widgets/0/normal", [0, 1, 0]))
+accept("destination frames with defaults", "unwrap", put("/destination_frames", {}))
+accept("destination frames", "widgets", put("/destination_frames", {"color": [0, 0.2, 1], "width": 3.5}))
+accept("a crease angle", "panorama", put("/meshes/0/crease_angle", 0))
+accept("the largest crease angle", "panorama", put("/meshes/0/crease_angle", 180))
 accept("a panorama path", "panorama", lambda d: d["panorama"].update(
     path={"cameras": d["panorama"].pop("keyframes"), "samples": 5}, blend="paper", r_out=0.3, r_in=0.1,
     destinations=[[-0.6, 0], [-0.3, 0], [0, 0], [0.3, 0], [0.6, 0]], occlusion=True))

@@ -605,14 +605,15 @@ TEST_F(MeshLoad, ObjOffStlSamples) {
     glm::vec3 lo, hi;
     float tol = 1e-4f;
   };
-  // OBJ and STL corners are joined where they are identical (Assimp un-indexes them); OFF keeps its indexing.
+  // OBJ corners are joined where they are identical (Assimp un-indexes them); OFF keeps its indexing;
+  // STL facets are welded with the default 60-degree crease (test_mesh_weld.cpp: 722 positions).
   const Case cases[] = {
       {"OBJ/box.obj", 8, 12, glm::vec3(-0.5f), glm::vec3(0.5f)},
       {"OBJ/spider.obj", 946, 1368, {-92.6552f, -42.2338f, -106.691f}, {57.9362f, 37.504f, 86.6912f}, 1e-3f},
       {"OFF/Cube.off", 8, 12, glm::vec3(-0.5f), glm::vec3(0.5f)},
       {"OFF/Wuson.off", 3205, 3732, {-0.459976f, -0.000566f, -1.62224f}, {0.459976f, 1.51525f, 1.62224f}},
-      {"STL/Spider_ascii.stl", 3811, 1368, {-3.1149f, -4, -1.64933f}, {3.1149f, 4, 1.64933f}},
-      {"STL/Spider_binary.stl", 3806, 1368, {-3.1149f, -4, -1.64933f}, {3.1149f, 4, 1.64933f}},
+      {"STL/Spider_ascii.stl", 1642, 1368, {-3.1149f, -4, -1.64933f}, {3.1149f, 4, 1.64933f}},
+      {"STL/Spider_binary.stl", 1642, 1368, {-3.1149f, -4, -1.64933f}, {3.1149f, 4, 1.64933f}},
       {"STL/triangle_with_empty_solid.stl", 3, 1, {-1, -1, 0}, {1, 1, 0}}};
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);

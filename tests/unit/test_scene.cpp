@@ -274,6 +274,27 @@ TEST(SceneSingh, BadPaintedLightingAovsAreRejected) {
                   "/meshes/0/subdivide_adaptive/max_levels", "[1, 8]");
 }
 
+// A scene with one mesh file (any file that exists: parsing does not read it) and `extra` in the mesh.
+std::string mesh_file_scene(const std::string& extra) {
+  return R"({"meshes": [{"file": "tests/bad_inputs/meshes/stl_ascii_broken.stl")" + extra + "}]}";
+}
+
+TEST(SceneMeshes, CreaseAngleLoadsWithItsDefault) {
+  EXPECT_FLOAT_EQ(parse(mesh_file_scene("")).meshes[0].crease_angle, 60.0f);
+  EXPECT_FLOAT_EQ(parse(mesh_file_scene(R"(, "crease_angle": 0)")).meshes[0].crease_angle, 0.0f);
+  EXPECT_FLOAT_EQ(parse(mesh_file_scene(R"(, "crease_angle": 180)")).meshes[0].crease_angle, 180.0f);
+  EXPECT_FLOAT_EQ(parse(mesh_file_scene(R"(, "crease_angle": 35.5)")).meshes[0].crease_angle, 35.5f);
+}
+
+TEST(SceneMeshes, BadCreaseAnglesAreRejected) {
+  expect_rejected(mesh_file_scene(R"(, "crease_angle": -1)"), "/meshes/0/crease_angle", "from 0 to 180");
+  expect_rejected(mesh_file_scene(R"(, "crease_angle": 180.5)"), "/meshes/0/crease_angle", "from 0 to 180");
+  expect_rejected(mesh_file_scene(R"(, "crease_angle": "sharp")"), "/meshes/0/crease_angle", "expected a number");
+  expect_rejected(mesh_file_scene(R"(, "crease_angle": [30])"), "/meshes/0/crease_angle", "expected a number");
+  expect_rejected(R"({"meshes": [{"procedural": "box", "crease_angle": 30}]})", "/meshes/0/crease_angle",
+                  "with \"file\" only");
+}
+
 // A widget scene with `widgets_text` as its "widgets" value.
 std::string widgets(const std::string& widgets_text) {
   return R"({"meshes": [{"procedural": "helix"}], "widgets": )" + widgets_text + "}";
@@ -332,6 +353,36 @@ TEST(SceneWidgets, BadWidgetsAreRejectedWithTheirPointer) {
   expect_rejected(widgets("[]"), "/widgets", "1 to 15");
   expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "cameras": [{}], "widgets": [{}]})", "/widgets",
                   "cannot be combined");
+}
+
+TEST(SceneWidgets, DestinationFramesAreOffByDefaultAndLoad) {
+  const std::string one = R"([{"type": "unwrap", "id": "a", "sphere": {"center": [0, 0, 0], "r_in": 0.2, "r_out": 0.4}}])";
+  EXPECT_FALSE(parse(widgets(one)).destination_frames.enabled);
+  const std::string text = widgets(one);
+  const Scene d = parse(text.substr(0, text.size() - 1) + R"(, "destination_frames": {}})");
+  EXPECT_TRUE(d.destination_frames.enabled);
+  EXPECT_EQ(d.destination_frames.color, glm::vec3(1.0f, 0.0f, 0.0f));
+  EXPECT_FLOAT_EQ(d.destination_frames.width, 2.0f);
+  const Scene e = parse(text.substr(0, text.size() - 1) + R"(, "destination_frames": {"color": [0, 0.5, 1], "width": 3.5}})");
+  EXPECT_EQ(e.destination_frames.color, glm::vec3(0.0f, 0.5f, 1.0f));
+  EXPECT_FLOAT_EQ(e.destination_frames.width, 3.5f);
+}
+
+TEST(SceneWidgets, BadDestinationFramesAreRejected) {
+  const std::string text =
+      widgets(R"([{"type": "unwrap", "id": "a", "sphere": {"center": [0, 0, 0], "r_in": 0.2, "r_out": 0.4}}])");
+  const auto with_frames = [&](const std::string& value) {
+    return text.substr(0, text.size() - 1) + R"(, "destination_frames": )" + value + "}";
+  };
+  expect_rejected(with_frames(R"({"width": 0})"), "/destination_frames/width", "(0, 64]");
+  expect_rejected(with_frames(R"({"width": 65})"), "/destination_frames/width", "(0, 64]");
+  expect_rejected(with_frames(R"({"width": "thin"})"), "/destination_frames/width", "expected a number");
+  expect_rejected(with_frames(R"({"color": [1, 0]})"), "/destination_frames/color", "3");
+  expect_rejected(with_frames(R"({"color": [1, -1, 0]})"), "/destination_frames/color", ">= 0");
+  expect_rejected(with_frames(R"({"colour": [1, 0, 0]})"), "/destination_frames/colour", "");
+  expect_rejected(with_frames("true"), "/destination_frames", "expected an object");
+  expect_rejected(R"({"meshes": [{"procedural": "sphere"}], "destination_frames": {}})", "/destination_frames",
+                  "needs \"widgets\"");
 }
 
 // The loader chooses the projection mode once, from the section the scene has (the augmented
