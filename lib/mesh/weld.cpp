@@ -78,7 +78,8 @@ glm::vec3 corner_normal(const CornersAround& around, uint32_t position, const st
   glm::dvec3 sum(0.0);
   for (uint32_t i = around.start[position]; i < around.start[position + 1]; ++i) {
     const uint32_t k = around.corners[i];
-    if (!reference || glm::dot(unit[k / 3], *reference) >= cos_crease) sum += weighted[k];
+    // The slack keeps a corner's own face (and coplanar ones) in at crease 0 despite rounding.
+    if (!reference || glm::dot(unit[k / 3], *reference) >= cos_crease - 1e-9) sum += weighted[k];
   }
   const double len = glm::length(sum);
   return len > 0.0 && std::isfinite(len) ? glm::vec3(sum / len) : glm::vec3(0.0f, 0.0f, 1.0f);

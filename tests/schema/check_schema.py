@@ -72,7 +72,8 @@ print("%d good scene files checked: %s" % (len(good_files), " ".join(good_files)
 # The bad-input suite's scenes whose defect a schema can see (the others are bad only for the
 # loader: missing files, unordered keys, pointers to nothing, values out of range after a track).
 bad_files = ["fov_out_of_range", "width_out_of_range", "wrong_type", "unknown_key", "unknown_nested_key",
-             "not_an_object", "nested_too_deep", "track_not_pointer", "aug_no_panorama", "aug_bad_point"]
+             "not_an_object", "nested_too_deep", "track_not_pointer", "aug_no_panorama", "aug_bad_point",
+             "crease_angle_out_of_range"]
 for name in bad_files:
     if not errors(load("tests/bad_inputs/scenes/%s.json" % name)):
         fail("tests/bad_inputs/scenes/%s.json is bad but the schema accepts it" % name)

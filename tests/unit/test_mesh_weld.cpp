@@ -155,7 +155,15 @@ TEST_F(MeshWeld, StlSphereIsWeldedWithSmoothNormals) {
   double worst = 0.0;
   for (size_t v = 0; v < m.positions.size(); ++v) worst = std::max(worst, angle_degrees(m.normals[v], m.positions[v]));
   // Facet normals are up to about 15 degrees off the analytic normal on this sphere.
+  RecordProperty("worst_normal_degrees", std::to_string(worst));
   EXPECT_LT(worst, 3.0) << "smooth normals against the sphere's analytic normal";
+  const pv::Mesh flat = pv::load_mesh_file(stl("sphere.stl", sphere), {0.0f});
+  double flat_worst = 0.0;
+  for (size_t v = 0; v < flat.positions.size(); ++v)
+    flat_worst = std::max(flat_worst, angle_degrees(flat.normals[v], flat.positions[v]));
+  RecordProperty("worst_facet_normal_degrees", std::to_string(flat_worst));
+  EXPECT_GT(flat_worst, 10.0) << "crease 0: facet normals, as the soup had";
+  EXPECT_LT(flat_worst, 20.0) << "crease 0: every corner has its own face's normal";
 }
 
 TEST_F(MeshWeld, CubeKeepsItsCreases) {
@@ -188,6 +196,23 @@ TEST_F(MeshWeld, PrismSidesSmoothRimsHard) {
   }
   // Crease 0: every face flat, no side vertex shared between two sides.
   EXPECT_EQ(pv::load_mesh_file(stl("prism.stl", prism), {0.0f}).positions.size(), 12u * 4 + 12u * 2 + 2);
+}
+
+TEST(MeshWeldFunctions, TrianglesThatOnlyTouchAreNoSoup) {
+  // Two triangles meeting at one position (a scatter, instances): not a surface cut into facets.
+  pv::Mesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0}, {-1, 0, 0}, {0, -1, 0}};
+  m.indices = {0, 1, 2, 3, 4, 5};
+  EXPECT_FALSE(pv::is_triangle_soup(m));
+  // Two triangles of one quad: four positions for six corners (more than half) is not one either;
+  // a strip of two quads, six positions for twelve corners, is.
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                 {1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 0, 0}, {2, 1, 0}, {1, 1, 0}};
+  m.indices = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};
+  EXPECT_TRUE(pv::is_triangle_soup(m));
+  m.positions.resize(6);
+  m.indices.resize(6);
+  EXPECT_FALSE(pv::is_triangle_soup(m));
 }
 
 TEST(MeshWeldFunctions, SharedMeshesAreLeftAlone) {
