@@ -3,6 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 #include "render/scene_renderer.h"
 #include "render/singh_setup.h"
@@ -52,6 +58,50 @@ TEST(SceneMeshes, AdaptiveSubdivisionStraightensBentEdges) {
   EXPECT_LE(worst_bend(fine, after), 0.5) << after.indices.size() / 3 << " triangles";
   // Fewer triangles than uniform subdivision to the same depth would give.
   EXPECT_LT(after.indices.size(), before.indices.size() * 4096);
+}
+
+// A binary STL of the mesh's triangles (each facet its own corners, as STL stores them).
+void write_stl(const std::filesystem::path& path, const Mesh& m) {
+  std::string bytes(80, ' ');
+  const auto put = [&](const void* p, size_t n) { bytes.append(static_cast<const char*>(p), n); };
+  const auto count = static_cast<uint32_t>(m.indices.size() / 3);
+  put(&count, 4);
+  for (size_t t = 0; t < m.indices.size(); t += 3) {
+    const glm::vec3 n(0.0f);  // many writers leave the facet normal zero
+    put(&n, 12);
+    for (int k = 0; k < 3; ++k) put(&m.positions[m.indices[t + k]], 12);
+    const uint16_t attribute = 0;
+    put(&attribute, 2);
+  }
+  std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+// A weights file and the crease angle reach the welded STL: the file holds one value per welded
+// vertex (114 for this sphere, not the 1,344 facet corners), and subdivision interpolates them.
+TEST(SceneMeshes, WeldedStlTakesAWeightsFileAndSubdivides) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("pv_weld_scene_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const Mesh sphere = make_sphere(16, 8);
+  write_stl(dir / "sphere.stl", sphere);
+  // In the order the mesh loads in (welded vertices in the order the facets first use them).
+  std::ofstream weights(dir / "w.txt");
+  for (const glm::vec3& p : load_mesh_file(dir / "sphere.stl").positions) weights << 0.5f * (p.y + 1.0f) << '\n';
+  weights.close();
+  const std::string text = R"({"output": {"width": 64, "height": 48},
+    "cameras": [{"painted": {"file": "w.txt"}}, {"eye": [4, 0, 0]}],
+    "meshes": [{"file": "sphere.stl", "subdivide": 1}]})";
+  const Scene scene = parse_scene(nlohmann::json::parse(text), (dir / "s.json").string(), dir);
+  const Mesh m = load_scene_meshes(scene)[0];
+  ASSERT_EQ(m.scalars.size(), 1u);
+  // 114 welded vertices + one per edge of the closed mesh (3F/2 = 336): a connected mesh.
+  ASSERT_EQ(m.positions.size(), 114u + 336u);
+  // Welded vertices carry the value written for them; midpoints the mean of their ends, which for
+  // this function linear in the position is its value at the midpoint.
+  for (size_t v = 0; v < m.positions.size(); ++v)
+    EXPECT_NEAR(m.scalars[0].values[v], 0.5f * (m.positions[v].y + 1.0f), 1e-6f) << v;
+  const std::string crease = R"({"meshes": [{"file": "sphere.stl", "crease_angle": 0}]})";
+  EXPECT_GT(load_scene_meshes(parse_scene(nlohmann::json::parse(crease), "c.json", dir))[0].positions.size(), 114u);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
