@@ -24,7 +24,7 @@ uint32_t bits(float v) {
 using PositionKey = std::array<uint32_t, 3>;
 PositionKey position_key(const glm::vec3& p) { return {bits(p.x), bits(p.y), bits(p.z)}; }
 
-// Every vertex's position class (0..n-1, numbered in first-use order) and the class count.
+// Every vertex's position class (0..n-1, in the order of the sorted positions) and the class count.
 std::vector<uint32_t> position_classes(const Mesh& mesh, uint32_t& count) {
   std::vector<uint32_t> order(mesh.positions.size());
   for (uint32_t v = 0; v < order.size(); ++v) order[v] = v;
