@@ -18,7 +18,7 @@ uniform mat3 normal_matrix;  // inverse transpose of model's upper 3x3
 out vec3 world_position;  // world, the surface point (depth outputs)
 out vec3 shading_position;  // world, where lighting takes the view direction from
 out vec3 world_normal;
-out vec3 facing_eye;        // world: the eye two-sided shading turns the normal towards
+out vec3 facing_eye;        // the eye two-sided shading turns the normal towards, in shading_position's frame
 
 #if PV_SINGH  // attributes written by the compute pass
 layout(location = PV_ATTRIB_SINGH_CLIP) in vec4 singh_clip;  // clip coordinates of Singh's blend
@@ -55,6 +55,11 @@ void main() {
   // The vertex's frame as its blended camera sees it, moved to where the master sees it that way.
   world_normal = pv_blended_lighting_vector(blend_rotation, world_normal);
   shading_position = vec3(frame.camera.eye) + pv_blended_lighting_vector(blend_rotation, world_position - vec3(blend_eye));
+  // The normal is turned, so the facing test must be too: the blended eye, turned the same way,
+  // lands on the master's eye (R (e_b - P) = e_master - shading_position). Testing the turned
+  // normal against the unturned e_b - P flipped every normal turned past the view edge (the dark
+  // blotches on the head of Singh Fig. 7a, unwrapped pieces lit from behind).
+  facing_eye = vec3(frame.camera.eye);
 #endif
 #if PV_SINGH_WEIGHTS
   singh_weights[0] = weights0;

@@ -44,7 +44,7 @@ foreach(case bunny helix)
 endforeach()
 
 # Known answers that are pairs of scenes drawing the same picture (no stored reference needed).
-foreach(case singh_fig4)
+foreach(case singh_fig4 singh_blended_facing)
   add_test(NAME known_answer_${case}
            COMMAND ${PROJECT_SOURCE_DIR}/tests/known_answer/run_scenes_agree.sh $<TARGET_FILE:polyview>
                    ${PROJECT_SOURCE_DIR}/tests/known_answer/${case} ${CMAKE_CURRENT_BINARY_DIR}/known_answer_${case})
