@@ -1,5 +1,5 @@
 add_library(pv_camera STATIC camera.cpp singh.cpp widget_cameras.cpp)
 target_link_libraries(pv_camera PUBLIC pv_core pv_shaders glm::glm PRIVATE polyview_warnings)
-target_sources(pv_camera PRIVATE widget_layout.cpp widget_relations.cpp widget_layout_report.cpp)
+target_sources(pv_camera PRIVATE widget_layout.cpp widget_layout_shell.cpp widget_relations.cpp widget_layout_report.cpp)
 target_sources(pv_camera PRIVATE keyframe_panorama.cpp)
 target_link_libraries(pv_camera PUBLIC pv_mesh)  # the keyframe panorama casts rays (mesh/ray_caster.h)

@@ -1,4 +1,5 @@
 #include "camera/widget_layout.h"
+#include "camera/widget_layout_shell.h"
 #include "camera/widget_relations.h"
 
 #include <algorithm>
@@ -106,6 +107,7 @@ struct Layout {
   std::vector<ScreenBox> box0;   // the volume's box under camera[k] with cop 0
   std::vector<ScreenBox> box;    // placed box (for a row member: box0 shifted by the cop)
   std::vector<bool> done;        // box and camera final
+  std::vector<std::vector<ShellSample>> shell;  // per widget: its fall-off shell (unwraps only)
   std::vector<Row> rows;
   LayoutResult result;
 };
@@ -153,8 +155,10 @@ void setup_cameras(Layout& L) {
   L.box.assign(n, empty_box());
   L.done.assign(n, false);
   L.result.widgets.resize(n);
+  L.shell.resize(n);
   for (size_t k = 0; k < n; ++k) {
     const LayoutWidget& w = L.widgets[k];
+    if (w.kind == WidgetKind::Unwrap) L.shell[k] = shell_samples(w.volume, L.options.model_surface);
     WidgetDestination& d = L.result.widgets[k];
     d.kind = w.kind;
     d.local = w.local;
@@ -287,6 +291,41 @@ void place_clip_stack(Layout& L, const ScreenBox& model, int side, std::vector<S
   }
 }
 
+// The local camera that draws widget k at its laid-out box L.box[k] (the cop that moves box0 there).
+PvCamera placed_camera(const Layout& L, int k) {
+  PvCamera c = L.camera[k];
+  set_cop(c, cop_for_shift(c, L.box[k].min - L.box0[k].min));
+  return c;
+}
+
+// The share of the row's fall-off shells that eq. 4 draws across p_m under D, laid out as it is.
+float row_shell_cover(const Layout& L, const Row& row, const PvCamera& D, const SurfaceDepth& depth) {
+  float cover = 0.0f;
+  for (int k : row.members)
+    if (!L.shell[k].empty())
+      cover += shell_cover(D, placed_camera(L, k), L.shell[k], depth,
+                           project_points_box(D, L.widgets[k].volume_points).box, L.options.shell_moved);
+  return cover;
+}
+
+// Of two sides that overflow the screen alike, the one whose shells cross p_m less (the side the
+// volume is nearer to, mostly); `tie` when they cross it alike.
+int less_shell_cover(Layout& L, const Row& row, const PvCamera& D, const ScreenBox& model,
+                     const std::array<float, 2>& edge, float cy, int tie) {
+  bool any = false;
+  for (int k : row.members) any = any || !L.shell[k].empty();
+  if (!any) return tie;
+  const SurfaceDepth depth = surface_depth(D, L.options.model_surface, model);
+  std::array<float, 2> cover{};
+  for (int side : {kRight, kLeft}) {
+    lay_row(L, row, side, edge[side], cy);
+    cover[side] = row_shell_cover(L, row, D, depth);
+  }
+  if (cover[kRight] < cover[kLeft] - kTolerance) return kRight;
+  if (cover[kLeft] < cover[kRight] - kTolerance) return kLeft;
+  return tie;
+}
+
 // An unwrap row: vertically at D's view of its head's volume center (clamped on screen), beside
 // p_m, pushed outward past boxes already on that side; the side that overflows the screen less
 // wins, ties going to the side with more room.
@@ -319,6 +358,8 @@ void place_unwrap_row(Layout& L, Row& row, const PvCamera& D, const ScreenBox& m
   int side = roomier;
   if (overflow[kRight] < overflow[kLeft] - kTolerance) side = kRight;
   if (overflow[kLeft] < overflow[kRight] - kTolerance) side = kLeft;
+  if (L.options.shell_side && std::abs(overflow[kRight] - overflow[kLeft]) <= kTolerance)
+    side = less_shell_cover(L, row, D, model, edge, cy, side);
   row.box = lay_row(L, row, side, edge[side], cy);
   row.side = side;
   occupied[side].push_back(row.box);
@@ -522,22 +563,12 @@ void place_dependents(Layout& L, const PvCamera& D0, const PvCamera& D1) {
   }
 }
 
-void check_options(const LayoutOptions& o) {
-  if (!(o.margin >= 0.0f && o.margin < 0.5f))
-    throw InputError("", "layout options/margin", "is outside [0, 0.5); expected canonical units in it");
-  if (!(o.zoom_step > 0.0f && o.zoom_step < 1.0f))
-    throw InputError("", "layout options/zoom_step", "is outside (0, 1); expected a factor in it");
-  if (o.max_steps < 0) throw InputError("", "layout options/max_steps", "is negative; expected >= 0");
-  if (!(o.clip_max_width > 0.0f))
-    throw InputError("", "layout options/clip_max_width", "is not positive; expected > 0");
-}
-
 }  // namespace
 
 LayoutResult layout_destinations(const PvCamera& default_camera, const std::vector<glm::vec3>& model_points,
                                  const std::vector<LayoutWidget>& widgets, const LayoutOptions& options) {
   check_widget_relations(widgets);
-  check_options(options);
+  check_layout_options(options);
   Layout L(widgets, options);
   L.usable = {glm::vec2(-1.0f + options.margin), glm::vec2(1.0f - options.margin)};
   setup_cameras(L);
@@ -556,6 +587,7 @@ LayoutResult layout_destinations(const PvCamera& default_camera, const std::vect
     L.result.widgets[k].local = L.camera[k];
     L.result.widgets[k].box = project_points_box(L.camera[k], widgets[k].volume_points).box;
   }
+  measure_shell_covers(L.result, widgets, options);
   return L.result;
 }
 

@@ -46,6 +46,8 @@ struct LayoutWidget {
   PvCamera local{};                      // the local camera as built before layout, from the default camera as given
                                          // (the parent's local camera as given, for a child). Its cop is replaced,
                                          // except for Fixed/InPlace rules, which also set it.
+  glsl::PvVolume volume{};               // its volume as the vertex program has it (center.w = 0: not given):
+                                         // the fall-off shell that eq. 4 blends is measured from it
 };
 
 struct LayoutOptions {
@@ -53,6 +55,13 @@ struct LayoutOptions {
   float zoom_step = 0.9f;       // in (0, 1): the default camera's lens.x is multiplied by it per zoom step
   int max_steps = 64;           // pan and zoom steps together (alternating, pan first)
   float clip_max_width = 1.0f;  // canonical units: widest a clipping row may be (half the image)
+  float shell_cover_max = 0.02f; // share of an unwrap's fall-off shell that may be drawn over the model
+                                 // (in front of it, outside its volume's own box) before the report warns
+  float shell_moved = 0.05f;    // canonical units: a shell sample moved less by eq. 4 is drawn in place
+  bool shell_side = true;       // ties between p_m's sides go to the one whose shells cross p_m less
+  std::vector<glm::vec3> model_surface;  // world: points on the meshes (their vertices, thinned): a shell
+                                         // sample covers the model only where drawn in front of them;
+                                         // empty: every sample inside p_m counts
 };
 
 struct WidgetDestination {
@@ -62,6 +71,8 @@ struct WidgetDestination {
   ScreenBox box;     // canonical screen: the volume points projected by `local`
   bool fits = true;  // box inside the screen (margin kept) and clear of p_m and the other boxes;
                      // always true for Fixed and InPlace (not checked)
+  float shell_cover = 0.0f;  // unwrap: share of its fall-off shell samples that eq. 4 draws inside p_m
+                             // outside the volume's own box under the final default camera
 };
 
 struct LayoutResult {

@@ -51,7 +51,7 @@ std::string layout_report(const LayoutResult& r) {
     out += std::string(k ? ", " : "") + "{\"kind\": \"" + enum_name(w.kind) + "\", \"placement\": \"" +
            enum_name(w.placement) + "\", \"box\": " + json_box(w.box) +
            ", \"cop\": " + json_vec2({w.local.cop.x, w.local.cop.y}) + ", \"zoom\": " + json_number(w.local.lens.x) +
-           ", \"fits\": " + (w.fits ? "true" : "false") + "}";
+           ", \"fits\": " + (w.fits ? "true" : "false") + ", \"shell_cover\": " + json_number(w.shell_cover) + "}";
   }
   out += "], \"warnings\": [";
   for (size_t i = 0; i < r.warnings.size(); ++i) out += (i ? ", " : "") + json_string(r.warnings[i]);

@@ -73,4 +73,18 @@ void check_widget_relations(const std::vector<LayoutWidget>& widgets) {
   check_widget_links(links, [](int k) { return "widget " + std::to_string(k); });
 }
 
+void check_layout_options(const LayoutOptions& o) {
+  if (!(o.margin >= 0.0f && o.margin < 0.5f))
+    throw InputError("", "layout options/margin", "is outside [0, 0.5); expected canonical units in it");
+  if (!(o.zoom_step > 0.0f && o.zoom_step < 1.0f))
+    throw InputError("", "layout options/zoom_step", "is outside (0, 1); expected a factor in it");
+  if (o.max_steps < 0) throw InputError("", "layout options/max_steps", "is negative; expected >= 0");
+  if (!(o.clip_max_width > 0.0f))
+    throw InputError("", "layout options/clip_max_width", "is not positive; expected > 0");
+  if (!(o.shell_cover_max >= 0.0f && o.shell_cover_max <= 1.0f))
+    throw InputError("", "layout options/shell_cover_max", "is outside [0, 1]; expected a share in it");
+  if (!(o.shell_moved >= 0.0f))
+    throw InputError("", "layout options/shell_moved", "is negative; expected canonical units >= 0");
+}
+
 }  // namespace pv

@@ -25,4 +25,8 @@ void check_widget_links(const std::vector<WidgetLinks>& links, const std::functi
 // check_widget_links on the layout's widgets (named by index), and each fixed scale > 0.
 void check_widget_relations(const std::vector<LayoutWidget>& widgets);
 
+// Throws InputError for layout options out of range (margin, zoom_step, max_steps, clip_max_width,
+// shell_cover_max, shell_moved).
+void check_layout_options(const LayoutOptions& options);
+
 }  // namespace pv

@@ -50,6 +50,19 @@ std::vector<glm::vec3> model_corners(const Scene& scene, const std::vector<Mesh>
   return out;
 }
 
+// The meshes' vertices in world space, thinned to about `most` points: the surface the layout
+// checks eq. 4's shells against (drawn in front of it or hidden behind it).
+std::vector<glm::vec3> model_surface(const Scene& scene, const std::vector<Mesh>& meshes, size_t most = 40000) {
+  size_t total = 0;
+  for (const Mesh& m : meshes) total += m.positions.size();
+  const size_t stride = std::max<size_t>(1, (total + most - 1) / most);
+  std::vector<glm::vec3> out;
+  for (size_t m = 0; m < meshes.size(); ++m)
+    for (size_t v = 0; v < meshes[m].positions.size(); v += stride)
+      out.push_back(glm::vec3(scene.meshes[m].transform * glm::vec4(meshes[m].positions[v], 1.0f)));
+  return out;
+}
+
 // The surface normal near `center`: the mean of the (world) vertex normals within `radius`, or
 // the normal of the nearest vertex when none is that close.
 glm::vec3 mesh_normal_near(const Scene& scene, const std::vector<Mesh>& meshes, glm::vec3 center, float radius,
@@ -118,6 +131,7 @@ WidgetSetup widget_setup(const Scene& scene, const std::vector<Mesh>& meshes) {
     l.parent = w.parent;
     l.chain = w.chain;
     l.volume_points = volume_corners(w.volume);
+    l.volume = gpu_volume(w.volume, w.type == WidgetKind::Clip, 0);
     if (w.type == WidgetKind::Unwrap) {
       const float near_radius =
           w.volume.box ? glm::length(w.volume.half_size) : std::max(w.volume.r_in, 0.25f * w.volume.r_out);
@@ -133,7 +147,9 @@ WidgetSetup widget_setup(const Scene& scene, const std::vector<Mesh>& meshes) {
     }
   }
   // 2. Destinations, and the default camera panned and zoomed out until they fit.
-  s.layout = layout_destinations(given, model_corners(scene, meshes), layout);
+  LayoutOptions options;
+  options.model_surface = model_surface(scene, meshes);
+  s.layout = layout_destinations(given, model_corners(scene, meshes), layout, options);
   // 3. Fish-eyes from their final default cameras (they stay where those show their centers).
   std::vector<PvCamera> local(scene.widgets.size());
   for (int i : s.order) {

@@ -51,6 +51,12 @@ foreach(case singh_fig4 singh_blended_facing)
   set_tests_properties(known_answer_${case} PROPERTIES TIMEOUT 300)
 endforeach()
 
+# The layout warns where eq. 4's shell is drawn over the model (frames 1 and 2 of the Fig. 4 orbit).
+add_test(NAME shell_warnings_fig4
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_shell_warnings.sh $<TARGET_FILE:polyview> ${PROJECT_SOURCE_DIR}/scenes
+                 ${CMAKE_CURRENT_BINARY_DIR}/shell_warnings_fig4 "1 2")
+set_tests_properties(shell_warnings_fig4 PROPERTIES TIMEOUT 300)
+
 # Splits a "a|b|c" table row into the variables named after it.
 macro(pv_table_row row)
   string(REPLACE "|" ";" _pv_fields "${row}")
