@@ -308,8 +308,9 @@ float row_shell_cover(const Layout& L, const Row& row, const PvCamera& D, const 
   return cover;
 }
 
-// Of two sides that overflow the screen alike, the one whose shells cross p_m less (the side the
-// volume is nearer to, mostly); `tie` when they cross it alike.
+// Of two sides that overflow the screen alike: `tie` (the roomier) unless its shells cross the
+// model more than options.shell_cover_max allows and the other side's cross it less (the side
+// the volume is nearer to, mostly). Figures whose band is acceptable keep their side.
 int less_shell_cover(Layout& L, const Row& row, const PvCamera& D, const ScreenBox& model,
                      const std::array<float, 2>& edge, float cy, int tie) {
   bool any = false;
@@ -321,9 +322,8 @@ int less_shell_cover(Layout& L, const Row& row, const PvCamera& D, const ScreenB
     lay_row(L, row, side, edge[side], cy);
     cover[side] = row_shell_cover(L, row, D, depth);
   }
-  if (cover[kRight] < cover[kLeft] - kTolerance) return kRight;
-  if (cover[kLeft] < cover[kRight] - kTolerance) return kLeft;
-  return tie;
+  const int other = tie == kRight ? kLeft : kRight;
+  return cover[tie] > L.options.shell_cover_max && cover[other] < cover[tie] - kTolerance ? other : tie;
 }
 
 // An unwrap row: vertically at D's view of its head's volume center (clamped on screen), beside
