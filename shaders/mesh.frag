@@ -47,8 +47,11 @@ void main() {
   vec3 to_eye = normalize(vec3(frame.camera.eye) - shading_position);
   // Two-sided: turn the normal towards the camera that draws this point (mirroring viewports flip
   // the winding; a widget's or Singh's camera may see the side the frame's camera does not).
-  // In Singh's blended lighting that is the same test: dot(R n, R (e_b - p)) = dot(n, e_b - p).
-  if (dot(n, facing_eye - world_position) < 0.0f) n = -n;
+  // In Singh's blended lighting n and the shading position are both turned by R (mesh.vert), and
+  // the eye is the master's: dot(R n, e_master - (e_master + R (p - e_b))) = dot(n, e_b - p), the
+  // same test. (Testing R n against the unturned e_b - p flipped normals wherever R turns far:
+  // unwrapped pieces and Singh's turned head came out nearly black.)
+  if (dot(n, facing_eye - shading_position) < 0.0f) n = -n;
   vec3 color = vec3(base_color) * vec3(frame.ambient);
   for (int i = 0; i < frame.counts.x; ++i) {
     vec3 l = vec3(frame.light_direction[i]);

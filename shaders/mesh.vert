@@ -18,7 +18,7 @@ uniform mat3 normal_matrix;  // inverse transpose of model's upper 3x3
 out vec3 world_position;  // world, the surface point (depth outputs)
 out vec3 shading_position;  // world, where lighting takes the view direction from
 out vec3 world_normal;
-out vec3 facing_eye;        // world: the eye two-sided shading turns the normal towards
+out vec3 facing_eye;        // the eye two-sided shading turns the normal towards (the frame of shading_position)
 
 #if PV_SINGH  // attributes written by the compute pass
 layout(location = PV_ATTRIB_SINGH_CLIP) in vec4 singh_clip;  // clip coordinates of Singh's blend
@@ -55,6 +55,7 @@ void main() {
   // The vertex's frame as its blended camera sees it, moved to where the master sees it that way.
   world_normal = pv_blended_lighting_vector(blend_rotation, world_normal);
   shading_position = vec3(frame.camera.eye) + pv_blended_lighting_vector(blend_rotation, world_position - vec3(blend_eye));
+  facing_eye = vec3(frame.camera.eye);  // the blended eye, turned the same way (mesh.frag)
 #endif
 #if PV_SINGH_WEIGHTS
   singh_weights[0] = weights0;

@@ -33,6 +33,8 @@ struct PvSingh {
   PvInfluence influences[PV_MAX_CAMERAS];
   vec4 rotations[PV_MAX_CAMERAS];  // camera_rotation() of each camera
   ivec4 setup;                     // x = camera count (0: the linear camera alone), y = master, z = 0 camera | 1 points blend
+  vec4 viewer_rotation;            // the frame camera's camera_rotation(): the master's, the default camera's
+                                   // (widgets), the average camera's (keyframe panorama); blended lighting's viewer
 };
 
 // The functions below read the setup as `singh`: in GLSL the uniform block's instance (indexing a
@@ -179,10 +181,11 @@ PV_FN vec3 pv_blend_eye(PV_SINGH_PARAM PvWeights w) {
 }
 
 // Singh's `blended` lighting: a world vector as the vertex's blended camera (rotation q_blend)
-// sees it, put where the master camera would see it the same way: q_master * conj(q_blend) * v.
+// sees it, put where the frame's camera (the viewer the lights and the headlight belong to) would
+// see it the same way: q_viewer * conj(q_blend) * v.
 PV_FN vec3 pv_blended_lighting_vector(PV_SINGH_PARAM vec4 q_blend, vec3 v) {
   vec4 conj = vec4(-q_blend.x, -q_blend.y, -q_blend.z, q_blend.w);
-  return pv_rotate(singh.rotations[singh.setup.y], pv_rotate(conj, v));
+  return pv_rotate(singh.viewer_rotation, pv_rotate(conj, v));
 }
 
 // The `points` blend (the widgets paper's cheaper form): every camera projects the point, and the

@@ -19,7 +19,7 @@ inline constexpr int kMaxCameras = PV_MAX_CAMERAS;
 static_assert(sizeof(PvInfluence) == 4 * 16 && sizeof(PvWeights) == 4 * 16, "std140 layout");
 static_assert(sizeof(PvVolume) == 6 * 16 && sizeof(PvWidgetBlock) == kMaxCameras * 6 * 16,
               "std140 layout of the Widgets block");
-static_assert(sizeof(PvSingh) == kMaxCameras * (8 + 4 + 1) * 16 + 16, "std140 layout of the Singh block");
+static_assert(sizeof(PvSingh) == kMaxCameras * (8 + 4 + 1) * 16 + 2 * 16, "std140 layout of the Singh block");
 
 // The unit quaternion (x, y, z, w) that turns camera space (x right, y up, -z forward) into
 // world space, from the camera's look-at basis.

@@ -81,6 +81,7 @@ PanoramaSetup panorama_setup(const Scene& scene, const std::vector<Mesh>& meshes
     s.singh.rotations[i] = camera_rotation(k.view.cameras[i]);
   }
   s.average_camera = k.view.average_camera;
+  s.singh.viewer_rotation = camera_rotation(s.average_camera);  // the frame's camera (scene_projection.cpp)
   size_t offset = 0;
   for (const Mesh& mesh : meshes) {
     s.weights.emplace_back(k.weights.begin() + static_cast<std::ptrdiff_t>(offset),

@@ -23,6 +23,7 @@ PvSingh singh_uniforms(const Scene& scene) {
     s.influences[i].painted = glm::vec4(e.painted.intensity, 0.0f, 0.0f, e.painted.enabled ? 1.0f : 0.0f);
   }
   s.setup = glm::ivec4(n, scene.master, scene.blend == BlendMode::Points ? 1 : 0, 0);
+  s.viewer_rotation = s.rotations[scene.master];
   return s;
 }
 

@@ -147,6 +147,7 @@ WidgetSetup widget_setup(const Scene& scene, const std::vector<Mesh>& meshes) {
   s.singh.cameras[0] = s.layout.default_camera;
   for (size_t k = 0; k < s.order.size(); ++k) s.singh.cameras[k + 1] = local[static_cast<size_t>(s.order[k])];
   for (size_t k = 0; k <= s.order.size(); ++k) s.singh.rotations[k] = camera_rotation(s.singh.cameras[k]);
+  s.singh.viewer_rotation = s.singh.rotations[0];  // the default camera D
   s.report = layout_report(s.layout);
   return s;
 }

@@ -86,7 +86,11 @@ void read_singh_cameras(JsonFields& root, Scene& scene, const std::filesystem::p
       if (root.has(key)) root.fail(key, "needs \"cameras\"; expected it only with Singh's cameras");
     if (root.has("lighting") && !root.has("widgets") && !root.has("panorama"))
       root.fail("lighting", "needs \"cameras\", \"widgets\" or \"panorama\"; expected it only with one of them");
-    scene.lighting = root.choice("lighting", SinghLighting::World);
+    // Widgets and keyframe panoramas light each vertex as the camera that draws it sees it: an
+    // unwrapped piece shows its front faces shaded like the rest of the model (widgets paper,
+    // Figs. 3, 6, 20), where world lighting leaves it facing away from every light.
+    const bool local_cameras = root.has("widgets") || root.has("panorama");
+    scene.lighting = root.choice("lighting", local_cameras ? SinghLighting::Blended : SinghLighting::World);
     const bool aovs = scene.output.aov_weights || scene.output.aov_dominant;
     if (aovs && !root.has("widgets"))
       root.fail("output", "has \"aovs\", which need \"cameras\" or \"widgets\"; expected one of them, or no aovs");

@@ -1,9 +1,12 @@
 // polyview.Renderer: one warm GL context for its life; render() and project() with the GIL
 // released while the library works.
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "arrays.h"
 #include "bindings.h"
+#include "core/enum_names.h"
 #include "core/error.h"
 #include "renderer_core.h"
 #include "scene_arg.h"
@@ -24,10 +27,8 @@ struct PyRenderer {
 };
 
 Backend backend_argument(const std::string& name) {
-  Backend backend = Backend::Auto;
-  if (!parse_backend(name, backend))
-    throw InputError("", "backend", "\"" + name + "\" is not a backend; expected \"auto\", \"egl\" or \"osmesa\"");
-  return backend;
+  if (const std::optional<Backend> backend = enum_from_name<Backend>(name)) return *backend;
+  throw InputError("", "backend", "\"" + name + "\" is not a backend; expected \"auto\", \"egl\" or \"osmesa\"");
 }
 
 // The AOV names asked for: "Z", "weights", "dominant".

@@ -32,7 +32,7 @@ pv_unit_test(test_mesh_scalars SOURCES test_mesh_scalars.cpp test_weights_file.c
 pv_unit_test(test_scene_meshes SOURCES test_scene_meshes.cpp LIBS pv_render)
 pv_unit_test(test_widgets SOURCES test_widgets.cpp LIBS pv_camera)
 pv_unit_test(test_widget_layout SOURCES test_widget_layout.cpp LIBS pv_camera nlohmann_json::nlohmann_json)
-pv_unit_test(test_widgets_gpu SOURCES test_widgets_gpu.cpp test_destination_frames.cpp LIBS pv_render)
+pv_unit_test(test_widgets_gpu SOURCES test_widgets_gpu.cpp test_destination_frames.cpp test_widget_lighting.cpp LIBS pv_render)
 pv_unit_test(test_ray_caster SOURCES test_ray_caster.cpp LIBS pv_mesh)
 pv_unit_test(test_keyframe_panorama SOURCES test_keyframe_panorama.cpp LIBS pv_camera)
 pv_unit_test(test_panorama_gpu SOURCES test_panorama_gpu.cpp LIBS pv_render)
