@@ -117,32 +117,49 @@ PV_FN vec3 pv_rotate(vec4 q, vec3 v) {
   return v + 2.0f * cross(u, cross(u, v) + q.w * v);
 }
 
-// The rotation of the camera with the largest weight (the first of equals): the hemisphere the
-// blend aligns to. Aligning to the master alone blends the long way round for rigs of cameras
-// turned every way (Case study II's cube): there the camera opposite the master has a dot
-// product of about 0 with it, and rounding picked the sign.
-PV_FN vec4 pv_dominant_rotation(PV_SINGH_PARAM PvWeights w) {
-  vec4 q = singh.rotations[0];
-  float best = pv_weight_at(w, 0);
-  for (int i = 1; i < PV_SINGH_COUNT; ++i) {
-    if (pv_weight_at(w, i) > best) {
-      best = pv_weight_at(w, i);
-      q = singh.rotations[i];
-    }
-  }
-  return q;
+// The blended rotation of the `camera` blend: the weighted quaternion average of Markley et al.
+// ("Averaging Quaternions", 2007), the unit eigenvector of the largest eigenvalue of
+// M = sum w_i q_i q_i^T. M does not change when any q_i is negated, and its principal eigenvector
+// is continuous in the weights wherever the two largest eigenvalues differ; for nearby rotations
+// it is normalize(sum w_i s_i q_i) with short-way signs s_i, to second order in their spread.
+// (Aligning signs per vertex to one camera made the blend jump where that camera changed.)
+// Found by repeated squaring: M^(2^s) is, to a relative (lambda_2 / lambda_1)^(2^s), lambda_1^(2^s)
+// v v^T, so its column of largest diagonal is v (up to sign, which a rotation does not see).
+// PV_ROTATION_SQUARINGS = s, measured in tests/unit/test_singh_rotation.cpp (docs/CONVENTIONS.md).
+#ifndef PV_ROTATION_SQUARINGS
+#define PV_ROTATION_SQUARINGS 7
+#endif
+
+// M = sum w_i q_i q_i^T.
+PV_FN mat4 pv_rotation_moment(PV_SINGH_PARAM PvWeights w) {
+  mat4 m = mat4(0.0f);
+  for (int i = 0; i < PV_SINGH_COUNT; ++i) m += pv_weight_at(w, i) * outerProduct(singh.rotations[i], singh.rotations[i]);
+  return m;
 }
 
-// The blended rotation: normalize(sum w_i s_i q_i), each q_i flipped to the hemisphere of the
-// point's dominant camera (s_i = sign(q_i . q_dominant)) so the blend takes the short way.
+// M M / trace(M M) for a symmetric M: entry (i, j) is column i . column j (10 dot products, and
+// exactly symmetric again); dividing by the trace keeps the powers of M in float's range.
+PV_FN mat4 pv_square_symmetric(mat4 m) {
+  float a00 = dot(m[0], m[0]), a11 = dot(m[1], m[1]), a22 = dot(m[2], m[2]), a33 = dot(m[3], m[3]);
+  float a01 = dot(m[0], m[1]), a02 = dot(m[0], m[2]), a03 = dot(m[0], m[3]);
+  float a12 = dot(m[1], m[2]), a13 = dot(m[1], m[3]), a23 = dot(m[2], m[3]);
+  float s = 1.0f / (((a00 + a11) + a22) + a33);
+  return mat4(s * vec4(a00, a01, a02, a03), s * vec4(a01, a11, a12, a13), s * vec4(a02, a12, a22, a23),
+              s * vec4(a03, a13, a23, a33));
+}
+
+// The principal eigenvector of a symmetric positive semi-definite M (not 0), after `squarings`
+// squarings: the column of largest diagonal entry (the first of equals) of M^(2^squarings), normalised.
+PV_FN vec4 pv_principal_quaternion(mat4 m, int squarings) {
+  for (int k = 0; k < squarings; ++k) m = pv_square_symmetric(m);
+  int j = 0;
+  for (int i = 1; i < 4; ++i)
+    if (m[i][i] > m[j][j]) j = i;
+  return normalize(m[j]);
+}
+
 PV_FN vec4 pv_blend_rotation(PV_SINGH_PARAM PvWeights w) {
-  vec4 q_ref = pv_dominant_rotation(PV_SINGH_ARG w);
-  vec4 q = vec4(0.0f);
-  for (int i = 0; i < PV_SINGH_COUNT; ++i) {
-    float s = dot(singh.rotations[i], q_ref) < 0.0f ? -1.0f : 1.0f;
-    q += (pv_weight_at(w, i) * s) * singh.rotations[i];
-  }
-  return normalize(q);
+  return pv_principal_quaternion(pv_rotation_moment(PV_SINGH_ARG w), PV_ROTATION_SQUARINGS);
 }
 
 // Singh's interpolated camera: eye and zoom, near, far, cop, viewport and depth range averaged

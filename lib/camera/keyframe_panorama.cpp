@@ -199,9 +199,10 @@ PanoramaCameras panorama_cameras(std::span<const PvCamera> keyframes, const Pano
     throw std::invalid_argument("panorama_cameras: the keyframes and clusters do not belong together");
   PanoramaCameras out;
   // Section 11.4: every parameter averaged, the rotation by quaternion: Singh's interpolated
-  // camera with equal weights (shaders/singh.glsl), which aligns the quaternions' signs to the
-  // first camera of equal weight. The middle keyframe goes first: aligned to the first keyframe,
-  // an arc wider than 180 degrees flipped its far end and turned the average camera away.
+  // camera with equal weights (shaders/singh.glsl), whose rotation is the principal eigenvector
+  // of sum q_i q_i^T, blind to the quaternions' signs (an arc wider than 180 degrees once
+  // flipped its far end when signs were aligned to the first keyframe). The middle keyframe
+  // still goes first, so the order of the other parameters' sums is as before.
   PvSingh singh{};
   PvWeights equal{};
   for (size_t i = 0; i < n; ++i) {

@@ -33,12 +33,13 @@ struct Block {
   alignas(64) float d[kBlock];               // drop-off argument (distance or directional u)
   alignas(64) float sum[kBlock];
   // Blended camera (`camera` mode): eye, lens (zoom, near, far), cop, viewport, depth range,
-  // rotation. The aspect is the master's. `points` mode and the linear camera use sx, sy, sz.
+  // rotation moment M (its 10 distinct entries, kMoment). The aspect is the master's. `points` mode
+  // and the linear camera use sx, sy, sz.
   alignas(64) float ex[kBlock], ey[kBlock], ez[kBlock];
   alignas(64) float zoom[kBlock], near[kBlock], far[kBlock];
   alignas(64) float copx[kBlock], copy[kBlock];
   alignas(64) float vsx[kBlock], vsy[kBlock], vtx[kBlock], vty[kBlock], z0[kBlock], z1[kBlock];
-  alignas(64) float qx[kBlock], qy[kBlock], qz[kBlock], qw[kBlock];
+  alignas(64) float m[10][kBlock], square[10][kBlock];  // M, and M M while it is squared
   alignas(64) float sx[kBlock], sy[kBlock], sz[kBlock];
 };
 
@@ -193,29 +194,50 @@ void blend_points(Block& b, const PvSingh& singh, glm::vec3* out, int m) {
     out[j] = glsl::pv_screen_from_clip(glm::vec4(b.sx[j], b.sy[j], 2.0f * b.sz[j] - 1.0f, 1.0f));
 }
 
+// The 10 distinct entries of a symmetric 4x4 matrix: entry (r, c) is kMoment[r][c] of them.
+constexpr int kMoment[4][4] = {{0, 1, 2, 3}, {1, 4, 5, 6}, {2, 5, 7, 8}, {3, 6, 8, 9}};
+
+// M <- M M / trace(M M) over the block, `squarings` times. Copy of pv_square_symmetric
+// (shaders/singh.glsl): entry (r, c) is column r . column c, summed as GLM's dot,
+// (x + y) + (z + w).
+void square_moments(Block& b, int squarings) {
+  for (int k = 0; k < squarings; ++k) {
+    for (int r = 0; r < 4; ++r)
+      for (int c = r; c < 4; ++c) {
+        const float *r0 = b.m[kMoment[r][0]], *r1 = b.m[kMoment[r][1]], *r2 = b.m[kMoment[r][2]],
+                    *r3 = b.m[kMoment[r][3]];
+        const float *c0 = b.m[kMoment[c][0]], *c1 = b.m[kMoment[c][1]], *c2 = b.m[kMoment[c][2]],
+                    *c3 = b.m[kMoment[c][3]];
+        float* a = b.square[kMoment[r][c]];
+        for (int j = 0; j < kBlock; ++j) a[j] = (r0[j] * c0[j] + r1[j] * c1[j]) + (r2[j] * c2[j] + r3[j] * c3[j]);
+      }
+    for (int j = 0; j < kBlock; ++j) b.d[j] = 1.0f / (((b.square[0][j] + b.square[4][j]) + b.square[7][j]) + b.square[9][j]);
+    for (int e = 0; e < 10; ++e)
+      for (int j = 0; j < kBlock; ++j) b.m[e][j] = b.d[j] * b.square[e][j];
+  }
+}
+
+// The principal eigenvector after the squarings: the column of largest diagonal entry (the
+// first of equals), normalised. Copy of pv_principal_quaternion's end (shaders/singh.glsl).
+glm::vec4 principal_column(const Block& b, int j) {
+  int best = 0;
+  for (int i = 1; i < 4; ++i)
+    if (b.m[kMoment[i][i]][j] > b.m[kMoment[best][best]][j]) best = i;
+  const int* e = kMoment[best];
+  return glm::normalize(glm::vec4(b.m[e[0]][j], b.m[e[1]][j], b.m[e[2]][j], b.m[e[3]][j]));
+}
+
 // The blended camera's sums over the block, then each point through its blended camera. Copy of
-// pv_dominant_rotation, pv_blend_rotation and pv_blend_cameras (shaders/singh.glsl); the
+// pv_rotation_moment, pv_blend_rotation and pv_blend_cameras (shaders/singh.glsl); the
 // projection after them calls the shared functions themselves.
 void blend_cameras(Block& b, const PvSingh& singh, glm::vec3* out, int m) {
-  float* sums[] = {b.ex,  b.ey,  b.ez,  b.zoom, b.near, b.far, b.copx, b.copy, b.vsx,
-                   b.vsy, b.vtx, b.vty, b.z0,   b.z1,   b.qx,  b.qy,   b.qz,   b.qw};
+  float* sums[] = {b.ex,  b.ey,  b.ez,  b.zoom, b.near, b.far, b.copx, b.copy,
+                   b.vsx, b.vsy, b.vtx, b.vty,  b.z0,   b.z1};
   for (float* s : sums) std::fill(s, s + kBlock, 0.0f);
+  for (float* s : b.m) std::fill(s, s + kBlock, 0.0f);
   const int master = singh.setup.y;
-  // pv_dominant_rotation: per point the camera of the largest weight (first of equals), and the
-  // sign of each camera's rotation against it (the short way).
-  int dominant[kBlock];
-  for (int j = 0; j < kBlock; ++j) {
-    dominant[j] = 0;
-    for (int i = 1; i < singh.setup.x; ++i)
-      if (b.w[i][j] > b.w[dominant[j]][j]) dominant[j] = i;
-  }
-  float sign[kMaxCameras][kMaxCameras];
-  for (int i = 0; i < singh.setup.x; ++i)
-    for (int k = 0; k < singh.setup.x; ++k)
-      sign[i][k] = glm::dot(singh.rotations[i], singh.rotations[k]) < 0.0f ? -1.0f : 1.0f;
   for (int i = 0; i < singh.setup.x; ++i) {
     const PvCamera& c = singh.cameras[i];
-    const glm::vec4 r = singh.rotations[i];
     const float ex = c.eye.x, ey = c.eye.y, ez = c.eye.z;
     const float zoom = c.lens.x, n = c.lens.z, f = c.lens.w, copx = c.cop.x, copy = c.cop.y;
     const float vsx = c.viewport.x, vsy = c.viewport.y, vtx = c.viewport.z, vty = c.viewport.w;
@@ -228,10 +250,17 @@ void blend_cameras(Block& b, const PvSingh& singh, glm::vec3* out, int m) {
       b.copx[j] += wi * copx, b.copy[j] += wi * copy;
       b.vsx[j] += wi * vsx, b.vsy[j] += wi * vsy, b.vtx[j] += wi * vtx, b.vty[j] += wi * vty;
       b.z0[j] += wi * z0, b.z1[j] += wi * z1;
-      const float ws = wi * sign[i][dominant[j]];
-      b.qx[j] += ws * r.x, b.qy[j] += ws * r.y, b.qz[j] += ws * r.z, b.qw[j] += ws * r.w;
     }
+    // pv_rotation_moment: M += w_i outerProduct(q_i, q_i), entry (r, c) w_i * (q_c * q_r).
+    const glm::vec4 q = singh.rotations[i];
+    for (int r = 0; r < 4; ++r)
+      for (int col = r; col < 4; ++col) {
+        const float qq = q[col] * q[r];
+        float* e = b.m[kMoment[r][col]];
+        for (int j = 0; j < kBlock; ++j) e[j] += w[j] * qq;
+      }
   }
+  square_moments(b, PV_ROTATION_SQUARINGS);
   // The rest of pv_blend_cameras and the projection, per point with the GLSL's own functions.
   const float aspect = singh.cameras[master].lens.y;
   for (int j = 0; j < m; ++j) {
@@ -241,7 +270,7 @@ void blend_cameras(Block& b, const PvSingh& singh, glm::vec3* out, int m) {
     c.cop = glm::vec4(b.copx[j], b.copy[j], 0.0f, 0.0f);
     c.viewport = glm::vec4(b.vsx[j], b.vsy[j], b.vtx[j], b.vty[j]);
     c.depth_range = glm::vec4(b.z0[j], b.z1[j], 0.0f, 0.0f);
-    const glm::vec4 q = glm::normalize(glm::vec4(b.qx[j], b.qy[j], b.qz[j], b.qw[j]));
+    const glm::vec4 q = principal_column(b, j);
     c.right = glm::vec4(glsl::pv_rotate(q, glm::vec3(1.0f, 0.0f, 0.0f)), 0.0f);
     c.up = glm::vec4(glsl::pv_rotate(q, glm::vec3(0.0f, 1.0f, 0.0f)), 0.0f);
     c.forward = glm::vec4(glsl::pv_rotate(q, glm::vec3(0.0f, 0.0f, -1.0f)), 0.0f);

@@ -23,6 +23,7 @@ target_compile_definitions(test_cli PRIVATE POLYVIEW_BINARY="$<TARGET_FILE:polyv
 add_dependencies(test_cli polyview)
 pv_unit_test(test_schema SOURCES test_schema.cpp LIBS pv_scene)
 pv_unit_test(test_singh SOURCES test_singh.cpp LIBS pv_camera)
+pv_unit_test(test_singh_rotation SOURCES test_singh_rotation.cpp LIBS pv_render)
 pv_unit_test(test_singh_gpu SOURCES test_singh_gpu.cpp LIBS pv_render)
 pv_unit_test(test_singh_depth SOURCES test_singh_depth.cpp LIBS pv_render)
 pv_unit_test(test_mesh_subdivide SOURCES test_mesh_subdivide.cpp test_mesh_subdivide_adaptive.cpp LIBS pv_mesh)

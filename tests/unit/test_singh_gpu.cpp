@@ -11,6 +11,7 @@
 #include "render/scene_renderer.h"
 #include "render/singh_setup.h"
 #include "scene/scene.h"
+#include "symmetric_eigen.h"
 
 #include <filesystem>
 
@@ -112,20 +113,14 @@ TEST_P(SinghGpuTest, VertexProgramMatchesCpuTwin) {
   EXPECT_GT(glm::length(project_point(s.cameras[0], p0) - project_point(s.cameras[1], p0)), 0.1f);
 }
 
-// Whether the camera blend's rotation at p is ill-conditioned: |sum w_i s_i q_i| near 0 before
-// it is normalised (cameras turned every way, as in Case study II's cube), or a weighted
-// camera's q_i . q_dominant near 0 (its sign s_i is then down to rounding). There float
-// rounding in another order (GPU vs CPU) turns the blended camera by a visible amount.
+// Whether the camera blend's rotation at p is ill-conditioned: M = sum w_i q_i q_i^T has two
+// nearly equal largest eigenvalues (lambda_2 > 0.9 lambda_1: cameras turned far apart with
+// similar weights, as in Case study II's cube), so its principal eigenvector turns by a visible
+// amount with float rounding in another order (GPU vs CPU); docs/CONVENTIONS.md states the limit.
 bool ill_conditioned_rotation(const PvSingh& singh, glm::vec3 p, const PvWeights& painted) {
   const PvWeights w = glsl::pv_singh_weights(singh, p, painted);
-  const glm::vec4 q_ref = glsl::pv_dominant_rotation(singh, w);
-  glm::vec4 q(0.0f);
-  for (int i = 0; i < singh.setup.x; ++i) {
-    const float d = glm::dot(singh.rotations[i], q_ref), wi = glsl::pv_weight_at(w, i);
-    if (wi > 1e-5f && std::abs(d) < 1e-3f) return true;
-    q += wi * (d < 0.0f ? -1.0f : 1.0f) * singh.rotations[i];
-  }
-  return glm::length(q) < 0.25f;
+  const test::Eigen4 e = test::symmetric_eigen(glsl::pv_rotation_moment(singh, w));
+  return e.values[1] > 0.9 * e.values[0];
 }
 
 // The renderer's own vertex program (shaders/mesh.vert) on every Singh scene in scenes/,
