@@ -39,7 +39,8 @@ struct Block {
   alignas(64) float zoom[kBlock], near[kBlock], far[kBlock];
   alignas(64) float copx[kBlock], copy[kBlock];
   alignas(64) float vsx[kBlock], vsy[kBlock], vtx[kBlock], vty[kBlock], z0[kBlock], z1[kBlock];
-  alignas(64) float m[10][kBlock], square[10][kBlock];  // M, and M M while it is squared
+  alignas(64) float m[10][kBlock];
+  alignas(64) float qx[kBlock], qy[kBlock], qz[kBlock], qw[kBlock];
   alignas(64) float sx[kBlock], sy[kBlock], sz[kBlock];
 };
 
@@ -199,32 +200,49 @@ constexpr int kMoment[4][4] = {{0, 1, 2, 3}, {1, 4, 5, 6}, {2, 5, 7, 8}, {3, 6, 
 
 // M <- M M / trace(M M) over the block, `squarings` times. Copy of pv_square_symmetric
 // (shaders/singh.glsl): entry (r, c) is column r . column c, summed as GLM's dot,
-// (x + y) + (z + w).
+// (x + y) + (z + w). One loop over the points per squaring, the 10 entries in locals, so that it
+// vectorises.
 void square_moments(Block& b, int squarings) {
+  float(&m)[10][kBlock] = b.m;
   for (int k = 0; k < squarings; ++k) {
-    for (int r = 0; r < 4; ++r)
-      for (int c = r; c < 4; ++c) {
-        const float *r0 = b.m[kMoment[r][0]], *r1 = b.m[kMoment[r][1]], *r2 = b.m[kMoment[r][2]],
-                    *r3 = b.m[kMoment[r][3]];
-        const float *c0 = b.m[kMoment[c][0]], *c1 = b.m[kMoment[c][1]], *c2 = b.m[kMoment[c][2]],
-                    *c3 = b.m[kMoment[c][3]];
-        float* a = b.square[kMoment[r][c]];
-        for (int j = 0; j < kBlock; ++j) a[j] = (r0[j] * c0[j] + r1[j] * c1[j]) + (r2[j] * c2[j] + r3[j] * c3[j]);
-      }
-    for (int j = 0; j < kBlock; ++j) b.d[j] = 1.0f / (((b.square[0][j] + b.square[4][j]) + b.square[7][j]) + b.square[9][j]);
-    for (int e = 0; e < 10; ++e)
-      for (int j = 0; j < kBlock; ++j) b.m[e][j] = b.d[j] * b.square[e][j];
+    for (int j = 0; j < kBlock; ++j) {
+      const float m00 = m[0][j], m01 = m[1][j], m02 = m[2][j], m03 = m[3][j], m11 = m[4][j];
+      const float m12 = m[5][j], m13 = m[6][j], m22 = m[7][j], m23 = m[8][j], m33 = m[9][j];
+      const float a00 = (m00 * m00 + m01 * m01) + (m02 * m02 + m03 * m03);
+      const float a01 = (m00 * m01 + m01 * m11) + (m02 * m12 + m03 * m13);
+      const float a02 = (m00 * m02 + m01 * m12) + (m02 * m22 + m03 * m23);
+      const float a03 = (m00 * m03 + m01 * m13) + (m02 * m23 + m03 * m33);
+      const float a11 = (m01 * m01 + m11 * m11) + (m12 * m12 + m13 * m13);
+      const float a12 = (m01 * m02 + m11 * m12) + (m12 * m22 + m13 * m23);
+      const float a13 = (m01 * m03 + m11 * m13) + (m12 * m23 + m13 * m33);
+      const float a22 = (m02 * m02 + m12 * m12) + (m22 * m22 + m23 * m23);
+      const float a23 = (m02 * m03 + m12 * m13) + (m22 * m23 + m23 * m33);
+      const float a33 = (m03 * m03 + m13 * m13) + (m23 * m23 + m33 * m33);
+      const float s = 1.0f / (((a00 + a11) + a22) + a33);
+      m[0][j] = s * a00, m[1][j] = s * a01, m[2][j] = s * a02, m[3][j] = s * a03, m[4][j] = s * a11;
+      m[5][j] = s * a12, m[6][j] = s * a13, m[7][j] = s * a22, m[8][j] = s * a23, m[9][j] = s * a33;
+    }
   }
 }
 
-// The principal eigenvector after the squarings: the column of largest diagonal entry (the
-// first of equals), normalised. Copy of pv_principal_quaternion's end (shaders/singh.glsl).
-glm::vec4 principal_column(const Block& b, int j) {
-  int best = 0;
-  for (int i = 1; i < 4; ++i)
-    if (b.m[kMoment[i][i]][j] > b.m[kMoment[best][best]][j]) best = i;
-  const int* e = kMoment[best];
-  return glm::normalize(glm::vec4(b.m[e[0]][j], b.m[e[1]][j], b.m[e[2]][j], b.m[e[3]][j]));
+// The principal eigenvector after the squarings, into qx..qw: the column of largest diagonal
+// entry (the first of equals), normalised as GLM does (v * (1 / sqrt(dot(v, v)))). Copy of
+// pv_principal_quaternion's end (shaders/singh.glsl), with selects instead of an index.
+void principal_columns(Block& b) {
+  const float(&m)[10][kBlock] = b.m;
+  for (int j = 0; j < kBlock; ++j) {
+    float x = m[0][j], y = m[1][j], z = m[2][j], w = m[3][j], best = m[0][j];
+    const bool c1 = m[4][j] > best;
+    x = c1 ? m[1][j] : x, y = c1 ? m[4][j] : y, z = c1 ? m[5][j] : z, w = c1 ? m[6][j] : w;
+    best = c1 ? m[4][j] : best;
+    const bool c2 = m[7][j] > best;
+    x = c2 ? m[2][j] : x, y = c2 ? m[5][j] : y, z = c2 ? m[7][j] : z, w = c2 ? m[8][j] : w;
+    best = c2 ? m[7][j] : best;
+    const bool c3 = m[9][j] > best;
+    x = c3 ? m[3][j] : x, y = c3 ? m[6][j] : y, z = c3 ? m[8][j] : z, w = c3 ? m[9][j] : w;
+    const float inverse = 1.0f / std::sqrt((x * x + y * y) + (z * z + w * w));
+    b.qx[j] = x * inverse, b.qy[j] = y * inverse, b.qz[j] = z * inverse, b.qw[j] = w * inverse;
+  }
 }
 
 // The blended camera's sums over the block, then each point through its blended camera. Copy of
@@ -261,6 +279,7 @@ void blend_cameras(Block& b, const PvSingh& singh, glm::vec3* out, int m) {
       }
   }
   square_moments(b, PV_ROTATION_SQUARINGS);
+  principal_columns(b);
   // The rest of pv_blend_cameras and the projection, per point with the GLSL's own functions.
   const float aspect = singh.cameras[master].lens.y;
   for (int j = 0; j < m; ++j) {
@@ -270,7 +289,7 @@ void blend_cameras(Block& b, const PvSingh& singh, glm::vec3* out, int m) {
     c.cop = glm::vec4(b.copx[j], b.copy[j], 0.0f, 0.0f);
     c.viewport = glm::vec4(b.vsx[j], b.vsy[j], b.vtx[j], b.vty[j]);
     c.depth_range = glm::vec4(b.z0[j], b.z1[j], 0.0f, 0.0f);
-    const glm::vec4 q = principal_column(b, j);
+    const glm::vec4 q(b.qx[j], b.qy[j], b.qz[j], b.qw[j]);
     c.right = glm::vec4(glsl::pv_rotate(q, glm::vec3(1.0f, 0.0f, 0.0f)), 0.0f);
     c.up = glm::vec4(glsl::pv_rotate(q, glm::vec3(0.0f, 1.0f, 0.0f)), 0.0f);
     c.forward = glm::vec4(glsl::pv_rotate(q, glm::vec3(0.0f, 0.0f, -1.0f)), 0.0f);
