@@ -133,7 +133,8 @@ PV_FN vec3 pv_rotate(vec4 q, vec3 v) {
 // M = sum w_i q_i q_i^T.
 PV_FN mat4 pv_rotation_moment(PV_SINGH_PARAM PvWeights w) {
   mat4 m = mat4(0.0f);
-  for (int i = 0; i < PV_SINGH_COUNT; ++i) m += pv_weight_at(w, i) * outerProduct(singh.rotations[i], singh.rotations[i]);
+  for (int i = 0; i < PV_SINGH_COUNT; ++i)
+    m += pv_weight_at(w, i) * outerProduct(singh.rotations[i], singh.rotations[i]);
   return m;
 }
 

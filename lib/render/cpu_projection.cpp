@@ -33,8 +33,8 @@ struct Block {
   alignas(64) float d[kBlock];               // drop-off argument (distance or directional u)
   alignas(64) float sum[kBlock];
   // Blended camera (`camera` mode): eye, lens (zoom, near, far), cop, viewport, depth range,
-  // rotation moment M (its 10 distinct entries, kMoment). The aspect is the master's. `points` mode
-  // and the linear camera use sx, sy, sz.
+  // rotation moment M (its 10 distinct entries, kMoment), rotation q. The aspect is the master's.
+  // `points` mode and the linear camera use sx, sy, sz.
   alignas(64) float ex[kBlock], ey[kBlock], ez[kBlock];
   alignas(64) float zoom[kBlock], near[kBlock], far[kBlock];
   alignas(64) float copx[kBlock], copy[kBlock];
@@ -249,8 +249,7 @@ void principal_columns(Block& b) {
 // pv_rotation_moment, pv_blend_rotation and pv_blend_cameras (shaders/singh.glsl); the
 // projection after them calls the shared functions themselves.
 void blend_cameras(Block& b, const PvSingh& singh, glm::vec3* out, int m) {
-  float* sums[] = {b.ex,  b.ey,  b.ez,  b.zoom, b.near, b.far, b.copx, b.copy,
-                   b.vsx, b.vsy, b.vtx, b.vty,  b.z0,   b.z1};
+  float* sums[] = {b.ex, b.ey, b.ez, b.zoom, b.near, b.far, b.copx, b.copy, b.vsx, b.vsy, b.vtx, b.vty, b.z0, b.z1};
   for (float* s : sums) std::fill(s, s + kBlock, 0.0f);
   for (float* s : b.m) std::fill(s, s + kBlock, 0.0f);
   const int master = singh.setup.y;

@@ -11,7 +11,7 @@
 namespace pv::test {
 
 struct Eigen4 {
-  std::array<double, 4> values{};                // largest first
+  std::array<double, 4> values{};                  // largest first
   std::array<std::array<double, 4>, 4> vectors{};  // vectors[k] belongs to values[k], unit length
 };
 

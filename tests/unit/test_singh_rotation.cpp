@@ -65,7 +65,8 @@ TEST(SinghRotation, PrincipalEigenvectorAgainstJacobi) {
     const glm::mat4 m = glsl::pv_rotation_moment(singh, random_weights(g, n));
     const test::Eigen4 e = test::symmetric_eigen(m);
     const double ratio = e.values[1] / e.values[0];
-    const int bucket = static_cast<int>(std::find_if(ratios, ratios + kRatios, [&](double r) { return ratio <= r; }) - ratios);
+    const int bucket =
+        static_cast<int>(std::find_if(ratios, ratios + kRatios, [&](double r) { return ratio <= r; }) - ratios);
     if (bucket == kRatios) continue;
     ++samples[bucket];
     for (int s = 0; s < kSquarings; ++s) {
@@ -79,11 +80,13 @@ TEST(SinghRotation, PrincipalEigenvectorAgainstJacobi) {
     for (int s = 0; s < kSquarings; ++s) std::printf(" %d: %.1e", s, worst[b * kSquarings + s]);
     std::printf("\n");
   }
-  const auto at = [&](double r, int s) { return worst[(std::find(ratios, ratios + kRatios, r) - ratios) * kSquarings + s]; };
+  const auto at = [&](double r, int s) {
+    return worst[(std::find(ratios, ratios + kRatios, r) - ratios) * kSquarings + s];
+  };
   EXPECT_LT(at(0.9, PV_ROTATION_SQUARINGS), 1e-3);  // float rounding only
   EXPECT_LT(at(0.95, PV_ROTATION_SQUARINGS), 0.5);
   EXPECT_GT(at(0.9, PV_ROTATION_SQUARINGS - 1), 1e-2);  // one squaring fewer is visibly off
-  EXPECT_GT(samples[3], 100);                          // the harder rigs were drawn
+  EXPECT_GT(samples[3], 100);                           // the harder rigs were drawn
 }
 
 // q and -q are one rotation: negating any camera's quaternion leaves M, so the blend, unchanged,
@@ -218,7 +221,8 @@ json random_wide_rig(std::mt19937& g, glm::vec3 lo, glm::vec3 hi) {
               {"far", 10.0f * size},
               {"base", 0.02f + 0.28f * u(g)}};
     if (u(g) < 0.7f)
-      c["positional"] = {{"intensity", 0.5f + 1.5f * u(g)}, {"radius", (0.3f + 0.5f * u(g)) * size}, {"decay", 1 + g() % 2}};
+      c["positional"] = {
+          {"intensity", 0.5f + 1.5f * u(g)}, {"radius", (0.3f + 0.5f * u(g)) * size}, {"decay", 1 + g() % 2}};
     if (u(g) < 0.5f)
       c["directional"] = {{"intensity", 0.5f + 1.5f * u(g)}, {"radius", 0.5f + u(g)}, {"decay", 1 + g() % 2}};
     cameras.push_back(c);
@@ -238,7 +242,8 @@ TEST(SinghRotation, WideRigsOnScannedMeshesDoNotTear) {
   double worst_share = 0.0;
   for (const char* file : files) {
     const fs::path path = data_root() / file;
-    if (!fs::is_regular_file(path)) PV_SKIP_UNLESS_REQUIRED("missing test data " << path << ": run scripts/fetch-data.sh");
+    if (!fs::is_regular_file(path))
+      PV_SKIP_UNLESS_REQUIRED("missing test data " << path << ": run scripts/fetch-data.sh");
     json doc = {{"output", {{"width", 640}, {"height", 480}}},
                 {"blend", "camera"},
                 {"meshes", json::array({{{"file", path.string()}}})}};
@@ -248,8 +253,9 @@ TEST(SinghRotation, WideRigsOnScannedMeshesDoNotTear) {
     for (int rig = 0; rig < 12; ++rig) {
       doc["cameras"] = random_wide_rig(g, lo, hi);
       const EdgeStretch e = edge_stretch(parse_scene(doc, "rig.json", "."), meshes, 20.0);
-      std::printf("%s rig %d (%zu cameras): %zu edges on screen, %zu stretched over 20x the median (%.4f%%), most %.1fx\n",
-                  file, rig, doc["cameras"].size(), e.edges, e.stretched, 100.0 * e.share(), e.longest);
+      std::printf(
+          "%s rig %d (%zu cameras): %zu edges on screen, %zu stretched over 20x the median (%.4f%%), most %.1fx\n",
+          file, rig, doc["cameras"].size(), e.edges, e.stretched, 100.0 * e.share(), e.longest);
       edges += e.edges, stretched += e.stretched, ++rigs;
       worst_share = std::max(worst_share, e.share());
     }
@@ -292,8 +298,10 @@ TEST(SinghRotation, IssueSphereNeighboursLandTogether) {
   for (int i = 0; i < 3; ++i) {
     const float a = glm::radians(angles[i]);
     json c = {{"eye", {0, 0, 0}}, {"center", {std::sin(a), 0, std::cos(a)}}};
-    if (i < 2) c["positional"] = {{"intensity", 1}, {"radius", 3}, {"decay", 1}};
-    else c["base"] = 0.3;
+    if (i < 2)
+      c["positional"] = {{"intensity", 1}, {"radius", 3}, {"decay", 1}};
+    else
+      c["base"] = 0.3;
     cameras.push_back(c);
   }
   const json doc = {{"output", {{"width", 480}, {"height", 320}}},
