@@ -47,7 +47,10 @@ void main() {
   vec3 to_eye = normalize(vec3(frame.camera.eye) - shading_position);
   // Two-sided: turn the normal towards the camera that draws this point (mirroring viewports flip
   // the winding; a widget's or Singh's camera may see the side the frame's camera does not).
-  // In Singh's blended lighting both vectors are turned (mesh.vert): dot(R n, R (e_b - p)).
+  // In Singh's blended lighting n and the shading position are both turned by R (mesh.vert), and
+  // the eye is the master's: dot(R n, e_master - (e_master + R (p - e_b))) = dot(n, e_b - p), the
+  // same test. (Testing R n against the unturned e_b - p flipped normals wherever R turns far:
+  // unwrapped pieces and Singh's turned head came out nearly black.)
   if (dot(n, facing_eye - shading_position) < 0.0f) n = -n;
   vec3 color = vec3(base_color) * vec3(frame.ambient);
   for (int i = 0; i < frame.counts.x; ++i) {

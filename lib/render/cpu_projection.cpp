@@ -33,11 +33,13 @@ struct Block {
   alignas(64) float d[kBlock];               // drop-off argument (distance or directional u)
   alignas(64) float sum[kBlock];
   // Blended camera (`camera` mode): eye, lens (zoom, near, far), cop, viewport, depth range,
-  // rotation. The aspect is the master's. `points` mode and the linear camera use sx, sy, sz.
+  // rotation moment M (its 10 distinct entries, kMoment), rotation q. The aspect is the master's.
+  // `points` mode and the linear camera use sx, sy, sz.
   alignas(64) float ex[kBlock], ey[kBlock], ez[kBlock];
   alignas(64) float zoom[kBlock], near[kBlock], far[kBlock];
   alignas(64) float copx[kBlock], copy[kBlock];
   alignas(64) float vsx[kBlock], vsy[kBlock], vtx[kBlock], vty[kBlock], z0[kBlock], z1[kBlock];
+  alignas(64) float m[10][kBlock];
   alignas(64) float qx[kBlock], qy[kBlock], qz[kBlock], qw[kBlock];
   alignas(64) float sx[kBlock], sy[kBlock], sz[kBlock];
 };
@@ -193,29 +195,66 @@ void blend_points(Block& b, const PvSingh& singh, glm::vec3* out, int m) {
     out[j] = glsl::pv_screen_from_clip(glm::vec4(b.sx[j], b.sy[j], 2.0f * b.sz[j] - 1.0f, 1.0f));
 }
 
+// The 10 distinct entries of a symmetric 4x4 matrix: entry (r, c) is kMoment[r][c] of them.
+constexpr int kMoment[4][4] = {{0, 1, 2, 3}, {1, 4, 5, 6}, {2, 5, 7, 8}, {3, 6, 8, 9}};
+
+// M <- M M / trace(M M) over the block, `squarings` times. Copy of pv_square_symmetric
+// (shaders/singh.glsl): entry (r, c) is column r . column c, summed as GLM's dot,
+// (x + y) + (z + w). One loop over the points per squaring, the 10 entries in locals, so that it
+// vectorises.
+void square_moments(Block& b, int squarings) {
+  float(&m)[10][kBlock] = b.m;
+  for (int k = 0; k < squarings; ++k) {
+    for (int j = 0; j < kBlock; ++j) {
+      const float m00 = m[0][j], m01 = m[1][j], m02 = m[2][j], m03 = m[3][j], m11 = m[4][j];
+      const float m12 = m[5][j], m13 = m[6][j], m22 = m[7][j], m23 = m[8][j], m33 = m[9][j];
+      const float a00 = (m00 * m00 + m01 * m01) + (m02 * m02 + m03 * m03);
+      const float a01 = (m00 * m01 + m01 * m11) + (m02 * m12 + m03 * m13);
+      const float a02 = (m00 * m02 + m01 * m12) + (m02 * m22 + m03 * m23);
+      const float a03 = (m00 * m03 + m01 * m13) + (m02 * m23 + m03 * m33);
+      const float a11 = (m01 * m01 + m11 * m11) + (m12 * m12 + m13 * m13);
+      const float a12 = (m01 * m02 + m11 * m12) + (m12 * m22 + m13 * m23);
+      const float a13 = (m01 * m03 + m11 * m13) + (m12 * m23 + m13 * m33);
+      const float a22 = (m02 * m02 + m12 * m12) + (m22 * m22 + m23 * m23);
+      const float a23 = (m02 * m03 + m12 * m13) + (m22 * m23 + m23 * m33);
+      const float a33 = (m03 * m03 + m13 * m13) + (m23 * m23 + m33 * m33);
+      const float s = 1.0f / (((a00 + a11) + a22) + a33);
+      m[0][j] = s * a00, m[1][j] = s * a01, m[2][j] = s * a02, m[3][j] = s * a03, m[4][j] = s * a11;
+      m[5][j] = s * a12, m[6][j] = s * a13, m[7][j] = s * a22, m[8][j] = s * a23, m[9][j] = s * a33;
+    }
+  }
+}
+
+// The principal eigenvector after the squarings, into qx..qw: the column of largest diagonal
+// entry (the first of equals), normalised as GLM does (v * (1 / sqrt(dot(v, v)))). Copy of
+// pv_principal_quaternion's end (shaders/singh.glsl), with selects instead of an index.
+void principal_columns(Block& b) {
+  const float(&m)[10][kBlock] = b.m;
+  for (int j = 0; j < kBlock; ++j) {
+    float x = m[0][j], y = m[1][j], z = m[2][j], w = m[3][j], best = m[0][j];
+    const bool c1 = m[4][j] > best;
+    x = c1 ? m[1][j] : x, y = c1 ? m[4][j] : y, z = c1 ? m[5][j] : z, w = c1 ? m[6][j] : w;
+    best = c1 ? m[4][j] : best;
+    const bool c2 = m[7][j] > best;
+    x = c2 ? m[2][j] : x, y = c2 ? m[5][j] : y, z = c2 ? m[7][j] : z, w = c2 ? m[8][j] : w;
+    best = c2 ? m[7][j] : best;
+    const bool c3 = m[9][j] > best;
+    x = c3 ? m[3][j] : x, y = c3 ? m[6][j] : y, z = c3 ? m[8][j] : z, w = c3 ? m[9][j] : w;
+    const float inverse = 1.0f / std::sqrt((x * x + y * y) + (z * z + w * w));
+    b.qx[j] = x * inverse, b.qy[j] = y * inverse, b.qz[j] = z * inverse, b.qw[j] = w * inverse;
+  }
+}
+
 // The blended camera's sums over the block, then each point through its blended camera. Copy of
-// pv_dominant_rotation, pv_blend_rotation and pv_blend_cameras (shaders/singh.glsl); the
+// pv_rotation_moment, pv_blend_rotation and pv_blend_cameras (shaders/singh.glsl); the
 // projection after them calls the shared functions themselves.
 void blend_cameras(Block& b, const PvSingh& singh, glm::vec3* out, int m) {
-  float* sums[] = {b.ex,  b.ey,  b.ez,  b.zoom, b.near, b.far, b.copx, b.copy, b.vsx,
-                   b.vsy, b.vtx, b.vty, b.z0,   b.z1,   b.qx,  b.qy,   b.qz,   b.qw};
+  float* sums[] = {b.ex, b.ey, b.ez, b.zoom, b.near, b.far, b.copx, b.copy, b.vsx, b.vsy, b.vtx, b.vty, b.z0, b.z1};
   for (float* s : sums) std::fill(s, s + kBlock, 0.0f);
+  for (float* s : b.m) std::fill(s, s + kBlock, 0.0f);
   const int master = singh.setup.y;
-  // pv_dominant_rotation: per point the camera of the largest weight (first of equals), and the
-  // sign of each camera's rotation against it (the short way).
-  int dominant[kBlock];
-  for (int j = 0; j < kBlock; ++j) {
-    dominant[j] = 0;
-    for (int i = 1; i < singh.setup.x; ++i)
-      if (b.w[i][j] > b.w[dominant[j]][j]) dominant[j] = i;
-  }
-  float sign[kMaxCameras][kMaxCameras];
-  for (int i = 0; i < singh.setup.x; ++i)
-    for (int k = 0; k < singh.setup.x; ++k)
-      sign[i][k] = glm::dot(singh.rotations[i], singh.rotations[k]) < 0.0f ? -1.0f : 1.0f;
   for (int i = 0; i < singh.setup.x; ++i) {
     const PvCamera& c = singh.cameras[i];
-    const glm::vec4 r = singh.rotations[i];
     const float ex = c.eye.x, ey = c.eye.y, ez = c.eye.z;
     const float zoom = c.lens.x, n = c.lens.z, f = c.lens.w, copx = c.cop.x, copy = c.cop.y;
     const float vsx = c.viewport.x, vsy = c.viewport.y, vtx = c.viewport.z, vty = c.viewport.w;
@@ -228,10 +267,18 @@ void blend_cameras(Block& b, const PvSingh& singh, glm::vec3* out, int m) {
       b.copx[j] += wi * copx, b.copy[j] += wi * copy;
       b.vsx[j] += wi * vsx, b.vsy[j] += wi * vsy, b.vtx[j] += wi * vtx, b.vty[j] += wi * vty;
       b.z0[j] += wi * z0, b.z1[j] += wi * z1;
-      const float ws = wi * sign[i][dominant[j]];
-      b.qx[j] += ws * r.x, b.qy[j] += ws * r.y, b.qz[j] += ws * r.z, b.qw[j] += ws * r.w;
     }
+    // pv_rotation_moment: M += w_i outerProduct(q_i, q_i), entry (r, c) w_i * (q_c * q_r).
+    const glm::vec4 q = singh.rotations[i];
+    for (int r = 0; r < 4; ++r)
+      for (int col = r; col < 4; ++col) {
+        const float qq = q[col] * q[r];
+        float* e = b.m[kMoment[r][col]];
+        for (int j = 0; j < kBlock; ++j) e[j] += w[j] * qq;
+      }
   }
+  square_moments(b, PV_ROTATION_SQUARINGS);
+  principal_columns(b);
   // The rest of pv_blend_cameras and the projection, per point with the GLSL's own functions.
   const float aspect = singh.cameras[master].lens.y;
   for (int j = 0; j < m; ++j) {
@@ -241,7 +288,7 @@ void blend_cameras(Block& b, const PvSingh& singh, glm::vec3* out, int m) {
     c.cop = glm::vec4(b.copx[j], b.copy[j], 0.0f, 0.0f);
     c.viewport = glm::vec4(b.vsx[j], b.vsy[j], b.vtx[j], b.vty[j]);
     c.depth_range = glm::vec4(b.z0[j], b.z1[j], 0.0f, 0.0f);
-    const glm::vec4 q = glm::normalize(glm::vec4(b.qx[j], b.qy[j], b.qz[j], b.qw[j]));
+    const glm::vec4 q(b.qx[j], b.qy[j], b.qz[j], b.qw[j]);
     c.right = glm::vec4(glsl::pv_rotate(q, glm::vec3(1.0f, 0.0f, 0.0f)), 0.0f);
     c.up = glm::vec4(glsl::pv_rotate(q, glm::vec3(0.0f, 1.0f, 0.0f)), 0.0f);
     c.forward = glm::vec4(glsl::pv_rotate(q, glm::vec3(0.0f, 0.0f, -1.0f)), 0.0f);
