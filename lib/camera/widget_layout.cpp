@@ -298,13 +298,14 @@ PvCamera placed_camera(const Layout& L, int k) {
   return c;
 }
 
-// The share of the row's fall-off shells that eq. 4 draws across p_m under D, laid out as it is.
+// The largest share of a member's fall-off shell that eq. 4 draws over the model under D, the row
+// laid out as it is (the warning is per widget too).
 float row_shell_cover(const Layout& L, const Row& row, const PvCamera& D, const SurfaceDepth& depth) {
   float cover = 0.0f;
   for (int k : row.members)
     if (!L.shell[k].empty())
-      cover += shell_cover(D, placed_camera(L, k), L.shell[k], depth,
-                           project_points_box(D, L.widgets[k].volume_points).box, L.options.shell_moved);
+      cover = std::max(cover, shell_cover(D, placed_camera(L, k), L.shell[k], depth,
+                                          project_points_box(D, L.widgets[k].volume_points).box, L.options.shell_moved));
   return cover;
 }
 
